@@ -1,0 +1,85 @@
+"""What every contact geometry provides, and the registry of geometries by surface kind.
+
+A geometry turns a contact point (on one link) and a surface (static, or carried by another
+link) into a :class:`ContactFrame`: signed distance φ(q), the surface normal, and the relative
+velocity of the two material points in contact. Friction models and the transcription only
+see ContactFrames, so adding a geometry is one module here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import casadi as ca
+import numpy as np
+
+from cto.registry import Registry
+from cto.spec.model import ContactSpec
+from cto.spec.parse import check
+from cto.symbolic.kinematics import Kinematics
+
+
+@dataclass(frozen=True, kw_only=True)
+class SurfaceParams:
+    """Fields every surface has: a name, and the link carrying it (``None``: the world)."""
+
+    name: str = field(metadata=check(non_empty=True))
+    link: str | None = None
+
+
+@dataclass(frozen=True)
+class ContactFrame:
+    """Symbolic contact quantities at one knot (world coordinates).
+
+    phi: signed distance (m), > 0 apart. normal: unit normal (3,) pointing from the surface
+    towards the contact point. rel_velocity: velocity (3,) of the point on the contact's link
+    relative to the surface's material point beneath it; its Jacobian with respect to v maps
+    a force on the link (and the opposite force on the surface's body) to generalized forces.
+    """
+
+    phi: ca.SX
+    normal: ca.SX
+    rel_velocity: ca.SX
+
+
+class NumericSurface(Protocol):
+    """Numeric reference of a geometry, independent of the CasADi code (used by verify and tests).
+
+    Given a world point and the world pose (R, p) of the surface's frame, returns the signed
+    distance, the unit normal (3,) and the nearest surface point (3,), all in world coordinates.
+    """
+
+    def __call__(
+        self, params: SurfaceParams, p_W: np.ndarray, surface_pose: tuple[np.ndarray, np.ndarray]
+    ) -> tuple[float, np.ndarray, np.ndarray]: ...
+
+
+@dataclass(frozen=True)
+class Geometry:
+    params: type[SurfaceParams]
+    frame: Callable[[Kinematics, ContactSpec, SurfaceParams], ContactFrame]
+    distance: NumericSurface
+
+
+GEOMETRIES: Registry[Geometry] = Registry("surface kind")
+
+
+def surface_pose(kin: Kinematics, params: SurfaceParams) -> tuple[ca.SX, ca.SX]:
+    """World pose (R, p) of the frame a surface is defined in."""
+    if params.link is None:
+        return ca.SX.eye(3), ca.SX.zeros(3)
+    return kin.link_pose(params.link)
+
+
+def contact_point(kin: Kinematics, contact: ContactSpec) -> ca.SX:
+    return kin.point_position(contact.link, np.asarray(contact.point))
+
+
+def relative_velocity(kin: Kinematics, contact: ContactSpec, params: SurfaceParams, p_W: ca.SX, c_W: ca.SX) -> ca.SX:
+    """Velocity of the contact link's material point at ``p_W`` minus the surface's at ``c_W``."""
+    v = kin.material_velocity(contact.link, p_W)
+    if params.link is None:
+        return v
+    return v - kin.material_velocity(params.link, c_W)

@@ -1,0 +1,50 @@
+"""Point (or sphere) against a plane through ``point`` with normal ``normal``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from cto.contacts.base import (
+    GEOMETRIES,
+    ContactFrame,
+    Geometry,
+    SurfaceParams,
+    contact_point,
+    relative_velocity,
+    surface_pose,
+)
+from cto.spec.model import ContactSpec
+from cto.symbolic.kinematics import Kinematics
+
+
+@dataclass(frozen=True, kw_only=True)
+class PlaneParams(SurfaceParams):
+    point: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
+
+
+def plane_frame(kin: Kinematics, contact: ContactSpec, params: PlaneParams) -> ContactFrame:
+    R, p = surface_pose(kin, params)
+    n_local = np.asarray(params.normal) / np.linalg.norm(params.normal)
+    n = R @ ca.DM(n_local)
+    origin = p + R @ ca.DM(params.point)
+    center = contact_point(kin, contact)
+    phi = ca.dot(n, center - origin) - contact.radius
+    touch = center - contact.radius * n
+    below = touch - phi * n
+    return ContactFrame(phi=phi, normal=n, rel_velocity=relative_velocity(kin, contact, params, touch, below))
+
+
+def plane_distance(
+    params: PlaneParams, p_W: np.ndarray, surface: tuple[np.ndarray, np.ndarray]
+) -> tuple[float, np.ndarray, np.ndarray]:
+    R, p = surface
+    n = R @ (np.asarray(params.normal) / np.linalg.norm(params.normal))
+    phi = float(n @ (p_W - (p + R @ np.asarray(params.point))))
+    return phi, n, p_W - phi * n
+
+
+GEOMETRIES.register("plane")(Geometry(PlaneParams, plane_frame, plane_distance))

@@ -1,0 +1,30 @@
+"""Errors of cto. The CLI turns these into one-line messages and exit codes."""
+
+from __future__ import annotations
+
+
+class CtoError(Exception):
+    """Base of every error cto raises on purpose."""
+
+
+class SpecError(CtoError):
+    """A problem file is wrong: names the file, the key path and what was expected."""
+
+    def __init__(self, source: str, key_path: str, message: str) -> None:
+        self.source = source
+        self.key_path = key_path
+        self.message = message
+        where = f"{source}: {key_path}" if key_path else source
+        super().__init__(f"{where}: {message}")
+
+
+class RobotError(CtoError):
+    """A robot model cannot be loaded or does not fit the problem."""
+
+
+class SolveError(CtoError):
+    """The NLP could not be built or the solver could not be run at all."""
+
+
+class ResultFileError(CtoError):
+    """A result file (MCAP) is missing, unreadable or not written by cto."""

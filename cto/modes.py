@@ -1,0 +1,87 @@
+"""The mode timeline: which contacts are open, sticking or sliding and which joint limits are
+active at every step, merged into segments."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cto.result import Result
+
+CONTACT_MODES = ("open", "stick", "slide+", "slide-")
+LIMIT_MODES = ("free", "lower", "upper")
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """A contact is closed when φ ≤ gap (m); it slides when |ψ| > slip (m/s); a joint is at a
+    stop when within ``limit`` (rad or m) of it."""
+
+    gap: float = 1e-5
+    slip: float = 1e-4
+    limit: float = 1e-5
+
+
+@dataclass(frozen=True)
+class Segment:
+    mode: str
+    start: float  # s
+    end: float  # s
+    first_step: int  # interval index 1..N
+    last_step: int
+
+
+@dataclass(frozen=True)
+class Timeline:
+    """Per-step modes (columns are intervals 1..N) and their segments, by row name."""
+
+    t: np.ndarray  # (N+1,)
+    contacts: dict[str, list[str]]
+    limits: dict[str, list[str]]
+
+    def rows(self) -> dict[str, list[str]]:
+        return {**self.contacts, **self.limits}
+
+    def segments(self) -> dict[str, list[Segment]]:
+        return {name: merge(states, self.t) for name, states in self.rows().items()}
+
+    def aggregate(self) -> list[tuple[str, ...]]:
+        """The aggregate mode of each step (one state per row)."""
+        rows = list(self.rows().values())
+        return [tuple(r[k] for r in rows) for k in range(len(self.t) - 1)]
+
+    def distinct_modes(self) -> int:
+        return len(set(self.aggregate()))
+
+    def sequence(self, name: str) -> list[str]:
+        """The order of modes a row goes through (repeats merged): e.g. stick, slide+, stick."""
+        return [s.mode for s in merge(self.rows()[name], self.t)]
+
+
+def merge(states: list[str], t: np.ndarray) -> list[Segment]:
+    """Runs of equal states; step k covers [t[k-1], t[k]]."""
+    segments: list[Segment] = []
+    start = 0
+    for k in range(1, len(states) + 1):
+        if k == len(states) or states[k] != states[start]:
+            segments.append(Segment(states[start], float(t[start]), float(t[k]), start + 1, k))
+            start = k
+    return segments
+
+
+def timeline(result: Result, tol: Tolerances = Tolerances()) -> Timeline:
+    """Classify every step of ``result`` (knot k = 1..N, where interval k's forces act)."""
+    contacts = {}
+    for i, name in enumerate(result.contact_names):
+        gap, slip = result.gap[i, 1:], result.slip[i, 1:]
+        states = np.where(gap > tol.gap, "open", np.where(slip > tol.slip, "slide+", np.where(slip < -tol.slip, "slide-", "stick")))
+        contacts[name] = [str(s) for s in states]
+    limits = {}
+    for i, name in enumerate(result.limit_names):
+        j = result.joint(name)
+        q = result.q[j, 1:]
+        lo, hi = result.limit_bounds[i]
+        states = np.where(q - lo <= tol.limit, "lower", np.where(hi - q <= tol.limit, "upper", "free"))
+        limits[name] = [str(s) for s in states]
+    return Timeline(t=result.t, contacts=contacts, limits=limits)

@@ -1,0 +1,121 @@
+"""The solved trajectory as named numpy arrays, with solver statistics and residuals.
+
+Knot k = 0..N has time ``t[k]``; interval k (k = 1..N) ends at knot k. Inputs and forces
+live on intervals (column k-1 acts over [t[k-1], t[k]] and is evaluated at knot k, as in
+backward Euler). Arrays are (rows named by ``*_names``, columns over knots or intervals).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+
+@dataclass
+class StageStats:
+    """One stage of the relaxation schedule."""
+
+    parameter: float
+    iterations: int
+    status: str
+    success: bool
+    wall_time: float
+    objective: float
+    complementarity: float
+
+
+@dataclass
+class Residuals:
+    """Physics residuals computed by :mod:`cto.verify`, independently of the solver.
+
+    dynamics: max |eq. (7)| (position rows in m, momentum rows in N s). complementarity:
+    max_i |G_i H_i|. min_gap / min_force: smallest G and H (negative means violated).
+    bounds: largest violation of a variable bound (inputs, γ, time steps, boundary states).
+    """
+
+    dynamics: float
+    complementarity: float
+    min_gap: float
+    min_force: float
+    bounds: float
+
+    def worst(self) -> float:
+        return max(self.dynamics, self.complementarity, -self.min_gap, -self.min_force, self.bounds)
+
+
+@dataclass
+class Result:
+    """A trajectory of one problem. See the module docstring for the array conventions."""
+
+    problem: str
+    status: str
+    joint_names: list[str]
+    actuator_names: list[str]
+    contact_names: list[str]
+    limit_names: list[str]
+    t: np.ndarray  # (N+1,) s
+    q: np.ndarray  # (nq, N+1)
+    v: np.ndarray  # (nv, N+1)
+    u: np.ndarray  # (nu, N)
+    normal_force: np.ndarray  # (nc, N) N
+    tangent_force: np.ndarray  # (nc, N) N, along the contact tangent (λ⁺ − λ⁻ in the plane)
+    force_world: np.ndarray  # (nc, 3, N) N, the force on the contact's link, world frame
+    contact_point: np.ndarray  # (nc, 3, N+1) m, world position of the touching point
+    gap: np.ndarray  # (nc, N+1) m, signed distance φ
+    slip: np.ndarray  # (nc, N+1) m/s, relative tangential velocity ψ
+    limit_lower: np.ndarray  # (nl, N) N or N m, force of the lower stop
+    limit_upper: np.ndarray  # (nl, N), force of the upper stop
+    limit_bounds: np.ndarray  # (nl, 2)
+    costs: dict[str, float]
+    objective: float
+    stages: list[StageStats]
+    residuals: Residuals | None = None
+    nlp_size: dict[str, int] = field(default_factory=dict)
+    build_time: float = 0.0
+    solve_time: float = 0.0
+    extras: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def N(self) -> int:
+        return len(self.t) - 1
+
+    @property
+    def h(self) -> np.ndarray:
+        return np.diff(self.t)
+
+    @property
+    def iterations(self) -> int:
+        return sum(s.iterations for s in self.stages)
+
+    def joint(self, name: str) -> int:
+        return self.joint_names.index(name)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain JSON-able data (arrays as nested lists)."""
+        out = asdict(self)
+        for k, v in list(out.items()):
+            if isinstance(v, np.ndarray):
+                out[k] = _encode(v)
+        out["extras"] = {k: _encode(np.asarray(v)) for k, v in self.extras.items()}
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Result:
+        arrays = {k for k, f in cls.__dataclass_fields__.items() if f.type == "np.ndarray"}
+        values = dict(data)
+        for k in arrays:
+            values[k] = _decode(values[k])
+        values["stages"] = [StageStats(**s) for s in values["stages"]]
+        values["residuals"] = Residuals(**values["residuals"]) if values.get("residuals") else None
+        values["extras"] = {k: _decode(v) for k, v in values.get("extras", {}).items()}
+        return cls(**values)
+
+
+def _encode(a: np.ndarray) -> dict[str, Any]:
+    return {"shape": list(a.shape), "data": a.ravel().tolist()}
+
+
+def _decode(d: dict[str, Any]) -> np.ndarray:
+    return np.asarray(d["data"], dtype=float).reshape(d["shape"])

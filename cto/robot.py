@@ -1,0 +1,152 @@
+"""The robot: a pinocchio model read from a URDF, plus the names and matrices cto needs.
+
+pinocchio parses the URDF (fixed joints merged, inertias lumped); cto keeps one coordinate
+per revolute, continuous or prismatic joint, in pinocchio's joint order, so ``nq == nv``
+for the joint types supported today. ``to_pinocchio_q`` maps to pinocchio's own
+configuration (a continuous joint is (cos θ, sin θ) there).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from cto.errors import RobotError
+
+_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One movable joint: ``kind`` is 'revolute' (continuous included) or 'prismatic'.
+
+    ``parent`` indexes ``Robot.joints`` (-1 for the world); ``placement`` is the pose of the
+    joint frame in the parent joint frame at zero configuration (pinocchio's jointPlacement).
+    """
+
+    name: str
+    kind: str
+    axis: np.ndarray
+    parent: int
+    placement: pin.SE3
+    inertia: pin.Inertia
+    continuous: bool
+    lower: float
+    upper: float
+    effort: float
+
+
+@dataclass(frozen=True)
+class Link:
+    """A URDF link: the joint it moves with and its pose in that joint's frame."""
+
+    name: str
+    joint: int
+    placement: pin.SE3
+
+
+class Robot:
+    """Kinematic tree, inertias and names of a URDF model."""
+
+    def __init__(self, urdf: Path) -> None:
+        try:
+            self.model: pin.Model = pin.buildModelFromUrdf(str(urdf))
+        except (RuntimeError, ValueError) as e:
+            raise RobotError(f"{Path(urdf).name}: cannot load URDF ({str(e).strip().splitlines()[0]})") from None
+        self.urdf = Path(urdf)
+        self.urdf_text = self.urdf.read_text()
+        self.name = self.model.name
+        self.joints = self._read_joints()
+        self.links = self._read_links()
+        self.joint_index = {j.name: i for i, j in enumerate(self.joints)}
+        self.link_index = {link.name: i for i, link in enumerate(self.links)}
+
+    @property
+    def nq(self) -> int:
+        return len(self.joints)
+
+    @property
+    def nv(self) -> int:
+        return len(self.joints)
+
+    @property
+    def joint_names(self) -> list[str]:
+        return [j.name for j in self.joints]
+
+    @property
+    def link_names(self) -> list[str]:
+        return [link.name for link in self.links]
+
+    @property
+    def total_mass(self) -> float:
+        return float(sum(j.inertia.mass for j in self.joints))
+
+    def _read_joints(self) -> list[Joint]:
+        m = self.model
+        joints: list[Joint] = []
+        for i in range(1, m.njoints):
+            jm = m.joints[i]
+            short = jm.shortname().removeprefix("JointModel")
+            if short in ("RX", "RY", "RZ", "RUBX", "RUBY", "RUBZ"):
+                kind, axis = "revolute", np.array(_AXES[short[-1]])
+            elif short in ("RevoluteUnaligned", "RevoluteUnboundedUnaligned"):
+                kind, axis = "revolute", np.array(jm.extract().axis, dtype=float)
+            elif short in ("PX", "PY", "PZ"):
+                kind, axis = "prismatic", np.array(_AXES[short[-1]])
+            elif short == "PrismaticUnaligned":
+                kind, axis = "prismatic", np.array(jm.extract().axis, dtype=float)
+            else:
+                raise RobotError(
+                    f"{self.urdf.name}: joint {m.names[i]!r} has type {short}; supported: revolute, "
+                    "continuous, prismatic, fixed (a planar base is the chain prismatic x, prismatic z, revolute y)"
+                )
+            continuous = short.startswith("RUB") or short == "RevoluteUnboundedUnaligned"
+            iq = m.idx_qs[i]
+            lower = -np.inf if continuous else float(m.lowerPositionLimit[iq])
+            upper = np.inf if continuous else float(m.upperPositionLimit[iq])
+            joints.append(
+                Joint(
+                    name=m.names[i],
+                    kind=kind,
+                    axis=axis / np.linalg.norm(axis),
+                    parent=m.parents[i] - 1,
+                    placement=m.jointPlacements[i].copy(),
+                    inertia=m.inertias[i].copy(),
+                    continuous=continuous,
+                    lower=lower,
+                    upper=upper,
+                    effort=float(m.effortLimit[m.idx_vs[i]]),
+                )
+            )
+        return joints
+
+    def _read_links(self) -> list[Link]:
+        links = []
+        for f in self.model.frames:
+            if f.type == pin.FrameType.BODY:
+                links.append(Link(name=f.name, joint=f.parentJoint - 1, placement=f.placement.copy()))
+        return links
+
+    def to_pinocchio_q(self, q: np.ndarray) -> np.ndarray:
+        """cto coordinates (nq,) → pinocchio configuration (model.nq,)."""
+        out = np.zeros(self.model.nq)
+        for i, j in enumerate(self.joints):
+            iq = self.model.idx_qs[i + 1]
+            if j.continuous:
+                out[iq : iq + 2] = np.cos(q[i]), np.sin(q[i])
+            else:
+                out[iq] = q[i]
+        return out
+
+    def actuation_matrix(self, joints: list[str]) -> np.ndarray:
+        """B (nv, nu): u_j acts as a generalized force on joint j."""
+        B = np.zeros((self.nv, len(joints)))
+        for col, name in enumerate(joints):
+            B[self.joint_index[name], col] = 1.0
+        return B
+
+    def link_frame_id(self, link: str) -> int:
+        return self.model.getFrameId(link, pin.FrameType.BODY)

@@ -1,0 +1,68 @@
+"""Reading problem files (YAML or TOML, one schema) into a :class:`ProblemSpec`."""
+
+from __future__ import annotations
+
+import hashlib
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from cto.errors import SpecError
+from cto.spec.model import ProblemSpec
+from cto.spec.parse import Where, parse_dataclass
+
+SUFFIXES = {".yaml": "yaml", ".yml": "yaml", ".toml": "toml"}
+
+
+@dataclass(frozen=True)
+class ProblemFile:
+    """A parsed problem file with its text (kept for reproducibility and MCAP metadata)."""
+
+    path: Path
+    text: str
+    spec: ProblemSpec
+
+    @property
+    def sha256(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()
+
+    def where(self) -> Where:
+        return Where(self.path.name, "", self.path.parent)
+
+
+def read_data(path: Path) -> tuple[str, Any]:
+    """The text and the plain data of a YAML or TOML file."""
+    name = path.name
+    syntax = SUFFIXES.get(path.suffix.lower())
+    if syntax is None:
+        raise SpecError(name, "", f"unknown file type {path.suffix!r} (expected .yaml, .yml or .toml)")
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise SpecError(name, "", f"cannot read file ({e.strerror})") from None
+    try:
+        data = yaml.safe_load(text) if syntax == "yaml" else tomllib.loads(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        line = f" at line {mark.line + 1}" if mark is not None else ""
+        raise SpecError(name, "", f"invalid YAML{line}: {getattr(e, 'problem', e)}") from None
+    except tomllib.TOMLDecodeError as e:
+        raise SpecError(name, "", f"invalid TOML: {e}") from None
+    return text, data
+
+
+def load_problem(path: str | Path, data: Any | None = None) -> ProblemFile:
+    """Read and validate a problem file's schema (types, keys, values; not yet robot names).
+
+    ``data`` replaces the file's content when given (sweeps apply overrides this way).
+    """
+    path = Path(path)
+    text, file_data = read_data(path)
+    if data is None:
+        data = file_data
+    where = Where(path.name, "", path.parent.resolve())
+    spec = parse_dataclass(ProblemSpec, data if data is not None else {}, where)
+    return ProblemFile(path=path, text=text, spec=spec)
