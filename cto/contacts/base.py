@@ -34,13 +34,14 @@ class ContactFrame:
     """Symbolic contact quantities at one knot (world coordinates).
 
     phi: signed distance (m), > 0 apart. normal: unit normal (3,) pointing from the surface
-    towards the contact point. rel_velocity: velocity (3,) of the point on the contact's link
+    towards the contact point. point: the touching point of the contact's link. rel_velocity: velocity (3,) of the point on the contact's link
     relative to the surface's material point beneath it; its Jacobian with respect to v maps
     a force on the link (and the opposite force on the surface's body) to generalized forces.
     """
 
     phi: ca.SX
     normal: ca.SX
+    point: ca.SX
     rel_velocity: ca.SX
 
 

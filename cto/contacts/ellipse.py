@@ -65,6 +65,7 @@ def ellipse_frame(kin: Kinematics, contact: ContactSpec, params: EllipseParams) 
     return ContactFrame(
         phi=phi,
         normal=n,
+        point=touch,
         rel_velocity=relative_velocity(kin, contact, params, touch, center + R @ on_ellipse),
     )
 

@@ -35,7 +35,7 @@ def plane_frame(kin: Kinematics, contact: ContactSpec, params: PlaneParams) -> C
     phi = ca.dot(n, center - origin) - contact.radius
     touch = center - contact.radius * n
     below = touch - phi * n
-    return ContactFrame(phi=phi, normal=n, rel_velocity=relative_velocity(kin, contact, params, touch, below))
+    return ContactFrame(phi=phi, normal=n, point=touch, rel_velocity=relative_velocity(kin, contact, params, touch, below))
 
 
 def plane_distance(

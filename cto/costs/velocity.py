@@ -1,0 +1,32 @@
+"""Joint-velocity tracking: weight · Σ_k h_k Σ_j (v_jk − target)², k = 1..N (eq. 36's q̇ᵀQq̇)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+
+from cto.costs.base import COSTS, CostParams
+from cto.kinds import Context, Kind, check_joints
+from cto.nlp import Vars
+from cto.spec.parse import Where, check
+
+
+@dataclass(frozen=True, kw_only=True)
+class VelocityParams(CostParams):
+    """``joints`` tracked towards ``target`` (rad/s or m/s); target 0 penalises motion."""
+
+    joints: tuple[str, ...] = field(metadata=check(non_empty=True))
+    target: float = 0.0
+
+
+def joint_velocity(x: Vars, p: VelocityParams) -> ca.SX:
+    err = ca.vertcat(*[x.v[x.joint(j), 1:] - p.target for j in p.joints])
+    return p.weight * ca.sum2(x.h * ca.sum1(err**2))
+
+
+def validate(p: VelocityParams, ctx: Context, where: Where) -> None:
+    check_joints(p.joints, ctx.robot.joint_names, where.key("joints"))
+
+
+COSTS.register("joint_velocity")(Kind(VelocityParams, joint_velocity, validate))

@@ -1,0 +1,56 @@
+"""The shape shared by every ``kind:`` of costs, constraints and time steps.
+
+A kind declares its parameters as a frozen dataclass (parsed with file/key-path errors), an
+optional ``validate`` that checks names against the robot, and a ``build`` function over the
+symbolic trajectory.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
+
+from cto.errors import SpecError
+from cto.registry import Registry
+from cto.robot import Robot
+from cto.spec.parse import Raw, Where, parse_dataclass
+
+B = TypeVar("B")
+
+
+@dataclass(frozen=True)
+class Context:
+    """What a kind may check its names against."""
+
+    robot: Robot
+    actuators: list[str]
+    contacts: list[str]
+    steps: int
+
+
+@dataclass(frozen=True)
+class Kind(Generic[B]):
+    params: type
+    build: B
+    validate: Callable[[Any, Context, Where], None] | None = None
+
+
+def parse_kind(registry: Registry[Kind[B]], raw: Raw, ctx: Context) -> tuple[Kind[B], Any]:
+    """Look up ``raw.kind`` and parse its parameters; errors name the file and key path."""
+    try:
+        kind = registry.get(raw.kind)
+    except KeyError as e:
+        raise raw.where.key("kind").error(e.args[0]) from None
+    params = parse_dataclass(kind.params, raw.params, raw.where)
+    if kind.validate is not None:
+        kind.validate(params, ctx, raw.where)
+    return kind, params
+
+
+def check_joints(names: Any, known: list[str], where: Where, what: str = "joint") -> None:
+    """Every name must be one of ``known``."""
+    for i, name in enumerate(names):
+        if name not in known:
+            at = where.index(i) if isinstance(names, (list, tuple)) else where.key(name)
+            raise SpecError(at.source, at.key_path, f"{name!r} is not a {what} (known: {', '.join(known)})")

@@ -1,0 +1,153 @@
+"""Decision-variable layout and the assembled NLP.
+
+``Layout`` is the only creator of decision variables. Each named block is a matrix (rows ×
+knots) of scaled symbols; the physical value is ``scale * symbol``, so Ipopt sees variables
+of order one (forces in units of m g, torques in units of their limits, ...). Solutions are
+unpacked by name, never by stride arithmetic.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Block:
+    name: str
+    offset: int
+    rows: int
+    cols: int
+    scale: np.ndarray  # (rows, 1)
+
+    @property
+    def size(self) -> int:
+        return self.rows * self.cols
+
+    @property
+    def slice(self) -> slice:
+        return slice(self.offset, self.offset + self.size)
+
+
+class Layout:
+    """Named blocks of decision variables with bounds, scales and initial guesses."""
+
+    def __init__(self) -> None:
+        self.blocks: dict[str, Block] = {}
+        self._symbols: list[ca.SX] = []
+        self._lower: list[np.ndarray] = []
+        self._upper: list[np.ndarray] = []
+        self._guess: list[np.ndarray] = []
+        self.size = 0
+
+    def add(
+        self,
+        name: str,
+        rows: int,
+        cols: int,
+        lower: float | np.ndarray = -np.inf,
+        upper: float | np.ndarray = np.inf,
+        scale: float | np.ndarray = 1.0,
+        guess: float | np.ndarray = 0.0,
+    ) -> ca.SX:
+        """Create block ``name`` and return its physical value, an SX matrix (rows, cols)."""
+        if name in self.blocks:
+            raise ValueError(f"variable block {name!r} defined twice")
+        scale_col = np.broadcast_to(np.asarray(scale, dtype=float).reshape(-1, 1), (rows, 1)).copy()
+        block = Block(name, self.size, rows, cols, scale_col)
+        self.blocks[name] = block
+        sym = ca.SX.sym(name, rows, cols)
+        self._symbols.append(ca.vec(sym))
+        full = lambda x: np.broadcast_to(np.asarray(x, dtype=float), (rows, cols)) / scale_col  # noqa: E731
+        self._lower.append(full(lower).ravel(order="F"))
+        self._upper.append(full(upper).ravel(order="F"))
+        self._guess.append(full(guess).ravel(order="F"))
+        self.size += block.size
+        return ca.DM(scale_col) * sym if rows else sym
+
+    def set_bounds(self, name: str, lower: np.ndarray, upper: np.ndarray) -> None:
+        """Replace the physical bounds of a block (arrays of the block's shape)."""
+        b = self.blocks[name]
+        i = list(self.blocks).index(name)
+        self._lower[i] = (np.asarray(lower, dtype=float) / b.scale).ravel(order="F")
+        self._upper[i] = (np.asarray(upper, dtype=float) / b.scale).ravel(order="F")
+
+    @property
+    def symbols(self) -> ca.SX:
+        return ca.vertcat(*self._symbols)
+
+    def lower(self) -> np.ndarray:
+        return np.concatenate(self._lower)
+
+    def upper(self) -> np.ndarray:
+        return np.concatenate(self._upper)
+
+    def default_guess(self) -> np.ndarray:
+        return np.concatenate(self._guess)
+
+    def unpack(self, w: np.ndarray) -> dict[str, np.ndarray]:
+        """Physical values of every block from a scaled vector."""
+        w = np.asarray(w, dtype=float).ravel()
+        return {b.name: w[b.slice].reshape((b.rows, b.cols), order="F") * b.scale for b in self.blocks.values()}
+
+    def pack(self, values: dict[str, np.ndarray], base: np.ndarray | None = None) -> np.ndarray:
+        """A scaled vector from physical block values (missing blocks keep ``base``)."""
+        w = (self.default_guess() if base is None else np.asarray(base, dtype=float)).copy()
+        for name, value in values.items():
+            b = self.blocks[name]
+            w[b.slice] = (np.broadcast_to(value, (b.rows, b.cols)) / b.scale).ravel(order="F")
+        return w
+
+
+@dataclass
+class Vars:
+    """The symbolic trajectory that costs and constraints are written against.
+
+    q, v: (n, N+1); u: (nu, N); h: (1, N) time steps (constants or variables);
+    contact: per-contact variables by model name (nc, N); knot k's forces act over interval k.
+    """
+
+    q: ca.SX
+    v: ca.SX
+    u: ca.SX
+    h: ca.SX
+    contact: dict[str, ca.SX]
+    joint_names: list[str]
+    actuator_names: list[str]
+    contact_names: list[str]
+    layout: Layout
+
+    @property
+    def N(self) -> int:
+        return self.q.shape[1] - 1
+
+    def joint(self, name: str) -> int:
+        return self.joint_names.index(name)
+
+    def duration(self) -> ca.SX:
+        return ca.sum2(self.h)
+
+
+@dataclass
+class Nlp:
+    """The NLP handed to the solver (scaled variables) and what is needed to read its solution."""
+
+    layout: Layout
+    x: ca.SX
+    p: ca.SX
+    f: ca.SX
+    g: ca.SX
+    lbg: np.ndarray
+    ubg: np.ndarray
+    lbx: np.ndarray
+    ubx: np.ndarray
+    x0: np.ndarray
+    cost_terms: ca.Function  # (x) -> named cost terms (physical objective pieces)
+    complementarity: ca.Function  # (x) -> all α_i H_i, for progress and the final report
+    outputs: ca.Function  # (q, v, contact variables) per knot -> gap, slip, tangential, world force, point
+    time_steps: ca.Function  # (x) -> h (1, N)
+    cost_names: list[str]
+    build_time: float = 0.0
+    sizes: dict[str, int] = field(default_factory=dict)

@@ -1,0 +1,231 @@
+"""A problem file checked against its robot: every name resolved, every kind parsed.
+
+``compile_problem`` is the whole validation (``cto check`` runs exactly this); what it
+returns is trusted by the transcription.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import cto.constraints  # noqa: F401  (registration)
+import cto.costs  # noqa: F401
+from cto.complementarity import FORMS, Form
+from cto.constraints.base import CONSTRAINTS, ConstraintBuild
+from cto.contacts import GEOMETRIES, Geometry, SurfaceParams
+from cto.contacts.friction import FRICTION_MODELS, FrictionModel
+from cto.costs.base import COSTS, CostBuild
+from cto.errors import RobotError
+from cto.guess import GUESSES, GuessBuild, InterpolateParams
+from cto.kinds import Context, Kind, check_joints, parse_kind
+from cto.registry import unknown_name_message
+from cto.robot import Robot
+from cto.spec import ProblemFile, Where, load_problem, parse_dataclass
+from cto.spec.model import Actuator, ContactSpec, StateSpec
+from cto.timesteps import TIME_STEPS, TimeStepBuild
+
+
+@dataclass(frozen=True)
+class Contact:
+    spec: ContactSpec
+    surface: SurfaceParams
+    geometry: Geometry
+
+
+@dataclass(frozen=True)
+class JointLimit:
+    joint: str
+    lower: float
+    upper: float
+
+
+@dataclass(frozen=True)
+class NamedCost:
+    name: str
+    kind: Kind[CostBuild]
+    params: Any
+
+
+@dataclass(frozen=True)
+class Problem:
+    file: ProblemFile
+    robot: Robot
+    gravity: np.ndarray
+    actuators: tuple[Actuator, ...]
+    contacts: tuple[Contact, ...]
+    friction: FrictionModel
+    max_sliding_speed: float
+    limits: tuple[JointLimit, ...]
+    steps: int
+    time_step: tuple[Kind[TimeStepBuild], Any]
+    costs: tuple[NamedCost, ...]
+    constraints: tuple[tuple[Kind[ConstraintBuild], Any], ...]
+    form: Form
+    schedule: tuple[float, ...]
+    initial: StateSpec
+    final: StateSpec
+    guess: tuple[Kind[GuessBuild], Any]
+    ipopt: dict[str, Any]
+
+    @property
+    def name(self) -> str:
+        return self.file.spec.name
+
+    @property
+    def actuator_names(self) -> list[str]:
+        return [a.joint for a in self.actuators]
+
+    @property
+    def contact_names(self) -> list[str]:
+        return [c.spec.name for c in self.contacts]
+
+
+def load(path: str | Path) -> Problem:
+    """Read, validate and resolve a problem file."""
+    return compile_problem(load_problem(path))
+
+
+def compile_problem(pf: ProblemFile) -> Problem:
+    spec = pf.spec
+    root = pf.where()
+    try:
+        robot = Robot(spec.robot.urdf)
+    except RobotError as e:
+        raise root.key("robot").key("urdf").error(str(e)) from None
+    joints = robot.joint_names
+
+    actuators = spec.robot.actuators
+    at = root.key("robot").key("actuators")
+    for i, a in enumerate(actuators):
+        if a.joint not in joints:
+            raise at.index(i).key("joint").error(f"{a.joint!r} is not a joint of {robot.name} (joints: {', '.join(joints)})")
+    _unique([a.joint for a in actuators], at, "actuated joint")
+
+    surfaces = _surfaces(spec.environment.surfaces, robot, root.key("environment").key("surfaces"))
+    contacts = []
+    cw = root.key("contacts")
+    _unique([c.name for c in spec.contacts], cw, "contact name")
+    for i, c in enumerate(spec.contacts):
+        if c.link not in robot.link_index:
+            raise cw.index(i).key("link").error(f"{c.link!r} is not a link of {robot.name} (links: {', '.join(robot.link_names)})")
+        if c.surface not in surfaces:
+            raise cw.index(i).key("surface").error(unknown_name_message("surface", c.surface, sorted(surfaces)))
+        params, geometry = surfaces[c.surface]
+        if params.link == c.link:
+            raise cw.index(i).key("surface").error(f"surface {c.surface!r} is carried by the contact's own link {c.link!r}")
+        contacts.append(Contact(c, params, geometry))
+
+    try:
+        friction = FRICTION_MODELS.get(spec.friction.model)
+    except KeyError as e:
+        raise root.key("friction").key("model").error(e.args[0]) from None
+
+    ctx = Context(robot, [a.joint for a in actuators], [c.name for c in spec.contacts], spec.horizon.steps)
+    limits = _limits(spec, robot, ctx, root.key("joint_limits"))
+    for which in ("initial", "final"):
+        _check_state(getattr(spec, which), robot, limits, root.key(which))
+
+    try:
+        form = FORMS.get(spec.complementarity.form)
+    except KeyError as e:
+        raise root.key("complementarity").key("form").error(e.args[0]) from None
+    schedule = spec.complementarity.schedule or form.default_schedule
+    form.check_schedule(schedule, root.key("complementarity").key("schedule"))
+
+    costs = []
+    for raw in spec.costs:
+        kind, params = parse_kind(COSTS, raw, ctx)
+        costs.append(NamedCost(params.name or raw.kind, kind, params))
+    _unique([c.name for c in costs], root.key("costs"), "cost name (set 'name' to tell them apart)")
+    constraints = tuple(parse_kind(CONSTRAINTS, raw, ctx) for raw in spec.constraints)
+    time_step = parse_kind(TIME_STEPS, spec.horizon.time_step, ctx)
+    if spec.initial_guess is None:
+        guess = (GUESSES.get("interpolate"), InterpolateParams())
+    else:
+        guess = parse_kind(GUESSES, spec.initial_guess, ctx)
+
+    return Problem(
+        file=pf,
+        robot=robot,
+        gravity=np.asarray(spec.environment.gravity, dtype=float),
+        actuators=actuators,
+        contacts=tuple(contacts),
+        friction=friction,
+        max_sliding_speed=spec.friction.max_sliding_speed,
+        limits=limits,
+        steps=spec.horizon.steps,
+        time_step=time_step,
+        costs=tuple(costs),
+        constraints=constraints,
+        form=form,
+        schedule=tuple(float(s) for s in schedule),
+        initial=spec.initial,
+        final=spec.final,
+        guess=guess,
+        ipopt=dict(spec.solver.ipopt),
+    )
+
+
+def _unique(names: list[str], where: Where, what: str) -> None:
+    seen = set()
+    for i, n in enumerate(names):
+        if n in seen:
+            raise where.index(i).error(f"duplicate {what} {n!r}")
+        seen.add(n)
+
+
+def _surfaces(raws: tuple, robot: Robot, where: Where) -> dict[str, tuple[SurfaceParams, Geometry]]:
+    out: dict[str, tuple[SurfaceParams, Geometry]] = {}
+    for i, raw in enumerate(raws):
+        try:
+            geometry = GEOMETRIES.get(raw.kind)
+        except KeyError as e:
+            raise raw.where.key("kind").error(e.args[0]) from None
+        params = parse_dataclass(geometry.params, raw.params, raw.where)
+        if params.link is not None and params.link not in robot.link_index:
+            raise raw.where.key("link").error(f"{params.link!r} is not a link of {robot.name} (links: {', '.join(robot.link_names)})")
+        if params.name in out:
+            raise where.index(i).key("name").error(f"duplicate surface name {params.name!r}")
+        out[params.name] = (params, geometry)
+    return out
+
+
+def _limits(spec: Any, robot: Robot, ctx: Context, where: Where) -> tuple[JointLimit, ...]:
+    js = spec.joint_limits
+    if js.source not in ("urdf", "off"):
+        raise where.key("source").error(f"expected one of 'urdf', 'off', got {js.source!r}")
+    check_joints(list(js.override), robot.joint_names, where.key("override"))
+    if js.source == "off":
+        if js.override or js.joints:
+            raise where.error("'source: off' enforces no limits; remove 'joints' and 'override' or use 'source: urdf'")
+        return ()
+    names = list(js.joints) if js.joints is not None else ctx.actuators
+    if js.joints is not None:
+        check_joints(js.joints, robot.joint_names, where.key("joints"))
+    names += [j for j in js.override if j not in names]
+    limits = []
+    for name in names:
+        j = robot.joints[robot.joint_index[name]]
+        lo, hi = js.override.get(name, (j.lower, j.upper))
+        at = where.key("override").key(name) if name in js.override else where.key("joints")
+        if not (np.isfinite(lo) and np.isfinite(hi)):
+            raise at.error(f"joint {name!r} has no finite limits in the URDF; give them under joint_limits.override")
+        if lo >= hi:
+            raise at.error(f"impossible bounds for {name!r}: lower {lo:g} ≥ upper {hi:g}")
+        limits.append(JointLimit(name, float(lo), float(hi)))
+    return tuple(limits)
+
+
+def _check_state(state: StateSpec, robot: Robot, limits: tuple[JointLimit, ...], where: Where) -> None:
+    check_joints(list(state.q), robot.joint_names, where.key("q"))
+    check_joints(list(state.v), robot.joint_names, where.key("v"))
+    for lim in limits:
+        if lim.joint in state.q and not lim.lower <= state.q[lim.joint] <= lim.upper:
+            raise where.key("q").key(lim.joint).error(
+                f"impossible bounds: {state.q[lim.joint]:g} lies outside the joint limits [{lim.lower:g}, {lim.upper:g}]"
+            )
+

@@ -1,0 +1,222 @@
+"""Solving the NLP along the relaxation schedule: one NLP, Ipopt, primal–dual warm starts.
+
+Failure is a value: ``solve`` always returns a :class:`Result` whose ``status`` says what
+happened; progress is reported as events to a callback (the CLI renders them).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from cto.nlp import Nlp
+from cto.problem import Problem
+from cto.result import Result, StageStats
+
+# Measured on the brick and the walker (see DESIGN.md): MUMPS without permuting scaling is
+# ~3x cheaper per iteration; a tight bound_relax_factor keeps complementarity exact under
+# large forces; the warm stages start close to the solution, so a small barrier parameter
+# and small pushes keep Ipopt from walking away from it.
+IPOPT_DEFAULTS: dict[str, Any] = {
+    "linear_solver": "mumps",
+    "mumps_permuting_scaling": 0,
+    "mu_strategy": "adaptive",
+    "bound_relax_factor": 1e-10,
+    "tol": 1e-8,
+    "constr_viol_tol": 1e-9,
+    "max_iter": 3000,
+    "print_level": 0,
+    "sb": "yes",
+}
+IPOPT_WARM: dict[str, Any] = {
+    "warm_start_init_point": "yes",
+    "mu_init": 1e-4,
+    "warm_start_bound_push": 1e-6,
+    "warm_start_bound_frac": 1e-6,
+    "warm_start_slack_bound_push": 1e-6,
+    "warm_start_slack_bound_frac": 1e-6,
+    "warm_start_mult_bound_push": 1e-6,
+}
+SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
+
+
+@dataclass(frozen=True)
+class StageStarted:
+    stage: int
+    stages: int
+    parameter: float
+
+
+@dataclass(frozen=True)
+class Iteration:
+    stage: int
+    iteration: int
+    parameter: float
+    objective: float
+    inf_pr: float
+    inf_du: float
+    complementarity: float
+
+
+@dataclass(frozen=True)
+class StageFinished:
+    stage: int
+    stats: StageStats
+
+
+Event = StageStarted | Iteration | StageFinished
+OnEvent = Callable[[Event], None]
+
+
+class _Progress(ca.Callback):
+    """Ipopt's intermediate callback: reports each iteration as an :class:`Iteration` event."""
+
+    def __init__(self, nlp: Nlp, report: Callable[[np.ndarray, float, np.ndarray], None]) -> None:
+        ca.Callback.__init__(self)
+        self._n = {"x": nlp.x.shape[0], "g": nlp.g.shape[0], "p": 1}
+        self._report = report
+        self.construct("progress", {})
+
+    def get_n_in(self) -> int:
+        return ca.nlpsol_n_out()
+
+    def get_n_out(self) -> int:
+        return 1
+
+    def get_name_in(self, i: int) -> str:
+        return ca.nlpsol_out(i)
+
+    def get_name_out(self, i: int) -> str:
+        return "ret"
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+        name = ca.nlpsol_out(i)
+        size = {"f": 1, "x": self._n["x"], "lam_x": self._n["x"], "g": self._n["g"], "lam_g": self._n["g"]}.get(name, 1)
+        return ca.Sparsity.dense(size, 1)
+
+    def eval(self, arg: list[ca.DM]) -> list[ca.DM]:
+        names = [ca.nlpsol_out(i) for i in range(ca.nlpsol_n_out())]
+        values = dict(zip(names, arg))
+        self._report(np.array(values["x"]).ravel(), float(values["f"]), np.array(values["g"]).ravel())
+        return [ca.DM(0)]
+
+
+class Solver:
+    """The Ipopt instances of one NLP: ``cold`` for the first stage, ``warm`` for the rest."""
+
+    def __init__(self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None) -> None:
+        self.nlp = nlp
+        self.on_event = on_event
+        self.options = {**IPOPT_DEFAULTS, **ipopt}
+        self._stage = 0
+        self._parameter = 0.0
+        self._iteration = 0
+        problem = {"x": nlp.x, "p": nlp.p, "f": nlp.f, "g": nlp.g}
+        common: dict[str, Any] = {"print_time": False, "error_on_fail": False}
+        if on_event is not None:
+            self._callback = _Progress(nlp, self._report)
+            common["iteration_callback"] = self._callback
+        self.cold = ca.nlpsol("cto_cold", "ipopt", problem, {**common, "ipopt": self.options})
+        self.warm = ca.nlpsol("cto_warm", "ipopt", problem, {**common, "ipopt": {**IPOPT_WARM, **self.options}})
+
+    def _report(self, x: np.ndarray, f: float, g: np.ndarray) -> None:
+        nlp = self.nlp
+        inf_pr = float(np.max(np.maximum(nlp.lbg - g, 0) + np.maximum(g - nlp.ubg, 0), initial=0.0))
+        comp = float(np.max(np.abs(np.array(nlp.complementarity(x))), initial=0.0))
+        assert self.on_event is not None
+        self.on_event(Iteration(self._stage, self._iteration, self._parameter, f, inf_pr, float("nan"), comp))
+        self._iteration += 1
+
+    def solve(self, schedule: tuple[float, ...], x0: np.ndarray) -> tuple[np.ndarray, list[StageStats], list[dict[str, float]]]:
+        """Run the schedule from ``x0``; returns the last iterate, stage stats and per-iteration log."""
+        nlp = self.nlp
+        x, lam_x, lam_g = x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0])
+        stages: list[StageStats] = []
+        log: list[dict[str, float]] = []
+        for i, p in enumerate(schedule):
+            self._stage, self._parameter, self._iteration = i, p, 0
+            self._emit(StageStarted(i, len(schedule), p))
+            solver = self.cold if i == 0 else self.warm
+            t0 = time.perf_counter()
+            sol = solver(x0=x, p=p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg, lam_x0=lam_x, lam_g0=lam_g)
+            wall = time.perf_counter() - t0
+            stats = solver.stats()
+            x = np.array(sol["x"]).ravel()
+            lam_x, lam_g = np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
+            status = str(stats.get("return_status", "unknown"))
+            comp = float(np.max(np.abs(np.array(nlp.complementarity(x))), initial=0.0))
+            stage = StageStats(
+                parameter=p,
+                iterations=int(stats.get("iter_count", 0)),
+                status=status,
+                success=status in SUCCESS,
+                wall_time=wall,
+                objective=float(sol["f"]),
+                complementarity=comp,
+            )
+            stages.append(stage)
+            log += _iteration_log(i, p, stats)
+            self._emit(StageFinished(i, stage))
+        return x, stages, log
+
+    def _emit(self, event: Event) -> None:
+        if self.on_event is not None:
+            self.on_event(event)
+
+
+def _iteration_log(stage: int, parameter: float, stats: dict[str, Any]) -> list[dict[str, float]]:
+    it = stats.get("iterations", {})
+    objective, inf_pr, inf_du = it.get("obj", []), it.get("inf_pr", []), it.get("inf_du", [])
+    return [
+        {"stage": stage, "parameter": parameter, "iteration": k, "objective": float(o), "inf_pr": float(a), "inf_du": float(b)}
+        for k, (o, a, b) in enumerate(zip(objective, inf_pr, inf_du))
+    ]
+
+
+def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats], status: str) -> Result:
+    """Named arrays of a solution vector."""
+    vals = nlp.layout.unpack(x)
+    N = problem.steps
+    h = np.array(nlp.time_steps(x)).ravel()
+    nc = len(problem.contacts)
+    names = [var.name for var in problem.friction.variables]
+    knots = [np.hstack([np.zeros((nc, 1)), vals[name]]) for name in names]
+    gap, slip, tangential, force, point = (np.array(o) for o in nlp.outputs.map(N + 1)(vals["q"], vals["v"], *knots))
+    # mapped outputs are concatenated knot after knot: column k * nc + i is contact i at knot k
+    per_knot = lambda a, rows: a.reshape(rows, N + 1, nc).transpose(2, 0, 1)  # noqa: E731
+    force, point = per_knot(force, 3)[:, :, 1:], per_knot(point, 3)
+    gap, slip, tangential = (per_knot(a, 1)[:, 0, :] for a in (gap, slip, tangential))
+    costs = dict(zip(nlp.cost_names, np.array(nlp.cost_terms(x)).ravel().tolist()))
+    return Result(
+        problem=problem.name,
+        status=status,
+        joint_names=problem.robot.joint_names,
+        actuator_names=problem.actuator_names,
+        contact_names=problem.contact_names,
+        limit_names=[lim.joint for lim in problem.limits],
+        t=np.concatenate([[0.0], np.cumsum(h)]),
+        q=vals["q"],
+        v=vals["v"],
+        u=vals["u"],
+        normal_force=vals["normal"],
+        tangent_force=tangential[:, 1:],
+        force_world=force,
+        contact_point=point,
+        gap=gap,
+        slip=slip,
+        limit_lower=vals["limit_lower"],
+        limit_upper=vals["limit_upper"],
+        limit_bounds=np.array([[lim.lower, lim.upper] for lim in problem.limits]).reshape(-1, 2),
+        costs=costs,
+        objective=float(sum(costs.values())),
+        stages=stages,
+        nlp_size=dict(nlp.sizes),
+        build_time=nlp.build_time,
+        solve_time=sum(s.wall_time for s in stages),
+        extras={name: vals[name] for name in names},
+    )

@@ -1,0 +1,245 @@
+"""Backward-Euler direct transcription of a contact problem into one CasADi NLP (eqs. 6–19).
+
+Per interval k = 1..N (ending at knot k):
+  q_k − integrate(q_{k−1}, h_k v_k) = 0
+  h_k [RNEA(q_k, v_k, (v_k − v_{k−1})/h_k) − B u_k − Σ_c J_cᵀ f_c − τ_limits] = 0      (eq. 7)
+  α = G(q_k, v_k, λ_k) with α ≥ 0, and 0 ≤ α ⊥ H ≥ 0 relaxed by the chosen form (eqs. 8–19, 26–29)
+The per-interval pieces are one CasADi Function mapped over all intervals, so building is
+fast and the graph stays small. Variables are scaled (forces by m g, inputs by their limits,
+h by its guess) and the dynamics rows are divided by m g h, so Ipopt sees O(1) numbers.
+The complementarity relaxation bounds the product of the *scaled* factors by ε.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from cto.contacts.friction import Pair
+from cto.nlp import Layout, Nlp, Vars
+from cto.problem import Problem
+from cto.symbolic import Kinematics, integrate, rnea
+
+
+@dataclass(frozen=True)
+class PairInfo:
+    """Where each complementarity row comes from, for reports: (contact or joint, label)."""
+
+    owner: str
+    label: str
+
+
+def transcribe(problem: Problem) -> Nlp:
+    """Build the NLP of ``problem`` (decision variables, objective, constraints, bounds, guess)."""
+    start = time.perf_counter()
+    robot, N = problem.robot, problem.steps
+    n, nu, nc, nl = robot.nv, len(problem.actuators), len(problem.contacts), len(problem.limits)
+    force_scale = robot.total_mass * max(float(np.linalg.norm(problem.gravity)), 9.81)
+    model = problem.friction
+
+    layout = Layout()
+    ts_kind, ts_params = problem.time_step
+    grid = ts_kind.build(layout, N, ts_params)
+    h_nominal = float(np.mean(grid.guess))
+    q = layout.add("q", n, N + 1)
+    v = layout.add("v", n, N + 1)
+    effort = np.array([a.effort for a in problem.actuators])
+    u = layout.add("u", nu, N, lower=-effort[:, None], upper=effort[:, None], scale=effort)
+    cvars = {
+        var.name: layout.add(
+            var.name,
+            nc,
+            N,
+            lower=var.lower,
+            upper=problem.max_sliding_speed if var.upper is None else var.upper,
+            scale=force_scale if var.is_force else 1.0,
+        )
+        for var in model.variables
+    }
+    lim_lo = layout.add("limit_lower", nl, N, lower=0.0, scale=force_scale)
+    lim_hi = layout.add("limit_upper", nl, N, lower=0.0, scale=force_scale)
+
+    knot, infos, g_scale, h_scale = _knot_function(problem, force_scale, h_nominal)
+    n_pairs = len(infos)
+    alpha = layout.add("slack", n_pairs, N, lower=0.0, scale=g_scale)
+    _boundary_bounds(problem, layout)
+
+    integ, dyn, G, H = knot.map(N)(
+        q[:, :-1], v[:, :-1], q[:, 1:], v[:, 1:], u, grid.h, *cvars.values(), lim_lo, lim_hi
+    )
+    p = ca.SX.sym(problem.form.parameter)
+    scaled_alpha = alpha / ca.DM(np.tile(g_scale[:, None], (1, N)))
+    scaled_H = H / ca.DM(np.tile(h_scale[:, None], (1, N)))
+    comp = problem.form.rows(scaled_alpha, scaled_H, p)
+
+    x_vars = Vars(q, v, u, grid.h, cvars, robot.joint_names, problem.actuator_names, problem.contact_names, layout)
+    cost_terms = [c.kind.build(x_vars, c.params) for c in problem.costs]
+    constraint_rows = [kind.build(x_vars, params) for kind, params in problem.constraints]
+    phi0 = _gaps(problem)(q[:, 0])
+
+    rows = [
+        (ca.vec(integ), 0.0, 0.0),
+        (ca.vec(dyn), 0.0, 0.0),
+        (ca.vec(alpha - G), 0.0, 0.0),
+        (comp.g, comp.lbg, comp.ubg),
+        (phi0, 0.0, np.inf),
+        (grid.g, grid.lbg, grid.ubg),
+        *[(r.g, r.lbg, r.ubg) for r in constraint_rows],
+    ]
+    g = ca.vertcat(*[r[0] for r in rows])
+    lbg = np.concatenate([np.broadcast_to(r[1], r[0].shape[0]) for r in rows])
+    ubg = np.concatenate([np.broadcast_to(r[2], r[0].shape[0]) for r in rows])
+    objective = ca.sum1(ca.vertcat(*cost_terms)) + comp.objective if cost_terms else comp.objective
+
+    w = layout.symbols
+    x0 = _initial_guess(problem, layout, grid.guess)
+    G_of_w = ca.Function("G", [w], [G])
+    guessed = layout.unpack(x0)
+    guessed["slack"] = np.maximum(np.array(G_of_w(x0)), 0.0)
+    x0 = layout.pack(guessed, x0)
+
+    nlp = Nlp(
+        layout=layout,
+        x=w,
+        p=p,
+        f=objective,
+        g=g,
+        lbg=lbg,
+        ubg=ubg,
+        lbx=layout.lower(),
+        ubx=layout.upper(),
+        x0=x0,
+        cost_terms=ca.Function("costs", [w], [ca.vertcat(*cost_terms) if cost_terms else ca.SX(0, 1)]),
+        complementarity=ca.Function("complementarity", [w], [ca.vec(alpha * H)]),
+        outputs=_outputs_function(problem),
+        time_steps=ca.Function("h", [w], [grid.h]),
+        cost_names=[c.name for c in problem.costs],
+    )
+    nlp.sizes = {
+        "variables": layout.size,
+        "constraints": int(g.shape[0]),
+        "equalities": int(np.sum(lbg == ubg)),
+        "complementarity_pairs": n_pairs * N,
+        "steps": N,
+    }
+    nlp.build_time = time.perf_counter() - start
+    return nlp
+
+
+def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tuple[ca.Function, list[PairInfo], np.ndarray, np.ndarray]:
+    """The residuals, complementarity G and H of one interval, as a CasADi Function."""
+    robot = problem.robot
+    n, nu, nc, nl = robot.nv, len(problem.actuators), len(problem.contacts), len(problem.limits)
+    qp, vp, qk, vk = (ca.SX.sym(s, n) for s in ("q_prev", "v_prev", "q", "v"))
+    uk = ca.SX.sym("u", nu)
+    hk = ca.SX.sym("h")
+    cv = {var.name: ca.SX.sym(var.name, nc) for var in problem.friction.variables}
+    lo, hi = ca.SX.sym("limit_lower", nl), ca.SX.sym("limit_upper", nl)
+
+    kin = Kinematics(robot, qk, vk)
+    tau_contact = ca.SX.zeros(n)
+    pairs: list[Pair] = []
+    infos: list[PairInfo] = []
+    for i, c in enumerate(problem.contacts):
+        frame = c.geometry.frame(kin, c.spec, c.surface)
+        x_i = {name: sym[i] for name, sym in cv.items()}
+        f_W = problem.friction.force(frame, x_i)
+        tau_contact += ca.gradient(ca.dot(frame.rel_velocity, f_W), vk)
+        for pair in problem.friction.pairs(frame, x_i, c.spec.friction):
+            pairs.append(pair)
+            infos.append(PairInfo(c.spec.name, pair.label))
+    tau_limits = ca.SX.zeros(n)
+    for i, lim in enumerate(problem.limits):
+        j = robot.joint_index[lim.joint]
+        tau_limits[j] += lo[i] - hi[i]
+        pairs += [
+            Pair("lower", qk[j] - lim.lower, lo[i], ("position", "force")),
+            Pair("upper", lim.upper - qk[j], hi[i], ("position", "force")),
+        ]
+        infos += [PairInfo(lim.joint, "lower"), PairInfo(lim.joint, "upper")]
+
+    B = ca.DM(robot.actuation_matrix(problem.actuator_names))
+    momentum = hk * (rnea(kin, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits)
+    integ = qk - integrate(qp, hk * vk)
+    G = ca.vertcat(*[pr.G for pr in pairs]) if pairs else ca.SX(0, 1)
+    H = ca.vertcat(*[pr.H for pr in pairs]) if pairs else ca.SX(0, 1)
+    unit_scale = {"distance": 0.1, "force": force_scale, "speed": 1.0, "position": 1.0}
+    g_scale = np.array([unit_scale[pr.units[0]] for pr in pairs])
+    h_scale = np.array([unit_scale[pr.units[1]] for pr in pairs])
+    fn = ca.Function(
+        "interval",
+        [qp, vp, qk, vk, uk, hk, *cv.values(), lo, hi],
+        [integ, momentum / (force_scale * h_nominal), G, H],
+    )
+    return fn, infos, g_scale, h_scale
+
+
+def _gaps(problem: Problem) -> ca.Function:
+    """φ of every contact at a configuration (used for the initial knot)."""
+    robot = problem.robot
+    q = ca.SX.sym("q", robot.nq)
+    kin = Kinematics(robot, q, ca.SX.zeros(robot.nv))
+    phis = [c.geometry.frame(kin, c.spec, c.surface).phi for c in problem.contacts]
+    return ca.Function("gaps", [q], [ca.vertcat(*phis) if phis else ca.SX(0, 1)])
+
+
+def _outputs_function(problem: Problem) -> ca.Function:
+    """Per knot: gap φ, slip ψ, tangential force (nc each), force on each contact's link and
+    the touching point (3, nc each), all in world coordinates."""
+    robot = problem.robot
+    nc = len(problem.contacts)
+    q, v = ca.SX.sym("q", robot.nq), ca.SX.sym("v", robot.nv)
+    cv = {var.name: ca.SX.sym(var.name, nc) for var in problem.friction.variables}
+    kin = Kinematics(robot, q, v)
+    phi, slip, tangential, force, point = [], [], [], [], []
+    for i, c in enumerate(problem.contacts):
+        frame = c.geometry.frame(kin, c.spec, c.surface)
+        x_i = {name: sym[i] for name, sym in cv.items()}
+        phi.append(frame.phi)
+        slip.append(problem.friction.slip(frame))
+        tangential.append(problem.friction.tangential(frame, x_i))
+        force.append(problem.friction.force(frame, x_i))
+        point.append(frame.point)
+    cat = lambda xs, rows: ca.horzcat(*xs) if xs else ca.SX(rows, 0)  # noqa: E731
+    return ca.Function(
+        "outputs",
+        [q, v, *cv.values()],
+        [cat(phi, 1), cat(slip, 1), cat(tangential, 1), cat(force, 3), cat(point, 3)],
+        ["q", "v", *cv.keys()],
+        ["gap", "slip", "tangential", "force", "point"],
+    )
+
+
+def _boundary_bounds(problem: Problem, layout: Layout) -> None:
+    """Initial and final states given in the file are fixed through variable bounds."""
+    N, names = problem.steps, problem.robot.joint_names
+    for block in ("q", "v"):
+        b = layout.blocks[block]
+        lower = np.full((b.rows, b.cols), -np.inf)
+        upper = np.full((b.rows, b.cols), np.inf)
+        for state, k in ((problem.initial, 0), (problem.final, N)):
+            for joint, value in getattr(state, block).items():
+                lower[names.index(joint), k] = upper[names.index(joint), k] = value
+        layout.set_bounds(block, lower, upper)
+
+
+def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray) -> np.ndarray:
+    from cto.guess import GuessInput
+
+    kind, params = problem.guess
+    values = kind.build(
+        GuessInput(
+            joint_names=problem.robot.joint_names,
+            actuator_names=problem.actuator_names,
+            contact_names=problem.contact_names,
+            steps=problem.steps,
+            h=h_guess,
+            initial=problem.initial,
+            final=problem.final,
+        ),
+        params,
+    )
+    return layout.pack({k: val for k, val in values.items() if k in layout.blocks})
