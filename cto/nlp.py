@@ -87,6 +87,10 @@ class Layout:
     def default_guess(self) -> np.ndarray:
         return np.concatenate(self._guess)
 
+    def scales(self) -> np.ndarray:
+        """Physical value per unit of each scaled variable, as one vector."""
+        return np.concatenate([np.repeat(b.scale, b.cols, axis=1).ravel(order="F") for b in self.blocks.values()])
+
     def unpack(self, w: np.ndarray) -> dict[str, np.ndarray]:
         """Physical values of every block from a scaled vector."""
         w = np.asarray(w, dtype=float).ravel()

@@ -59,7 +59,6 @@ class Iteration:
     parameter: float
     objective: float
     inf_pr: float
-    inf_du: float
     complementarity: float
 
 
@@ -116,11 +115,10 @@ class Solver:
         self._stage = 0
         self._parameter = 0.0
         self._iteration = 0
+        self._trace: list[float] = []
         problem = {"x": nlp.x, "p": nlp.p, "f": nlp.f, "g": nlp.g}
-        common: dict[str, Any] = {"print_time": False, "error_on_fail": False}
-        if on_event is not None:
-            self._callback = _Progress(nlp, self._report)
-            common["iteration_callback"] = self._callback
+        self._callback = _Progress(nlp, self._report)
+        common: dict[str, Any] = {"print_time": False, "error_on_fail": False, "iteration_callback": self._callback}
         self.cold = ca.nlpsol("cto_cold", "ipopt", problem, {**common, "ipopt": self.options})
         self.warm = ca.nlpsol("cto_warm", "ipopt", problem, {**common, "ipopt": {**IPOPT_WARM, **self.options}})
 
@@ -128,8 +126,8 @@ class Solver:
         nlp = self.nlp
         inf_pr = float(np.max(np.maximum(nlp.lbg - g, 0) + np.maximum(g - nlp.ubg, 0), initial=0.0))
         comp = float(np.max(np.abs(np.array(nlp.complementarity(x))), initial=0.0))
-        assert self.on_event is not None
-        self.on_event(Iteration(self._stage, self._iteration, self._parameter, f, inf_pr, float("nan"), comp))
+        self._trace.append(comp)
+        self._emit(Iteration(self._stage, self._iteration, self._parameter, f, inf_pr, comp))
         self._iteration += 1
 
     def solve(self, schedule: tuple[float, ...], x0: np.ndarray) -> tuple[np.ndarray, list[StageStats], list[dict[str, float]]]:
@@ -139,7 +137,7 @@ class Solver:
         stages: list[StageStats] = []
         log: list[dict[str, float]] = []
         for i, p in enumerate(schedule):
-            self._stage, self._parameter, self._iteration = i, p, 0
+            self._stage, self._parameter, self._iteration, self._trace = i, p, 0, []
             self._emit(StageStarted(i, len(schedule), p))
             solver = self.cold if i == 0 else self.warm
             t0 = time.perf_counter()
@@ -160,7 +158,7 @@ class Solver:
                 complementarity=comp,
             )
             stages.append(stage)
-            log += _iteration_log(i, p, stats)
+            log += _iteration_log(i, p, stats, self._trace)
             self._emit(StageFinished(i, stage))
         return x, stages, log
 
@@ -169,12 +167,21 @@ class Solver:
             self.on_event(event)
 
 
-def _iteration_log(stage: int, parameter: float, stats: dict[str, Any]) -> list[dict[str, float]]:
+def _iteration_log(stage: int, parameter: float, stats: dict[str, Any], trace: list[float]) -> list[dict[str, float]]:
+    """Ipopt's own per-iteration numbers, with the complementarity residual seen by the callback."""
     it = stats.get("iterations", {})
-    objective, inf_pr, inf_du = it.get("obj", []), it.get("inf_pr", []), it.get("inf_du", [])
+    rows = zip(it.get("obj", []), it.get("inf_pr", []), it.get("inf_du", []), trace)
     return [
-        {"stage": stage, "parameter": parameter, "iteration": k, "objective": float(o), "inf_pr": float(a), "inf_du": float(b)}
-        for k, (o, a, b) in enumerate(zip(objective, inf_pr, inf_du))
+        {
+            "stage": stage,
+            "parameter": parameter,
+            "iteration": k,
+            "objective": float(o),
+            "inf_pr": float(a),
+            "inf_du": float(b),
+            "complementarity": c,
+        }
+        for k, (o, a, b, c) in enumerate(rows)
     ]
 
 

@@ -1,0 +1,80 @@
+"""Plan one problem file end to end: load → transcribe → solve → verify → mode timeline.
+
+This is the library's front door (the CLI, the benchmarks and the regression runner call it).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from importlib.metadata import version
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pinocchio as pin
+
+from cto.io import RunRecord
+from cto.modes import Timeline, timeline
+from cto.nlp import Nlp
+from cto.problem import Problem, load
+from cto.result import Result
+from cto.solve import OnEvent, Solver, extract
+from cto.transcription import transcribe
+from cto.verify import TOLERANCE, verify
+
+
+@dataclass
+class Plan:
+    problem: Problem
+    nlp: Nlp
+    result: Result
+    timeline: Timeline
+    iterations: list[dict[str, float]]
+    solver_options: dict[str, object]
+
+    def record(self) -> RunRecord:
+        """Everything the result file stores."""
+        pf = self.problem.file
+        return RunRecord(
+            result=self.result,
+            timeline=self.timeline,
+            problem_file=pf.path.name,
+            problem_text=pf.text,
+            problem_sha256=pf.sha256,
+            urdf_name=self.problem.robot.urdf.name,
+            urdf_text=self.problem.robot.urdf_text,
+            solver_options=json.loads(json.dumps(self.solver_options, default=str)),
+            iterations=self.iterations,
+            versions=versions(),
+        )
+
+
+def versions() -> dict[str, str]:
+    return {"cto": version("cto"), "casadi": ca.__version__, "pinocchio": pin.__version__, "numpy": np.__version__}
+
+
+def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
+    """Solve a problem file (or a compiled problem) and check the physics of the answer."""
+    problem = path if isinstance(path, Problem) else load(path)
+    nlp = transcribe(problem)
+    solver = Solver(nlp, problem.ipopt, on_event)
+    x, stages, log = solver.solve(problem.schedule, nlp.x0)
+    result = extract(problem, nlp, x, stages, status="pending")
+    result.residuals = verify(problem, result, bounds_violation(nlp, x))
+    result.status = status(result)
+    return Plan(problem, nlp, result, timeline(result), log, solver.options)
+
+
+def bounds_violation(nlp: Nlp, x: np.ndarray) -> float:
+    """Largest violation of a variable bound, in physical units."""
+    excess = np.maximum(nlp.lbx - x, x - nlp.ubx) * nlp.layout.scales()
+    return float(np.max(excess, initial=0.0))
+
+
+def status(result: Result) -> str:
+    """``solved`` only if Ipopt converged on the last stage and every residual is ≤ TOLERANCE."""
+    if not result.stages or not result.stages[-1].success:
+        return "not_converged"
+    assert result.residuals is not None
+    return "solved" if result.residuals.worst() <= TOLERANCE else "inaccurate"

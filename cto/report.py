@@ -1,0 +1,87 @@
+"""Readable summaries (rich renderables) of problems, results and mode timelines. Nothing prints here."""
+
+from __future__ import annotations
+
+from rich.console import Group
+from rich.table import Table
+from rich.text import Text
+
+from cto.modes import Timeline
+from cto.nlp import Nlp
+from cto.problem import Problem
+from cto.result import Result
+from cto.verify import TOLERANCE
+
+STATUS_STYLE = {"solved": "bold green", "inaccurate": "bold yellow", "not_converged": "bold red"}
+MODE_STYLE = {
+    "open": "white",
+    "stick": "green",
+    "slide+": "yellow",
+    "slide-": "magenta",
+    "free": "white",
+    "lower": "cyan",
+    "upper": "red",
+}
+
+
+def problem_summary(problem: Problem, nlp: Nlp) -> Table:
+    t = Table(title=f"problem {problem.name}", show_header=False, title_justify="left")
+    robot = problem.robot
+    t.add_row("robot", f"{robot.name}: {robot.nq} DOF, {robot.total_mass:g} kg, actuated: {', '.join(problem.actuator_names) or '-'}")
+    t.add_row("contacts", ", ".join(f"{c.spec.name}→{c.surface.name} (μ {c.spec.friction:g})" for c in problem.contacts) or "-")
+    t.add_row("joint limits", ", ".join(f"{lim.joint} [{lim.lower:g}, {lim.upper:g}]" for lim in problem.limits) or "-")
+    t.add_row("horizon", f"{problem.steps} steps, time step: {problem.time_step[0].params.__name__.removesuffix('Params')}")
+    t.add_row("costs", ", ".join(c.name for c in problem.costs) or "-")
+    t.add_row("complementarity", f"{problem.form.name}, {problem.form.parameter} schedule {list(problem.schedule)}")
+    s = nlp.sizes
+    t.add_row(
+        "NLP",
+        f"{s['variables']} variables, {s['constraints']} constraints ({s['equalities']} equalities), "
+        f"{s['complementarity_pairs']} complementarity pairs; built in {nlp.build_time:.3f} s",
+    )
+    return t
+
+
+def result_summary(result: Result) -> Group:
+    head = Table(title=f"result {result.problem}", show_header=False, title_justify="left")
+    head.add_row("status", Text(result.status, style=STATUS_STYLE.get(result.status, "bold")))
+    head.add_row("objective", f"{result.objective:.6g}")
+    for name, value in result.costs.items():
+        head.add_row(f"  {name}", f"{value:.6g}")
+    head.add_row("duration", f"{result.t[-1]:.4g} s over {result.N} steps")
+    head.add_row("iterations", f"{result.iterations} Ipopt iterations")
+    head.add_row("time", f"build {result.build_time:.3f} s, solve {result.solve_time:.3f} s")
+    stages = Table("stage", "parameter", "iterations", "status", "objective", "max |αH|", "wall s", title="schedule", title_justify="left")
+    for i, s in enumerate(result.stages):
+        stages.add_row(
+            str(i + 1), f"{s.parameter:.1e}", str(s.iterations), Text(s.status, style="green" if s.success else "red"),
+            f"{s.objective:.6g}", f"{s.complementarity:.1e}", f"{s.wall_time:.3f}",
+        )
+    parts: list[Table] = [head, stages]
+    if result.residuals is not None:
+        r = result.residuals
+        res = Table("residual", "value", "limit", title="physics check (independent of the solver)", title_justify="left")
+        for name, value, bad in (
+            ("dynamics (eq. 7)", r.dynamics, r.dynamics > TOLERANCE),
+            ("complementarity max |G H|", r.complementarity, r.complementarity > TOLERANCE),
+            ("min G (gaps, cone, slack)", r.min_gap, r.min_gap < -TOLERANCE),
+            ("min H (forces, γ)", r.min_force, r.min_force < -TOLERANCE),
+            ("bounds violation", r.bounds, r.bounds > TOLERANCE),
+        ):
+            limit = f"≥ {-TOLERANCE:.0e}" if name.startswith("min") else f"≤ {TOLERANCE:.0e}"
+            res.add_row(name, Text(f"{value:.2e}", style="red" if bad else "green"), limit)
+        parts.append(res)
+    return Group(*parts)
+
+
+def timeline_summary(tl: Timeline) -> Table:
+    t = Table("row", "segments (mode start–end s)", title=f"mode timeline: {tl.distinct_modes()} distinct aggregate modes", title_justify="left")
+    for name, segments in tl.segments().items():
+        text = Text()
+        for i, seg in enumerate(segments):
+            if i:
+                text.append(" → ")
+            text.append(seg.mode, style=MODE_STYLE.get(seg.mode, ""))
+            text.append(f" {seg.start:.3g}–{seg.end:.3g}")
+        t.add_row(name, text)
+    return t
