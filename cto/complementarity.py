@@ -31,9 +31,13 @@ class Rows:
 
 
 class Form(Protocol):
+    """A relaxation. ``exact_at``: the parameter value whose stage is solved with the active set
+    fixed (see :mod:`cto.solve`), with the form's rows released."""
+
     name: str
     parameter: str
     default_schedule: tuple[float, ...]
+    exact_at: float | None
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows: ...
 
@@ -54,6 +58,7 @@ class Relaxed:
     name: str = "relaxed"
     parameter: str = "epsilon"
     default_schedule: tuple[float, ...] = (1e-2, 1e-4, 0.0)
+    exact_at: float | None = 0.0
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:
         g = ca.vec(alpha * H) - p
@@ -82,6 +87,7 @@ class Penalty:
     name: str = "penalty"
     parameter: str = "rho"
     default_schedule: tuple[float, ...] = (1.0, 10.0, 100.0, 1000.0)
+    exact_at: float | None = None
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:
         return Rows(g=ca.SX(0, 1), lbg=np.zeros(0), ubg=np.zeros(0), objective=p * ca.sum1(ca.vec(alpha * H)))

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from cto.complementarity import Form
+
 
 @dataclass(frozen=True)
 class Block:
@@ -152,6 +154,9 @@ class Nlp:
     complementarity: ca.Function  # (x) -> all α_i H_i, for progress and the final report
     outputs: ca.Function  # (q, v, contact variables) per knot -> gap, slip, tangential, world force, point
     time_steps: ca.Function  # (x) -> h (1, N)
+    pair_index: np.ndarray  # (pairs, 2): indices in x of each pair's slack α and its H variable
+    form: Form
+    form_rows: slice  # the rows of g that the complementarity form added
     cost_names: list[str]
     build_time: float = 0.0
     sizes: dict[str, int] = field(default_factory=dict)

@@ -24,6 +24,7 @@ class StageStats:
     wall_time: float
     objective: float
     complementarity: float
+    method: str = "relaxed"  # or "active set": solved with each pair's zero side fixed
 
 
 @dataclass

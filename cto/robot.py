@@ -92,8 +92,12 @@ class Robot:
             short = jm.shortname().removeprefix("JointModel")
             if short in ("RX", "RY", "RZ", "RUBX", "RUBY", "RUBZ"):
                 kind, axis = "revolute", np.array(_AXES[short[-1]])
-            elif short in ("RevoluteUnaligned", "RevoluteUnboundedUnaligned"):
+            elif short == "RevoluteUnaligned":
                 kind, axis = "revolute", np.array(jm.extract().axis, dtype=float)
+            elif short == "RevoluteUnboundedUnaligned":  # its binding has no .axis: read S
+                jd = jm.createData()
+                jm.calc(jd, np.array([1.0, 0.0]))
+                kind, axis = "revolute", np.asarray(jd.S).reshape(6)[3:].copy()
             elif short in ("PX", "PY", "PZ"):
                 kind, axis = "prismatic", np.array(_AXES[short[-1]])
             elif short == "PrismaticUnaligned":

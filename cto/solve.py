@@ -69,6 +69,15 @@ class StageFinished:
 
 
 Event = StageStarted | Iteration | StageFinished
+
+
+@dataclass(frozen=True)
+class _Start:
+    """A primal–dual point to start a stage from."""
+
+    x: np.ndarray
+    lam_x: np.ndarray
+    lam_g: np.ndarray
 OnEvent = Callable[[Event], None]
 
 
@@ -131,36 +140,69 @@ class Solver:
         self._iteration += 1
 
     def solve(self, schedule: tuple[float, ...], x0: np.ndarray) -> tuple[np.ndarray, list[StageStats], list[dict[str, float]]]:
-        """Run the schedule from ``x0``; returns the last iterate, stage stats and per-iteration log."""
+        """Run the schedule from ``x0``; returns the last iterate, stage stats and per-iteration log.
+
+        The stage at the form's ``exact_at`` parameter (ε = 0 for ``relaxed``) is first tried
+        with the active set of the previous stage fixed: each pair's smaller side is bounded to
+        0, which makes complementarity exact and the NLP regular (at ε = 0 the relaxed NLP has
+        no multipliers and Ipopt spends its iterations chasing dual infeasibility). If that
+        fails, the stage is solved as the plain relaxed NLP from the same start.
+        """
         nlp = self.nlp
-        x, lam_x, lam_g = x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0])
+        start = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
         stages: list[StageStats] = []
         log: list[dict[str, float]] = []
         for i, p in enumerate(schedule):
-            self._stage, self._parameter, self._iteration, self._trace = i, p, 0, []
             self._emit(StageStarted(i, len(schedule), p))
-            solver = self.cold if i == 0 else self.warm
-            t0 = time.perf_counter()
-            sol = solver(x0=x, p=p, lbx=nlp.lbx, ubx=nlp.ubx, lbg=nlp.lbg, ubg=nlp.ubg, lam_x0=lam_x, lam_g0=lam_g)
-            wall = time.perf_counter() - t0
-            stats = solver.stats()
-            x = np.array(sol["x"]).ravel()
-            lam_x, lam_g = np.array(sol["lam_x"]).ravel(), np.array(sol["lam_g"]).ravel()
-            status = str(stats.get("return_status", "unknown"))
-            comp = float(np.max(np.abs(np.array(nlp.complementarity(x))), initial=0.0))
-            stage = StageStats(
-                parameter=p,
-                iterations=int(stats.get("iter_count", 0)),
-                status=status,
-                success=status in SUCCESS,
-                wall_time=wall,
-                objective=float(sol["f"]),
-                complementarity=comp,
-            )
+            if i > 0 and nlp.form.exact_at is not None and p == nlp.form.exact_at:
+                ubx, ubg = self._fix_active_set(start.x)
+                end, stage = self._run(i, p, start, ubx, ubg, "active set", log)
+                if not stage.success or stage.complementarity > 1e-9:
+                    stages.append(stage)
+                    end, stage = self._run(i, p, start, nlp.ubx, nlp.ubg, "relaxed", log)
+            else:
+                end, stage = self._run(i, p, start, nlp.ubx, nlp.ubg, "relaxed", log)
             stages.append(stage)
-            log += _iteration_log(i, p, stats, self._trace)
+            start = end
             self._emit(StageFinished(i, stage))
-        return x, stages, log
+        return start.x, stages, log
+
+    def _run(
+        self, i: int, p: float, start: _Start, ubx: np.ndarray, ubg: np.ndarray, method: str, log: list
+    ) -> tuple[_Start, StageStats]:
+        nlp = self.nlp
+        self._stage, self._parameter, self._iteration, self._trace = i, p, 0, []
+        solver = self.cold if i == 0 else self.warm
+        t0 = time.perf_counter()
+        sol = solver(x0=start.x, p=p, lbx=nlp.lbx, ubx=ubx, lbg=nlp.lbg, ubg=ubg, lam_x0=start.lam_x, lam_g0=start.lam_g)
+        wall = time.perf_counter() - t0
+        stats = solver.stats()
+        end = _Start(*(np.array(sol[k]).ravel() for k in ("x", "lam_x", "lam_g")))
+        status = str(stats.get("return_status", "unknown"))
+        stage = StageStats(
+            parameter=p,
+            iterations=int(stats.get("iter_count", 0)),
+            status=status,
+            success=status in SUCCESS,
+            wall_time=wall,
+            objective=float(sol["f"]),
+            complementarity=float(np.max(np.abs(np.array(nlp.complementarity(end.x))), initial=0.0)),
+            method=method,
+        )
+        log += _iteration_log(i, p, stats, self._trace)
+        return end, stage
+
+    def _fix_active_set(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Upper bounds on x with the smaller (scaled) side of every pair fixed to 0, and on g
+        with the form's rows released (complementarity now holds through the bounds)."""
+        ia, ih = self.nlp.pair_index.T
+        zero_alpha = x[ia] <= x[ih]
+        ubx = self.nlp.ubx.copy()
+        ubx[ia[zero_alpha]] = 0.0
+        ubx[ih[~zero_alpha]] = 0.0
+        ubg = self.nlp.ubg.copy()
+        ubg[self.nlp.form_rows] = np.inf
+        return ubx, ubg
 
     def _emit(self, event: Event) -> None:
         if self.on_event is not None:

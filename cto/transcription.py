@@ -90,6 +90,7 @@ def transcribe(problem: Problem) -> Nlp:
         *[(r.g, r.lbg, r.ubg) for r in constraint_rows],
     ]
     g = ca.vertcat(*[r[0] for r in rows])
+    first_form_row = sum(r[0].shape[0] for r in rows[:3])
     lbg = np.concatenate([np.broadcast_to(r[1], r[0].shape[0]) for r in rows])
     ubg = np.concatenate([np.broadcast_to(r[2], r[0].shape[0]) for r in rows])
     objective = ca.sum1(ca.vertcat(*cost_terms)) + comp.objective if cost_terms else comp.objective
@@ -116,6 +117,9 @@ def transcribe(problem: Problem) -> Nlp:
         complementarity=ca.Function("complementarity", [w], [ca.vec(alpha * H)]),
         outputs=_outputs_function(problem),
         time_steps=ca.Function("h", [w], [grid.h]),
+        form=problem.form,
+        form_rows=slice(first_form_row, first_form_row + comp.g.shape[0]),
+        pair_index=np.column_stack([_variable_index(ca.vec(alpha), w), _variable_index(ca.vec(H), w)]),
         cost_names=[c.name for c in problem.costs],
     )
     nlp.sizes = {
@@ -175,6 +179,15 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         [integ, momentum / (force_scale * h_nominal), G, H],
     )
     return fn, infos, g_scale, h_scale
+
+
+def _variable_index(expr: ca.SX, w: ca.SX) -> np.ndarray:
+    """For an expression whose rows are each one scaled decision variable: that variable's index."""
+    J = ca.jacobian(expr, w).sparsity()
+    rows, cols = np.array(J.get_triplet())
+    if len(rows) != expr.shape[0] or len(set(rows)) != len(rows):
+        raise AssertionError("every complementarity H must be a single decision variable")
+    return cols[np.argsort(rows)]
 
 
 def _gaps(problem: Problem) -> ca.Function:

@@ -27,8 +27,9 @@ BRICK = TESTS.parent / "robots" / "brick.urdf"
 PIN_ELLIPSE = TESTS / "data" / "pin_ellipse.urdf"
 ATOL = 1e-9
 SEMI_AXES = [(0.1, 0.06), (0.05, 0.12)]
-ELLIPSE_CENTER = (0.03, -0.2, -0.02)  # its y is along the ellipse's axis, so it does not matter
+ELLIPSE_CENTER = (0.03, -0.2, -0.02)  # y: the tip's offset from the ellipse's plane, which φ ignores
 RADIUS = 0.01
+WORLD = (np.eye(3), np.zeros(3))  # pose of a static surface's frame
 
 
 def contact(link: str, point: tuple[float, float, float] = (0.0, 0.0, 0.0), radius: float = 0.0) -> ContactSpec:
@@ -54,6 +55,14 @@ def pinocchio_velocity(robot: Robot, data: pin.Data, link: str | None, p_W: np.n
     fid = robot.link_frame_id(link)
     twist = pin.getFrameVelocity(robot.model, data, fid, pin.LOCAL_WORLD_ALIGNED)
     return twist.linear + np.cross(twist.angular, p_W - data.oMf[fid].translation)
+
+
+def surface_pose(robot: Robot, data: pin.Data, link: str | None) -> tuple[np.ndarray, np.ndarray]:
+    """World pose (R, p) of the frame a surface is given in, after pin.updateFramePlacements."""
+    if link is None:
+        return WORLD
+    M = data.oMf[robot.link_frame_id(link)]
+    return M.rotation, M.translation
 
 
 def brick_states(tips: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -94,6 +103,11 @@ def static_ellipse(semi_axes: tuple[float, float]) -> tuple[Robot, EllipseParams
     return robot, params, frame_function(robot, "ellipse", contact("brick", radius=RADIUS), params)
 
 
+def signed_distance(params: EllipseParams, p_W: np.ndarray) -> float:
+    """φ of the numpy reference for a static ellipse."""
+    return GEOMETRIES.get("ellipse").distance(params, p_W, WORLD)[0]
+
+
 def world_points(local: np.ndarray) -> np.ndarray:
     """World points (N, 3) at ellipse coordinates (x, z) (N, 2) of the static ellipse, y = 0."""
     c = np.asarray(ELLIPSE_CENTER)
@@ -111,12 +125,12 @@ def test_ellipse_phi_matches_brute_force(semi_axes: tuple[float, float]) -> None
     """
     a, b = semi_axes
     rng = np.random.default_rng(11)
-    robot, params, frame = static_ellipse(semi_axes)
+    _, params, frame = static_ellipse(semi_axes)
     local, d, n = ellipse_samples(a, b, rng)
     tips = world_points(local)
     q = brick_states(tips, rng)
     phi, normal, _, _ = evaluate(frame, q, np.zeros_like(q))
-    reference = np.array([GEOMETRIES.get("ellipse").distance(params, p, (np.eye(3), np.zeros(3)))[0] for p in tips])
+    reference = np.array([signed_distance(params, p) for p in tips])
     np.testing.assert_allclose(phi[:, 0], d - RADIUS, rtol=0, atol=ATOL)
     np.testing.assert_allclose(phi[:, 0], reference - RADIUS, rtol=0, atol=ATOL)
     np.testing.assert_allclose(normal, np.column_stack([n[:, 0], np.zeros(len(n)), n[:, 1]]), rtol=0, atol=ATOL)
@@ -133,7 +147,7 @@ def test_ellipse_reference_matches_dense_polygon(semi_axes: tuple[float, float])
     rng = np.random.default_rng(12)
     params = EllipseParams(name="s", center=(0.0, 0.0, 0.0), semi_axes=semi_axes)
     for x, z in rng.uniform(-1.5, 1.5, (150, 2)) * np.array([a, b]):
-        reference, _, closest = GEOMETRIES.get("ellipse").distance(params, np.array([x, 0.3, z]), (np.eye(3), np.zeros(3)))
+        reference, _, closest = GEOMETRIES.get("ellipse").distance(params, np.array([x, 0.3, z]), WORLD)
         assert reference == pytest.approx(polygon_distance(a, b, np.array([x, z])), abs=1e-6)
         assert (closest[0] / a) ** 2 + (closest[2] / b) ** 2 == pytest.approx(1.0, abs=1e-12)
 
@@ -154,7 +168,7 @@ def test_ellipse_phi_is_conservative_deep_inside(semi_axes: tuple[float, float])
     local = local[(local[:, 0] / a) ** 2 + (local[:, 1] / b) ** 2 < 1.0]
     tips = world_points(local)
     phi = evaluate(frame, brick_states(tips, rng), np.zeros((len(tips), robot.nv)))[0][:, 0] + RADIUS
-    reference = np.array([GEOMETRIES.get("ellipse").distance(params, p, (np.eye(3), np.zeros(3)))[0] for p in tips])
+    reference = np.array([signed_distance(params, p) for p in tips])
     assert np.all(phi < 0.0)
     assert np.all(phi <= reference + 1e-12)
 
@@ -163,8 +177,9 @@ def test_ellipse_phi_is_conservative_deep_inside(semi_axes: tuple[float, float])
 def test_ellipse_gradient_matches_finite_differences(semi_axes: tuple[float, float]) -> None:
     """dφ/d(point), what Ipopt differentiates through the Newton steps, is the distance's gradient.
 
-    Compared with central differences (h = 1e-6) of the brute-force distance, and with the
-    normal, which is the exact gradient of a distance function.
+    The brick's (x, z) move its origin, the contact point, along world x and z. Compared with
+    central differences (h = 1e-6, error ~1e-8 near the evolute) of the brute-force distance,
+    and with the normal, which is the exact gradient of a distance function.
     """
     a, b = semi_axes
     rng = np.random.default_rng(14)
@@ -172,15 +187,11 @@ def test_ellipse_gradient_matches_finite_differences(semi_axes: tuple[float, flo
     local, _, _ = ellipse_samples(a, b, rng)
     tips = world_points(local[::5])
     _, normal, _, grad = evaluate(frame, brick_states(tips, rng), np.zeros((len(tips), robot.nv)))
-    distance = GEOMETRIES.get("ellipse").distance
     h = 1e-6
+    steps = h * np.eye(3)[[0, 2]]
     for p, g in zip(tips, grad):
-        fd = [
-            (distance(params, p + h * e, (np.eye(3), np.zeros(3)))[0] - distance(params, p - h * e, (np.eye(3), np.zeros(3)))[0])
-            / (2 * h)
-            for e in np.eye(3)[[0, 2]]
-        ]
-        np.testing.assert_allclose(g[:2], fd, rtol=0, atol=1e-12)
+        fd = [(signed_distance(params, p + e) - signed_distance(params, p - e)) / (2 * h) for e in steps]
+        np.testing.assert_allclose(g[:2], fd, rtol=0, atol=1e-7)
     np.testing.assert_allclose(grad[:, :2], normal[:, [0, 2]], rtol=0, atol=ATOL)
 
 
@@ -203,7 +214,7 @@ def test_plane_frame_matches_reference(seed: int) -> None:
         pin.forwardKinematics(robot.model, data, robot.to_pinocchio_q(qi), vi)
         pin.updateFramePlacements(robot.model, data)
         tip = data.oMf[robot.link_frame_id("brick")].act(np.asarray(spec.point))
-        reference, reference_normal, _ = GEOMETRIES.get("plane").distance(params, tip, (np.eye(3), np.zeros(3)))
+        reference, reference_normal, _ = GEOMETRIES.get("plane").distance(params, tip, WORLD)
         assert phi[0] == pytest.approx(reference - spec.radius, abs=ATOL)
         assert phi[0] == pytest.approx(n_hat @ (tip - np.asarray(params.point)) - spec.radius, abs=ATOL)
         np.testing.assert_allclose(normal, reference_normal, rtol=0, atol=ATOL)
@@ -213,7 +224,10 @@ def test_plane_frame_matches_reference(seed: int) -> None:
 
 
 SURFACES = {
-    "ellipse_on_disk": ("ellipse", EllipseParams(name="s", link="disk", center=(0.02, 0.01, -0.01), semi_axes=(0.05, 0.12))),
+    "ellipse_on_disk": (
+        "ellipse",
+        EllipseParams(name="s", link="disk", center=(0.02, 0.01, -0.01), semi_axes=(0.05, 0.12)),
+    ),
     "plane_on_disk": ("plane", PlaneParams(name="s", link="disk", point=(0.03, 0.01, -0.02), normal=(0.2, 0.1, 1.0))),
     "static_ellipse": ("ellipse", EllipseParams(name="s", center=(0.1, 0.0, 0.05), semi_axes=(0.1, 0.06))),
     "static_plane": ("plane", PlaneParams(name="s", point=(0.0, 0.1, -0.3), normal=(0.1, -0.3, 1.0))),
@@ -240,12 +254,13 @@ def test_relative_velocity_matches_pinocchio(surface: str) -> None:
         pin.forwardKinematics(robot.model, data, robot.to_pinocchio_q(qi), vi)
         pin.updateFramePlacements(robot.model, data)
         tip = data.oMf[robot.link_frame_id("forearm")].act(np.asarray(spec.point))
-        pose = (np.eye(3), np.zeros(3)) if params.link is None else (lambda M: (M.rotation, M.translation))(
-            data.oMf[robot.link_frame_id(params.link)]
-        )
+        pose = surface_pose(robot, data, params.link)
         reference, reference_normal, _ = GEOMETRIES.get(kind).distance(params, tip, pose)
         assert phi[0] == pytest.approx(reference - spec.radius, abs=ATOL)
-        np.testing.assert_allclose(normal, reference_normal, rtol=0, atol=1e-12)
+        # The reference's golden section fixes the nearest point only to ~sqrt(eps) (the distance
+        # is second-order in it, the normal first-order); test_ellipse_phi_matches_brute_force
+        # checks the normal at ATOL against the exact one.
+        np.testing.assert_allclose(normal, reference_normal, rtol=0, atol=1e-7)
         v_A = pinocchio_velocity(robot, data, spec.link, tip - spec.radius * normal)
         v_B = pinocchio_velocity(robot, data, params.link, tip - (phi[0] + spec.radius) * normal)
         np.testing.assert_allclose(rel, v_A - v_B, rtol=0, atol=ATOL)

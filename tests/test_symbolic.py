@@ -31,16 +31,9 @@ ATOL = 1e-9
 GRAVITIES = {"default": np.array([0.0, 0.0, -9.81]), "tilted": np.array([1.3, -0.8, -9.5])}
 
 # mixed_joints.urdf with its continuous joint about an unaligned axis: pinocchio builds a
-# JointModelRevoluteUnboundedUnaligned, whose Python binding has no ``axis``.
-UNALIGNED_CONTINUOUS = pytest.param(
-    "unaligned_continuous",
-    id="mixed_joints_unaligned_continuous",
-    marks=pytest.mark.xfail(
-        raises=AttributeError,
-        strict=True,
-        reason="Robot._read_joints reads jm.extract().axis, absent on RevoluteUnboundedUnaligned",
-    ),
-)
+# JointModelRevoluteUnboundedUnaligned, whose Python binding has no ``axis`` (Robot reads it
+# from the motion subspace instead).
+UNALIGNED_CONTINUOUS = pytest.param("unaligned_continuous", id="mixed_joints_unaligned_continuous")
 
 
 @dataclass(frozen=True)
@@ -74,7 +67,9 @@ def unaligned_continuous_urdf(directory: Path) -> Path:
 
 @pytest.fixture(scope="module", params=[*[pytest.param(p, id=p.stem) for p in URDFS], UNALIGNED_CONTINUOUS])
 def case(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Case:
-    urdf = request.param if isinstance(request.param, Path) else unaligned_continuous_urdf(tmp_path_factory.mktemp("urdf"))
+    urdf = request.param
+    if not isinstance(urdf, Path):
+        urdf = unaligned_continuous_urdf(tmp_path_factory.mktemp("urdf"))
     robot = Robot(urdf)
     n, links = robot.nv, robot.link_names
     offsets = np.random.default_rng(7).uniform(-0.3, 0.3, (len(links), 3))
@@ -182,6 +177,7 @@ def test_material_velocity_equals_point_velocity(case: Case) -> None:
     data = model.createData()
     for q, v, _ in states(robot.nv, seed=5):
         pin.framesForwardKinematics(model, data, robot.to_pinocchio_q(q))
-        P = np.column_stack([data.oMf[robot.link_frame_id(link)].act(o) for link, o in zip(robot.link_names, case.offsets)])
+        frames = [data.oMf[robot.link_frame_id(link)] for link in robot.link_names]
+        P = np.column_stack([M.act(o) for M, o in zip(frames, case.offsets)])
         material, point = (dense(x).ravel() for x in case.velocities(q, v, P))
         np.testing.assert_allclose(material, point, rtol=0, atol=ATOL)
