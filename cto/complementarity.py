@@ -57,7 +57,7 @@ class Relaxed:
 
     name: str = "relaxed"
     parameter: str = "epsilon"
-    default_schedule: tuple[float, ...] = (1e-2, 1e-4, 0.0)
+    default_schedule: tuple[float, ...] = (1e-2, 1e-3, 0.0)
     exact_at: float | None = 0.0
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:

@@ -15,10 +15,12 @@ LIMIT_MODES = ("free", "lower", "upper")
 
 @dataclass(frozen=True)
 class Tolerances:
-    """A contact is closed when φ ≤ gap (m); it slides when |ψ| > slip (m/s); a joint is at a
-    stop when within ``limit`` (rad or m) of it."""
+    """A contact is closed when φ ≤ gap (m) and its normal force exceeds ``force`` (N): touching
+    without force is open. A closed contact slides when |ψ| > slip (m/s). A joint is at a stop
+    when within ``limit`` (rad or m) of it."""
 
     gap: float = 1e-5
+    force: float = 1e-6
     slip: float = 1e-4
     limit: float = 1e-5
 
@@ -75,7 +77,8 @@ def timeline(result: Result, tol: Tolerances = Tolerances()) -> Timeline:
     contacts = {}
     for i, name in enumerate(result.contact_names):
         gap, slip = result.gap[i, 1:], result.slip[i, 1:]
-        states = np.where(gap > tol.gap, "open", np.where(slip > tol.slip, "slide+", np.where(slip < -tol.slip, "slide-", "stick")))
+        is_open = (gap > tol.gap) | (result.normal_force[i] <= tol.force)
+        states = np.where(is_open, "open", np.where(slip > tol.slip, "slide+", np.where(slip < -tol.slip, "slide-", "stick")))
         contacts[name] = [str(s) for s in states]
     limits = {}
     for i, name in enumerate(result.limit_names):

@@ -37,4 +37,4 @@ costs:
 
 complementarity:
   form: relaxed
-  schedule: [1.0e-2, 1.0e-4, 0.0]
+  schedule: [1.0e-2, 1.0e-3, 0.0]   # ε: relaxed, tighter, exact (the default)
