@@ -31,7 +31,7 @@ Debug = Annotated[bool, typer.Option("--debug", help="Show the full traceback of
 def _fail(e: Exception, debug: bool) -> typer.Exit:
     if debug:
         err.print_exception()
-    err.print(f"[bold red]error:[/] {e}")
+    typer.echo(f"error: {e}", err=True)  # one line, never wrapped
     return typer.Exit(EXIT_BAD_INPUT)
 
 

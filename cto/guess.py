@@ -89,8 +89,8 @@ def validate_interpolate(p: InterpolateParams, ctx: Context, where: Where) -> No
         at = where.key("states").index(i)
         if s.knot > ctx.steps:
             raise at.key("knot").error(f"must be ≤ the number of steps ({ctx.steps}), got {s.knot}")
-        check_joints(list(s.q), ctx.robot.joint_names, at.key("q"))
-        check_joints(list(s.v), ctx.robot.joint_names, at.key("v"))
+        check_joints(s.q, ctx.robot.joint_names, at.key("q"))
+        check_joints(s.v, ctx.robot.joint_names, at.key("v"))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -120,7 +120,7 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
 
 
 def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:
-    check_joints(list(p.shift), ctx.robot.joint_names, where.key("shift"))
+    check_joints(p.shift, ctx.robot.joint_names, where.key("shift"))
 
 
 GUESSES.register("interpolate")(Kind(InterpolateParams, interpolate, validate_interpolate))

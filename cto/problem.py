@@ -133,7 +133,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         form = FORMS.get(spec.complementarity.form)
     except KeyError as e:
         raise root.key("complementarity").key("form").error(e.args[0]) from None
-    schedule = spec.complementarity.schedule or form.default_schedule
+    schedule = form.default_schedule if spec.complementarity.schedule is None else spec.complementarity.schedule
     form.check_schedule(schedule, root.key("complementarity").key("schedule"))
 
     costs = []
@@ -198,7 +198,7 @@ def _limits(spec: Any, robot: Robot, ctx: Context, where: Where) -> tuple[JointL
     js = spec.joint_limits
     if js.source not in ("urdf", "off"):
         raise where.key("source").error(f"expected one of 'urdf', 'off', got {js.source!r}")
-    check_joints(list(js.override), robot.joint_names, where.key("override"))
+    check_joints(js.override, robot.joint_names, where.key("override"))
     if js.source == "off":
         if js.override or js.joints:
             raise where.error("'source: off' enforces no limits; remove 'joints' and 'override' or use 'source: urdf'")
@@ -221,8 +221,8 @@ def _limits(spec: Any, robot: Robot, ctx: Context, where: Where) -> tuple[JointL
 
 
 def _check_state(state: StateSpec, robot: Robot, limits: tuple[JointLimit, ...], where: Where) -> None:
-    check_joints(list(state.q), robot.joint_names, where.key("q"))
-    check_joints(list(state.v), robot.joint_names, where.key("v"))
+    check_joints(state.q, robot.joint_names, where.key("q"))
+    check_joints(state.v, robot.joint_names, where.key("v"))
     for lim in limits:
         if lim.joint in state.q and not lim.lower <= state.q[lim.joint] <= lim.upper:
             raise where.key("q").key(lim.joint).error(

@@ -30,8 +30,8 @@ def validate(p: WaypointParams, ctx: Context, where: Where) -> None:
         raise where.error("a waypoint needs at least one joint in 'q' or 'v'")
     if p.knot > ctx.steps:
         raise where.key("knot").error(f"must be ≤ the number of steps ({ctx.steps}), got {p.knot}")
-    check_joints(list(p.q), ctx.robot.joint_names, where.key("q"))
-    check_joints(list(p.v), ctx.robot.joint_names, where.key("v"))
+    check_joints(p.q, ctx.robot.joint_names, where.key("q"))
+    check_joints(p.v, ctx.robot.joint_names, where.key("v"))
 
 
 CONSTRAINTS.register("waypoint")(Kind(WaypointParams, waypoint, validate))

@@ -30,8 +30,8 @@ def final_state(x: Vars, p: FinalStateParams) -> ca.SX:
 def validate(p: FinalStateParams, ctx: Context, where: Where) -> None:
     if not p.q and not p.v:
         raise where.error("a final_state cost needs at least one joint in 'q' or 'v'")
-    check_joints(list(p.q), ctx.robot.joint_names, where.key("q"))
-    check_joints(list(p.v), ctx.robot.joint_names, where.key("v"))
+    check_joints(p.q, ctx.robot.joint_names, where.key("q"))
+    check_joints(p.v, ctx.robot.joint_names, where.key("v"))
 
 
 COSTS.register("final_state")(Kind(FinalStateParams, final_state, validate))

@@ -1,0 +1,34 @@
+"""Shared helpers: problem files written from edited copies of the shipped examples."""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+PROBLEMS = ROOT / "problems"
+ROBOTS = ROOT / "robots"
+
+
+def brick_data() -> dict[str, Any]:
+    """problems/brick.yaml as data, with the URDF path made absolute so copies load anywhere."""
+    data = yaml.safe_load((PROBLEMS / "brick.yaml").read_text())
+    data["robot"]["urdf"] = str(ROBOTS / "brick.urdf")
+    return data
+
+
+@pytest.fixture
+def write_problem(tmp_path: Path) -> Callable[..., Path]:
+    """Write a (modified) problem to ``tmp_path/name`` and return its path."""
+
+    def write(data: dict[str, Any], name: str = "problem.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(yaml.safe_dump(copy.deepcopy(data), sort_keys=False))
+        return path
+
+    return write
