@@ -1,0 +1,79 @@
+"""The command line end to end: exit codes, the result file, reading it back."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+from typer.testing import CliRunner
+
+from conftest import PROBLEMS, brick_data
+from cto.cli import app
+from cto.io import read_record, read_topics
+
+runner = CliRunner()
+
+
+def test_solve_writes_a_result_that_inspect_reads(tmp_path: Path) -> None:
+    out = tmp_path / "brick.mcap"
+    r = runner.invoke(app, ["solve", str(PROBLEMS / "brick.yaml"), "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    assert "solved" in r.output and "stick" in r.output
+    record = read_record(out)
+    assert record.result.status == "solved"
+    assert record.timeline.sequence("bottom_left") == ["stick", "slide+", "stick"]
+    assert record.problem_text == (PROBLEMS / "brick.yaml").read_text()
+    assert len(record.iterations) >= record.result.iterations
+    shown = runner.invoke(app, ["inspect", str(out)])
+    assert shown.exit_code == 0
+    assert "bottom_left" in shown.output and "slide+" in shown.output and "solved" in shown.output
+
+
+def test_two_runs_write_the_same_messages(tmp_path: Path) -> None:
+    a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
+    for path in (a, b):
+        assert runner.invoke(app, ["solve", str(PROBLEMS / "brick.yaml"), "-o", str(path), "--quiet"]).exit_code == 0
+    assert read_topics(a) == read_topics(b)
+
+
+def test_not_converged_exits_1_and_still_writes_the_best_iterate(tmp_path: Path, write_problem: Callable) -> None:
+    data = brick_data()
+    data["solver"] = {"ipopt": {"max_iter": 3}}
+    out = tmp_path / "short.mcap"
+    r = runner.invoke(app, ["solve", str(write_problem(data)), "-o", str(out), "--quiet"])
+    assert r.exit_code == 1
+    assert "not_converged" in r.output
+    assert read_record(out).result.status == "not_converged"
+
+
+def test_bad_input_exits_2_and_writes_nothing(tmp_path: Path, write_problem: Callable) -> None:
+    data = brick_data()
+    data["contacts"][0]["friction"] = -1.0
+    out = tmp_path / "never.mcap"
+    r = runner.invoke(app, ["solve", str(write_problem(data)), "-o", str(out)])
+    assert r.exit_code == 2 and "contacts[0].friction" in r.output
+    assert not out.exists() and list(tmp_path.glob("*.mcap")) == []
+
+
+def test_inspect_of_a_non_result_file_exits_2(tmp_path: Path) -> None:
+    path = tmp_path / "junk.mcap"
+    path.write_bytes(b"not an mcap file at all")
+    r = runner.invoke(app, ["inspect", str(path)])
+    assert r.exit_code == 2 and "junk.mcap" in r.output
+
+
+def test_result_file_state_matches_the_result(tmp_path: Path) -> None:
+    out = tmp_path / "brick.mcap"
+    runner.invoke(app, ["solve", str(PROBLEMS / "brick.yaml"), "-o", str(out), "--quiet"])
+    record = read_record(out)
+    states = read_topics(out)["/state"]
+    x = np.array([msg["q"]["x"] for _, msg in states])
+    np.testing.assert_allclose(x, record.result.q[record.result.joint("x")])
+    assert [t for t, _ in states] == [round(t * 1e9) for t in record.result.t]
+
+
+def test_every_command_has_help() -> None:
+    for command in ("solve", "check", "inspect"):
+        r = runner.invoke(app, [command, "--help"])
+        assert r.exit_code == 0 and "Usage" in r.output
