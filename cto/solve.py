@@ -127,7 +127,12 @@ class Solver:
         self._trace: list[float] = []
         problem = {"x": nlp.x, "p": nlp.p, "f": nlp.f, "g": nlp.g}
         self._callback = _Progress(nlp, self._report)
-        common: dict[str, Any] = {"print_time": False, "error_on_fail": False, "iteration_callback": self._callback}
+        common: dict[str, Any] = {
+            "print_time": False,
+            "error_on_fail": False,
+            "iteration_callback": self._callback,
+            **derivatives(nlp),
+        }
         self.cold = ca.nlpsol("cto_cold", "ipopt", problem, {**common, "ipopt": self.options})
         self.warm = ca.nlpsol("cto_warm", "ipopt", problem, {**common, "ipopt": {**IPOPT_WARM, **self.options}})
 
@@ -207,6 +212,21 @@ class Solver:
     def _emit(self, event: Event) -> None:
         if self.on_event is not None:
             self.on_event(event)
+
+
+def derivatives(nlp: Nlp) -> dict[str, ca.Function]:
+    """Exact gradient, constraint Jacobian and Lagrangian Hessian, built once for both Ipopt
+    instances (letting each nlpsol derive them doubles the set-up time)."""
+    x, p = nlp.x, nlp.p
+    lam_f, lam_g = ca.SX.sym("lam_f"), ca.SX.sym("lam_g", nlp.g.shape[0])
+    hessian = ca.triu(ca.hessian(lam_f * nlp.f + ca.dot(lam_g, nlp.g), x)[0])
+    return {
+        "grad_f": ca.Function("nlp_grad_f", [x, p], [nlp.f, ca.gradient(nlp.f, x)], ["x", "p"], ["f", "grad_f_x"]),
+        "jac_g": ca.Function("nlp_jac_g", [x, p], [nlp.g, ca.jacobian(nlp.g, x)], ["x", "p"], ["g", "jac_g_x"]),
+        "hess_lag": ca.Function(
+            "nlp_hess_l", [x, p, lam_f, lam_g], [hessian], ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"]
+        ),
+    }
 
 
 def _iteration_log(stage: int, parameter: float, stats: dict[str, Any], trace: list[float]) -> list[dict[str, float]]:
