@@ -1,0 +1,97 @@
+"""Point (or sphere) against planar terrain built from solid blocks in the x–z plane.
+
+Steps up or down and gaps are unions of blocks: ``{x: [x_min, x_max], top: z}`` is solid
+for x_min ≤ x ≤ x_max and bottom ≤ z ≤ top (long blocks stand for the ground on either side).
+The signed distance to one block is exact (Euclidean outside, including around its corners
+and along its riser; negative depth inside), so a foot cannot pass through a riser and is
+not supported over a gap. The union takes a soft minimum over blocks,
+−κ log Σ exp(−d_i/κ), which is smooth for Ipopt where two blocks are about equally near
+(over a gap, at the foot of a riser) and equals the exact minimum to machine precision once
+the second-nearest block is more than ~40 κ farther away; κ defaults to 2 mm. The numeric
+reference (used by verify) takes the exact minimum.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from cto.contacts.base import (
+    GEOMETRIES,
+    ContactFrame,
+    Geometry,
+    SurfaceParams,
+    contact_point,
+    relative_velocity,
+    surface_pose,
+)
+from cto.spec.model import ContactSpec
+from cto.spec.parse import check
+from cto.symbolic.kinematics import Kinematics
+
+
+@dataclass(frozen=True, kw_only=True)
+class Block:
+    """A solid block: x_min ≤ x ≤ x_max, bottom ≤ z ≤ top (m, in the terrain's frame)."""
+
+    x: tuple[float, float]
+    top: float
+    bottom: float = -1.0
+
+
+@dataclass(frozen=True, kw_only=True)
+class TerrainParams(SurfaceParams):
+    blocks: tuple[Block, ...] = field(metadata=check(non_empty=True))
+    smoothing: float = field(default=0.002, metadata=check(exclusive_minimum=0.0))
+
+
+def _block_distance(b: Block, x: ca.SX | float, z: ca.SX | float, lib) -> ca.SX | float:  # noqa: ANN001
+    """Exact signed distance from (x, z) to a block; ``lib`` is casadi or numpy."""
+    cx, hx = 0.5 * (b.x[0] + b.x[1]), 0.5 * (b.x[1] - b.x[0])
+    cz, hz = 0.5 * (b.top + b.bottom), 0.5 * (b.top - b.bottom)
+    qx, qz = lib.fabs(x - cx) - hx, lib.fabs(z - cz) - hz
+    ox, oz = lib.fmax(qx, 0.0), lib.fmax(qz, 0.0)
+    outside = lib.sqrt(ox * ox + oz * oz + 1e-30) if lib is ca else np.hypot(ox, oz)
+    return outside + lib.fmin(lib.fmax(qx, qz), 0.0)
+
+
+def terrain_frame(kin: Kinematics, contact: ContactSpec, params: TerrainParams) -> ContactFrame:
+    R, p = surface_pose(kin, params)
+    center = contact_point(kin, contact)
+    local = R.T @ (center - p)
+    sym = ca.SX.sym("p_local", 3)
+    k = params.smoothing
+    d = ca.vertcat(*[_block_distance(b, sym[0], sym[2], ca) for b in params.blocks])
+    dmin = ca.mmin(d)
+    soft = dmin - k * ca.log(ca.sum1(ca.exp(-(d - dmin) / k)))
+    grad = ca.gradient(soft, sym)
+    distance = ca.Function("terrain", [sym], [soft, grad / ca.norm_2(grad)])
+    phi_center, n_local = distance(local)
+    n = R @ n_local
+    touch = center - contact.radius * n
+    phi = phi_center - contact.radius
+    below = touch - phi * n
+    return ContactFrame(phi=phi, normal=n, point=touch, rel_velocity=relative_velocity(kin, contact, params, touch, below))
+
+
+def terrain_distance(
+    params: TerrainParams, p_W: np.ndarray, surface: tuple[np.ndarray, np.ndarray]
+) -> tuple[float, np.ndarray, np.ndarray]:
+    """Exact minimum over blocks; the normal by central differences of that distance."""
+    R, p = surface
+    local = R.T @ (p_W - p)
+
+    def dist(x: float, z: float) -> float:
+        return min(float(_block_distance(b, x, z, np)) for b in params.blocks)
+
+    phi = dist(local[0], local[2])
+    e = 1e-7
+    g = np.array([dist(local[0] + e, local[2]) - dist(local[0] - e, local[2]), 0.0,
+                  dist(local[0], local[2] + e) - dist(local[0], local[2] - e)])
+    n = R @ (g / np.linalg.norm(g))
+    return phi, n, p_W - phi * n
+
+
+GEOMETRIES.register("terrain")(Geometry(TerrainParams, terrain_frame, terrain_distance))
