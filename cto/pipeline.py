@@ -14,6 +14,7 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
+from cto.energy import audit
 from cto.io import RunRecord
 from cto.modes import Timeline, timeline
 from cto.nlp import Nlp
@@ -62,6 +63,7 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     x, stages, log = solver.solve(problem.schedule, nlp.x0)
     result = extract(problem, nlp, x, stages, status="pending")
     result.residuals = verify(problem, result, bounds_violation(nlp, x))
+    result.energy = audit(problem, result).as_dict()
     result.status = status(result)
     return Plan(problem, nlp, result, timeline(result), log, solver.options)
 

@@ -71,6 +71,11 @@ def result_summary(result: Result) -> Group:
             limit = f"≥ {-TOLERANCE:.0e}" if name.startswith("min") else f"≤ {TOLERANCE:.0e}"
             res.add_row(name, Text(f"{value:.2e}", style="red" if bad else "green"), limit)
         parts.append(res)
+    if result.energy:
+        e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE = work − step dissipation + discretisation", title_justify="left")
+        for name, value in result.energy.items():
+            e.add_row(name.replace("_", " "), f"{value:.4g}")
+        parts.append(e)
     return Group(*parts)
 
 

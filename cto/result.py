@@ -77,6 +77,7 @@ class Result:
     build_time: float = 0.0
     solve_time: float = 0.0
     extras: dict[str, np.ndarray] = field(default_factory=dict)
+    energy: dict[str, float] = field(default_factory=dict)  # cto.energy.EnergyAudit, J
 
     @property
     def N(self) -> int:

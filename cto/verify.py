@@ -20,7 +20,7 @@ def _skew(a: np.ndarray) -> np.ndarray:
     return np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
 
 
-class _Model:
+class PinocchioModel:
     """pinocchio evaluation of the quantities verify needs, at one configuration."""
 
     def __init__(self, problem: Problem) -> None:
@@ -65,7 +65,7 @@ class _Model:
 
 def verify(problem: Problem, result: Result, bounds_violation: float) -> Residuals:
     """Residuals of eq. (7) and of every complementarity pair; ``bounds_violation`` is passed through."""
-    m = _Model(problem)
+    m = PinocchioModel(problem)
     robot = problem.robot
     N, nc = result.N, len(problem.contacts)
     B = robot.actuation_matrix(problem.actuator_names)
