@@ -68,7 +68,7 @@ class _Progress:
 @app.command()
 def solve(
     problem: Annotated[Path, typer.Argument(help="Problem file (.yaml, .yml or .toml).")],
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="Result MCAP file [default: <problem name>.mcap].")] = None,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Result MCAP file (default: <problem name>.mcap).")] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress and no tables: one summary line.")] = False,
     debug: Debug = False,
 ) -> None:
@@ -136,6 +136,35 @@ def inspect(
               f"cto {record.versions.get('cto', '?')}, casadi {record.versions.get('casadi', '?')}")
     out.print(result_summary(record.result))
     out.print(timeline_summary(record.timeline))
+
+
+@app.command()
+def plot(
+    result_file: Annotated[Path, typer.Argument(help="Result MCAP written by `cto solve`.")],
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Directory for the PNGs, created if needed (default: <result stem>_plots).")
+    ] = None,
+    debug: Debug = False,
+) -> None:
+    """Draw a result file as PNGs and print the path of each (existing files are replaced).
+
+    modes.png: the mode timeline, a row per contact and joint limit, aggregate modes numbered.
+    joints.png: q, v and u of every joint.
+    forces.png (with contacts): normal and tangential forces, and gaps.
+    com.png (when the result holds the centre of mass): its height.
+
+    Exit status: 0 written, 2 missing or bad result file, or a directory that cannot be written.
+    """
+    from cto.io import read_record
+    from cto.plot import plot_record
+
+    try:
+        record = read_record(result_file)
+        written = plot_record(record, output or Path(f"{result_file.stem}_plots"))
+    except CtoError as e:
+        raise _fail(e, debug) from None
+    for path in written:
+        out.print(str(path), markup=False, soft_wrap=True)
 
 
 def main() -> None:  # pragma: no cover - console entry point
