@@ -14,6 +14,7 @@ import casadi as ca
 import numpy as np
 
 from cto.complementarity import Form
+from cto.robot import Robot
 
 
 @dataclass(frozen=True)
@@ -113,6 +114,8 @@ class Vars:
 
     q, v: (n, N+1); u: (nu, N); h: (1, N) time steps (constants or variables);
     contact: per-contact variables by model name (nc, N); knot k's forces act over interval k.
+    robot and gravity (3,) (m/s²) are there for kinds that need masses or kinematics (CoM,
+    cost of transport).
     """
 
     q: ca.SX
@@ -124,6 +127,8 @@ class Vars:
     actuator_names: list[str]
     contact_names: list[str]
     layout: Layout
+    robot: Robot
+    gravity: np.ndarray
 
     @property
     def N(self) -> int:

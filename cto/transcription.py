@@ -75,8 +75,13 @@ def transcribe(problem: Problem) -> Nlp:
     scaled_H = H / ca.DM(np.tile(h_scale[:, None], (1, N)))
     comp = problem.form.rows(scaled_alpha, scaled_H, p)
 
-    x_vars = Vars(q, v, u, grid.h, cvars, robot.joint_names, problem.actuator_names, problem.contact_names, layout)
-    cost_terms = [c.kind.build(x_vars, c.params) for c in problem.costs]
+    x_vars = Vars(
+        q, v, u, grid.h, cvars, robot.joint_names, problem.actuator_names, problem.contact_names, layout,
+        robot, problem.gravity,
+    )
+    built = [c.kind.build(x_vars, c.params) for c in problem.costs]
+    cost_terms = [b.value for b in built]
+    cost_rows = [b.rows for b in built if b.rows is not None]
     constraint_rows = [kind.build(x_vars, params) for kind, params in problem.constraints]
     phi0 = _gaps(problem)(q[:, 0])
 
@@ -88,6 +93,7 @@ def transcribe(problem: Problem) -> Nlp:
         (phi0, 0.0, np.inf),
         (grid.g, grid.lbg, grid.ubg),
         *[(r.g, r.lbg, r.ubg) for r in constraint_rows],
+        *[(r.g, r.lbg, r.ubg) for r in cost_rows],
     ]
     g = ca.vertcat(*[r[0] for r in rows])
     first_form_row = sum(r[0].shape[0] for r in rows[:3])

@@ -1,6 +1,13 @@
 """Task-constraint kinds, one module each; importing this package registers them."""
 
-from cto.constraints import waypoint  # noqa: F401  (registration)
+from cto.constraints import (  # noqa: F401  (registration)
+    com_height,
+    com_velocity,
+    periodic,
+    stride,
+    symmetric,
+    waypoint,
+)
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
 
 __all__ = ["CONSTRAINTS", "ConstraintRows"]

@@ -8,12 +8,22 @@ from typing import Any
 
 import casadi as ca
 
+from cto.constraints.base import ConstraintRows
 from cto.kinds import Kind
 from cto.nlp import Vars
 from cto.registry import Registry
 from cto.spec.parse import check
 
-CostBuild = Callable[[Vars, Any], ca.SX]
+@dataclass(frozen=True)
+class CostTerm:
+    """A cost's value and, for costs that add variables of their own (work slacks), the rows
+    that tie those variables to the trajectory."""
+
+    value: ca.SX
+    rows: ConstraintRows | None = None
+
+
+CostBuild = Callable[[Vars, Any], CostTerm]
 COSTS: Registry[Kind[CostBuild]] = Registry("cost kind")
 
 

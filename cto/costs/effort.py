@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 import casadi as ca
 
-from cto.costs.base import COSTS, CostParams
+from cto.costs.base import COSTS, CostParams, CostTerm
 from cto.kinds import Context, Kind, check_joints
 from cto.nlp import Vars
 from cto.spec.parse import Where
@@ -18,10 +18,10 @@ class EffortParams(CostParams):
     joints: tuple[str, ...] | None = None
 
 
-def effort(x: Vars, p: EffortParams) -> ca.SX:
+def effort(x: Vars, p: EffortParams) -> CostTerm:
     rows = range(len(x.actuator_names)) if p.joints is None else [x.actuator_names.index(j) for j in p.joints]
     u = ca.vertcat(*[x.u[r, :] for r in rows]) if rows else ca.SX.zeros(1, x.N)
-    return p.weight * ca.sum2(x.h * ca.sum1(u**2))
+    return CostTerm(p.weight * ca.sum2(x.h * ca.sum1(u**2)))
 
 
 def validate(p: EffortParams, ctx: Context, where: Where) -> None:

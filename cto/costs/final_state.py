@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 
-from cto.costs.base import COSTS, CostParams
+from cto.costs.base import COSTS, CostParams, CostTerm
 from cto.kinds import Context, Kind, check_joints
 from cto.nlp import Vars
 from cto.spec.parse import Where
@@ -18,13 +18,13 @@ class FinalStateParams(CostParams):
     v: dict[str, float] = field(default_factory=dict)
 
 
-def final_state(x: Vars, p: FinalStateParams) -> ca.SX:
+def final_state(x: Vars, p: FinalStateParams) -> CostTerm:
     total = ca.SX(0)
     for name, target in p.q.items():
         total += (x.q[x.joint(name), -1] - target) ** 2
     for name, target in p.v.items():
         total += (x.v[x.joint(name), -1] - target) ** 2
-    return p.weight * total
+    return CostTerm(p.weight * total)
 
 
 def validate(p: FinalStateParams, ctx: Context, where: Where) -> None:

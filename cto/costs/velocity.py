@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 
-from cto.costs.base import COSTS, CostParams
+from cto.costs.base import COSTS, CostParams, CostTerm
 from cto.kinds import Context, Kind, check_joints
 from cto.nlp import Vars
 from cto.spec.parse import Where, check
@@ -20,9 +20,9 @@ class VelocityParams(CostParams):
     target: float = 0.0
 
 
-def joint_velocity(x: Vars, p: VelocityParams) -> ca.SX:
+def joint_velocity(x: Vars, p: VelocityParams) -> CostTerm:
     err = ca.vertcat(*[x.v[x.joint(j), 1:] - p.target for j in p.joints])
-    return p.weight * ca.sum2(x.h * ca.sum1(err**2))
+    return CostTerm(p.weight * ca.sum2(x.h * ca.sum1(err**2)))
 
 
 def validate(p: VelocityParams, ctx: Context, where: Where) -> None:

@@ -1,0 +1,61 @@
+"""Mechanical cost of transport (eq. 37 inside the integrated cost of eq. 6), dimensionless:
+
+    weight · (1 / (m g d)) Σ_k h_k Σ_i (p_ki + n_ki),   p − n = q̇_i,k u_i,k,   p, n ≥ 0,
+
+over the counted actuated joints i and intervals k = 1..N (q̇ at knot k = v[:, k], the input
+of interval k = u[:, k−1]). p and n (W) are new decision variables (blocks ``work_pos``,
+``work_neg``, (n_joints, N), scaled by each joint's effort limit × 1 rad/s): at a minimum one of
+them is 0, so p + n = |q̇ u| without a non-smooth absolute value. m is the robot's total mass,
+g = |gravity|, d = x_N − x_0 of coordinate ``distance`` (m), a variable: the objective is
+singular at d = 0, so pair this cost with a ``stride`` constraint (d ≥ d_min > 0).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from cto.constraints.base import equal
+from cto.costs.base import COSTS, CostParams, CostTerm
+from cto.errors import CtoError
+from cto.kinds import Context, Kind, check_joints
+from cto.nlp import Vars
+from cto.spec.parse import Where
+
+
+@dataclass(frozen=True, kw_only=True)
+class TransportParams(CostParams):
+    """``joints``: the actuated joints whose work counts (default: all); ``distance``: the
+    coordinate whose advance is d."""
+
+    joints: tuple[str, ...] | None = None
+    distance: str = "base_x"
+
+
+def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
+    gravity = float(np.linalg.norm(x.gravity))
+    if gravity == 0.0:
+        raise CtoError("cost_of_transport divides by m g d: it needs gravity")
+    cols = list(range(len(x.actuator_names))) if p.joints is None else [x.actuator_names.index(j) for j in p.joints]
+    joints = [x.joint(x.actuator_names[c]) for c in cols]
+    power = x.v[joints, 1:] * x.u[cols, :]  # (n_joints, N), W
+    scale = x.layout.blocks["u"].scale[cols]  # N m, times 1 rad/s
+    pos = x.layout.add("work_pos", len(cols), x.N, lower=0.0, scale=scale)
+    neg = x.layout.add("work_neg", len(cols), x.N, lower=0.0, scale=scale)
+    split = ca.vec((pos - neg - power) / ca.DM(np.repeat(scale, x.N, axis=1)))
+    d = x.q[x.joint(p.distance), -1] - x.q[x.joint(p.distance), 0]
+    work = ca.sum2(x.h * ca.sum1(pos + neg))  # J
+    value = p.weight * work / (x.robot.total_mass * gravity * d)
+    return CostTerm(value, equal([split], [0.0] * split.shape[0]))
+
+
+def validate(p: TransportParams, ctx: Context, where: Where) -> None:
+    if p.joints is not None:
+        check_joints(p.joints, ctx.actuators, where.key("joints"), "actuated joint")
+    if p.distance not in ctx.robot.joint_names:
+        raise where.key("distance").error(f"{p.distance!r} is not a joint (known: {', '.join(ctx.robot.joint_names)})")
+
+
+COSTS.register("cost_of_transport")(Kind(TransportParams, cost_of_transport, validate))
