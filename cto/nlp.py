@@ -123,6 +123,7 @@ class Vars:
     u: ca.SX
     h: ca.SX
     contact: dict[str, ca.SX]
+    normal_velocity: ca.SX  # (nc, N) m/s, n·v of each contact at the end of each interval
     joint_names: list[str]
     actuator_names: list[str]
     contact_names: list[str]

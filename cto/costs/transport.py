@@ -8,6 +8,12 @@ of interval k = u[:, k−1]). p and n (W) are new decision variables (blocks ``w
 them is 0, so p + n = |q̇ u| without a non-smooth absolute value. m is the robot's total mass,
 g = |gravity|, d = x_N − x_0 of coordinate ``distance`` (m), a variable: the objective is
 singular at d = 0, so pair this cost with a ``stride`` constraint (d ≥ d_min > 0).
+
+The seed's contact condition holds at the end of each step (φ(q_k) λ_k = 0). When a link turns
+fast within one step, the contact point's end-of-step velocity need not be tangent to the
+ground, and the normal force can then do positive work: a gait can gain energy from the floor
+for free (the energy audit reports it as contact-normal work). ``contact_work: true`` makes
+that energy cost the same as actuator work.
 """
 
 from __future__ import annotations
@@ -28,10 +34,12 @@ from cto.spec.parse import Where
 @dataclass(frozen=True, kw_only=True)
 class TransportParams(CostParams):
     """``joints``: the actuated joints whose work counts (default: all); ``distance``: the
-    coordinate whose advance is d."""
+    coordinate whose advance is d; ``contact_work``: also count the positive work of contact
+    normal forces, h λ_z max(n·v, 0), as energy put in (see the module docstring)."""
 
     joints: tuple[str, ...] | None = None
     distance: str = "base_x"
+    contact_work: bool = False
 
 
 def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
@@ -47,8 +55,17 @@ def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
     split = ca.vec((pos - neg - power) / ca.DM(np.repeat(scale, x.N, axis=1)))
     d = x.q[x.joint(p.distance), -1] - x.q[x.joint(p.distance), 0]
     work = ca.sum2(x.h * ca.sum1(pos + neg))  # J
+    rows = [split]
+    if p.contact_work:
+        f_scale = x.layout.blocks["normal"].scale
+        push = x.contact["normal"] * x.normal_velocity  # (nc, N) W
+        gain = x.layout.add("contact_work_pos", push.shape[0], x.N, lower=0.0, scale=f_scale)
+        loss = x.layout.add("contact_work_neg", push.shape[0], x.N, lower=0.0, scale=f_scale)
+        rows.append(ca.vec((gain - loss - push) / ca.DM(np.repeat(f_scale, x.N, axis=1))))
+        work += ca.sum2(x.h * ca.sum1(gain))
     value = p.weight * work / (x.robot.total_mass * gravity * d)
-    return CostTerm(value, equal([split], [0.0] * split.shape[0]))
+    split_rows = ca.vertcat(*rows)
+    return CostTerm(value, equal([split_rows], [0.0] * split_rows.shape[0]))
 
 
 def validate(p: TransportParams, ctx: Context, where: Where) -> None:

@@ -1,0 +1,58 @@
+"""Gait measures of a locomotion result: is it walking, and how well?
+
+"Solved" is not "good": these numbers tell a walk from a shuffle, a hop or a slide. Feet are
+groups of contacts (e.g. toe and heel of one foot); a foot is in stance at a step when any of
+its contacts is closed (stick or slide).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cto.modes import Timeline
+from cto.result import Result
+
+
+@dataclass(frozen=True)
+class GaitSummary:
+    stride: float  # m, advance of the base coordinate
+    duration: float  # s
+    speed: float  # m/s
+    stance: dict[str, float]  # fraction of steps each foot is in stance
+    single_support: float  # fraction of steps with exactly one foot in stance
+    flight: float  # fraction of steps with no foot in stance
+    sliding_steps: int  # steps in which a closed contact slides
+    swing_clearance: dict[str, float]  # m, highest gap of each foot while it swings
+    distinct_modes: int
+
+    def alternates(self) -> bool:
+        """Every foot is both in stance and in the air at some step."""
+        return all(0.0 < s < 1.0 for s in self.stance.values())
+
+
+def gait(result: Result, timeline: Timeline, feet: dict[str, list[str]], base: str = "base_x") -> GaitSummary:
+    """Summarise ``result``; ``feet`` maps a foot name to its contacts."""
+    x = result.q[result.joint(base)]
+    closed = {c: np.array([m != "open" for m in timeline.contacts[c]]) for c in result.contact_names}
+    stance = {f: np.any([closed[c] for c in cs], axis=0) for f, cs in feet.items()}
+    count = np.sum(list(stance.values()), axis=0)
+    sliding = np.any([[m.startswith("slide") for m in timeline.contacts[c]] for c in result.contact_names], axis=0)
+    clearance = {}
+    for f, cs in feet.items():
+        gaps = np.min([result.gap[result.contact_names.index(c), 1:] for c in cs], axis=0)
+        swing = ~stance[f]
+        clearance[f] = float(np.max(gaps[swing])) if swing.any() else 0.0
+    T = float(result.t[-1] - result.t[0])
+    return GaitSummary(
+        stride=float(x[-1] - x[0]),
+        duration=T,
+        speed=float((x[-1] - x[0]) / T),
+        stance={f: float(np.mean(s)) for f, s in stance.items()},
+        single_support=float(np.mean(count == 1)),
+        flight=float(np.mean(count == 0)),
+        sliding_steps=int(np.sum(sliding)),
+        swing_clearance=clearance,
+        distinct_modes=timeline.distinct_modes(),
+    )
