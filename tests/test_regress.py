@@ -1,0 +1,158 @@
+"""`cto regress`: a changed problem is caught, the baseline file is stable, tolerances do what they say."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Callable
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from conftest import ROOT, brick_data
+from cto.cli import app
+from cto.errors import SpecError
+from cto.io import read_record
+from cto.regress import Baseline, Entry, Tolerances, compare, dumps, entry, junit_xml, read_baseline, solve
+from cto.regress import Report as RegressReport
+
+runner = CliRunner()
+
+
+def _entry(**changes: object) -> Entry:
+    """A made-up brick-like entry: two sliding corners, two open ones, 20 steps."""
+    base = Entry(
+        problem_sha256="0" * 64,
+        status="solved",
+        objective=25.0762,
+        residuals={"bounds": 0.0, "complementarity": 1e-12, "dynamics": 1e-16, "min_force": 0.0, "min_gap": -1e-13},
+        modes={"left": "stick*2 slide+*15 stick*3", "right": "stick*2 slide+*15 stick*3", "top": "open*20"},
+        iterations=66,
+        wall_time=0.3,
+    )
+    return replace(base, **changes)
+
+
+def _failed(checks: list) -> list[str]:
+    return [c.quantity for c in checks if not c.ok]
+
+
+def test_a_changed_friction_in_a_copy_is_caught(tmp_path: Path, write_problem: Callable) -> None:
+    data = brick_data()
+    problem = write_problem(data, "brick.yaml")
+    baseline = tmp_path / "regress" / "baseline.json"
+    made = runner.invoke(app, ["regress", "--update", "--baseline", str(baseline), str(problem)])
+    assert made.exit_code == 0, made.output
+    assert read_baseline(baseline).problems.keys() == {"../brick.yaml"}
+
+    held = runner.invoke(app, ["regress", "--baseline", str(baseline)])  # default: the baseline's problems
+    assert held.exit_code == 0, held.output
+    assert "1 hold, 0 regressed" in held.output
+
+    for contact in data["contacts"]:
+        contact["friction"] = 0.6
+    write_problem(data, "brick.yaml")
+    junit = tmp_path / "report.xml"
+    caught = runner.invoke(app, ["regress", "--baseline", str(baseline), "--junit", str(junit)])
+    assert caught.exit_code == 1, caught.output
+    assert "objective: 25.0762 → " in caught.output and "0 hold, 1 regressed" in caught.output
+    assert "the problem file changed" in caught.output
+    suite = ET.parse(junit).getroot().find("testsuite")
+    assert suite.get("tests") == "1" and suite.get("failures") == "1"
+    assert "objective" in suite.find("testcase/failure").get("message")
+    assert (tmp_path / "regress" / "runs" / "brick.yaml.mcap").is_file()  # the run is kept
+
+
+def test_baseline_round_trip_is_stable(tmp_path: Path) -> None:
+    solved = solve(ROOT / "problems" / "brick.yaml", tmp_path)
+    text = dumps(Baseline(problems={"../problems/brick.yaml": solved}))
+    path = tmp_path / "baseline.json"
+    path.write_text(text)
+    assert read_baseline(path).problems["../problems/brick.yaml"] == solved
+    assert dumps(read_baseline(path)) == text
+    assert _failed(compare(solved, solved, Tolerances())) == []
+    # the kept result file gives the same entry: everything but the wall time is reproducible
+    record = read_record(tmp_path / "brick.yaml.mcap")
+    again = entry(record.result, record.timeline, record.problem_sha256, solved.wall_time)
+    assert again == solved
+    assert solved.sequence("bottom_left") == ["stick", "slide+", "stick"]
+
+
+def test_objective_rtol() -> None:
+    base = _entry()
+    assert _failed(compare(base, _entry(objective=25.0762 * (1 + 5e-5)), Tolerances())) == []
+    assert _failed(compare(base, _entry(objective=25.0762 * (1 + 5e-4)), Tolerances())) == ["objective"]
+    assert _failed(compare(base, _entry(objective=25.0762 * (1 + 5e-4)), Tolerances(objective_rtol=1e-3))) == []
+    assert _failed(compare(base, _entry(status="inaccurate"), Tolerances())) == ["status"]
+
+
+def test_residuals_have_absolute_ceilings() -> None:
+    base = _entry()
+    grown = dict(base.residuals, dynamics=5e-7, min_gap=-5e-7)  # worse than the baseline, within 1e-6
+    assert _failed(compare(base, _entry(residuals=grown), Tolerances())) == []
+    broken = dict(base.residuals, dynamics=2e-6, min_gap=-2e-6)
+    assert _failed(compare(base, _entry(residuals=broken), Tolerances())) == ["residuals.dynamics", "residuals.min_gap"]
+    assert _failed(compare(base, _entry(residuals=broken), Tolerances(residual_ceiling=1e-5))) == []
+    # a baseline already above the ceiling regresses only if it gets worse still
+    loose = _entry(residuals=dict(base.residuals, dynamics=1e-3))
+    assert _failed(compare(loose, _entry(residuals=dict(base.residuals, dynamics=9e-4)), Tolerances())) == []
+
+
+def test_modes_exact_or_by_similarity() -> None:
+    base = _entry()
+    shifted = _entry(modes=dict(base.modes, left="stick*3 slide+*14 stick*3"))  # same sequence, one step later
+    assert _failed(compare(base, shifted, Tolerances())) == []
+    lost = _entry(modes=dict(base.modes, left="stick*2 slide+*18"))  # never sticks again
+    assert _failed(compare(base, lost, Tolerances())) == ["modes.left"]
+    checks = compare(base, lost, Tolerances(mode_similarity=0.8))
+    assert _failed(checks) == [] and 0.8 < checks[[c.quantity for c in checks].index("modes")].measure < 1.0
+    assert _failed(compare(base, lost, Tolerances(mode_similarity=0.9))) == ["modes"]
+    renamed = _entry(modes={"left": base.modes["left"], "other": "open*20"})
+    assert _failed(compare(base, renamed, Tolerances())) == ["modes"]
+
+
+def test_wall_time_fails_only_with_a_slowdown_limit() -> None:
+    base, slow = _entry(), _entry(wall_time=0.9, iterations=200)
+    assert _failed(compare(base, slow, Tolerances())) == []
+    assert _failed(compare(base, slow, Tolerances(max_slowdown=2.0))) == ["wall_time"]
+    assert _failed(compare(base, slow, Tolerances(max_slowdown=4.0))) == []
+
+
+def test_junit_xml_lists_each_failed_check() -> None:
+    good = RegressReport("a.yaml", compare(_entry(), _entry(), Tolerances()), 0.3)
+    bad = RegressReport("b.yaml", compare(_entry(), _entry(status="not_converged", objective=1.0), Tolerances()), 0.4)
+    root = ET.fromstring(junit_xml([good, bad]))
+    cases = {c.get("name"): c for c in root.iter("testcase")}
+    assert root.get("tests") == "2" and root.get("failures") == "1"
+    assert cases["a.yaml"].find("failure") is None
+    assert cases["b.yaml"].find("failure").text.splitlines()[0].startswith("status: solved → not_converged")
+
+
+def test_bad_input_exits_2(tmp_path: Path, write_problem: Callable) -> None:
+    problem = write_problem(brick_data(), "brick.yaml")
+    missing = runner.invoke(app, ["regress", "--baseline", str(tmp_path / "none.json"), str(problem)])
+    assert missing.exit_code == 2 and "none.json" in missing.output and "--update" in missing.output
+    baseline = tmp_path / "b.json"
+    baseline.write_text(dumps(Baseline()))
+    unknown = runner.invoke(app, ["regress", "--baseline", str(baseline), str(problem)])
+    assert unknown.exit_code == 2 and "not in" in unknown.output
+    baseline.write_text(dumps(Baseline(problems={"brick.yaml": _entry(modes={"left": "stick 2"})})))
+    with pytest.raises(SpecError, match=r"b.json: problems.brick.yaml.modes.left: expected runs of modes"):
+        read_baseline(baseline)
+    baseline.write_text('{"problems": {}, "versoin": 1}')
+    typo = runner.invoke(app, ["regress", "--baseline", str(baseline), str(problem)])
+    assert typo.exit_code == 2 and "b.json: versoin: unknown key (did you mean 'version'?" in typo.output
+
+
+def test_shipped_baseline_is_stable_and_names_shipped_problems() -> None:
+    path = ROOT / "regress" / "baseline.json"
+    baseline = read_baseline(path)
+    assert dumps(baseline) == path.read_text()
+    assert baseline.problems and all((path.parent / key).is_file() for key in baseline.problems)
+
+
+def test_regress_and_batch_have_help() -> None:
+    for command in ("regress", "batch"):
+        r = runner.invoke(app, [command, "--help"])
+        assert r.exit_code == 0 and "Usage" in r.output and "Exit status" in r.output
