@@ -86,7 +86,7 @@ def solve(
         compiled = load(problem)
         target = output or Path(f"{compiled.name}.mcap")
         result = plan(compiled, on_event=None if quiet else _Progress(err))
-        write_record(target, result.record())
+        write_record(target, result.record(), mesh_dir=compiled.robot.urdf.parent)
     except CtoError as e:
         raise _fail(e, debug) from None
     r = result.result
@@ -165,6 +165,288 @@ def plot(
         raise _fail(e, debug) from None
     for path in written:
         out.print(str(path), markup=False, soft_wrap=True)
+
+
+@app.command()
+def layout(
+    result_file: Annotated[
+        Path | None, typer.Argument(help="Result MCAP written by `cto solve` (default: a generic layout).")
+    ] = None,
+    debug: Debug = False,
+) -> None:
+    """Print a Foxglove layout for a result file: 3D scene, joint positions, contact modes, raw state.
+
+    `cto layout RESULT.mcap > cto-layout.json`, then import the file in Foxglove or Lichtblick
+    (Layouts → Import) and open the MCAP. The format is that of Foxglove Studio 1.48 and Lichtblick.
+
+    Exit status: 0 printed, 2 missing or bad result file.
+    """
+    import json
+
+    from cto.io import read_record
+    from cto.layout import layout as build_layout
+
+    try:
+        record = None if result_file is None else read_record(result_file)
+    except CtoError as e:
+        raise _fail(e, debug) from None
+    typer.echo(json.dumps(build_layout(record), indent=2))
+
+
+@app.command()
+def regress(
+    problems: Annotated[
+        list[Path] | None,
+        typer.Argument(
+            help="Problem files (default: those named in the baseline, else every file in problems/).",
+            show_default=False,
+        ),
+    ] = None,
+    baseline: Annotated[Path, typer.Option("--baseline", help="Baseline file (JSON).")] = Path("regress/baseline.json"),
+    update: Annotated[
+        bool, typer.Option("--update", help="Solve and store the results as the baseline (other entries are kept).")
+    ] = False,
+    output: Annotated[
+        Path | None,
+        typer.Option("-o", "--output", help="Folder for the MCAP of each run (default: runs/ beside the baseline)."),
+    ] = None,
+    rtol: Annotated[float, typer.Option("--rtol", min=0.0, help="Relative tolerance on the objective.")] = 1e-4,
+    residual_ceiling: Annotated[
+        float,
+        typer.Option("--residual-ceiling", min=0.0, help="Largest residual that holds (or the baseline's, if larger)."),
+    ] = 1e-6,
+    mode_similarity: Annotated[
+        float | None,
+        typer.Option(
+            "--mode-similarity",
+            min=0.0,
+            max=1.0,
+            help="Least difflib ratio of the per-step modes (default: every row's sequence exactly).",
+        ),
+    ] = None,
+    max_slowdown: Annotated[
+        float | None,
+        typer.Option(
+            "--max-slowdown",
+            min=1.0,
+            help="Fail a run this many times slower than its baseline (default: report only).",
+        ),
+    ] = None,
+    junit: Annotated[Path | None, typer.Option("--junit", help="Also write a JUnit XML report to this file.")] = None,
+    debug: Debug = False,
+) -> None:
+    """Solve problems and compare each with the baseline: status, objective, residuals, mode
+    sequences; iterations and wall times are reported.
+
+    Exit status: 0 all hold (or the baseline was written), 1 a regression, 2 bad input.
+    """
+    from rich.markup import escape
+
+    from cto.regress import Baseline, Report, Tolerances, compare, junit_xml, key, read_baseline, solve, write_baseline
+
+    tol = Tolerances(rtol, residual_ceiling, mode_similarity, max_slowdown)
+    runs = output or baseline.parent / "runs"
+    try:
+        known = Baseline() if update and not baseline.exists() else read_baseline(baseline)
+        paths = _regress_problems(problems, known.problems, baseline, update)
+        reports, entries = [], {}
+        for path in paths:
+            with err.status(f"solving {path}", spinner="dots"):
+                entries[key(path, baseline)] = now = solve(path, runs)
+            if not update:
+                reports.append(Report(str(path), compare(known.problems[key(path, baseline)], now, tol), now.wall_time))
+        if update:
+            write_baseline(baseline, Baseline(problems={**known.problems, **entries}))
+        elif junit is not None:
+            junit.write_text(junit_xml(reports))
+    except (CtoError, OSError) as e:
+        raise _fail(e, debug) from None
+    if update:
+        for path, now in zip(paths, entries.values()):
+            line = f"{path}: {now.status}, objective {now.objective:.6g}, {now.iterations} iterations"
+            out.print(f"{line}, {now.wall_time:.2f} s", markup=False, soft_wrap=True)
+        out.print(f"wrote {baseline} ({len(entries)} updated; MCAPs in {runs})", markup=False, soft_wrap=True)
+        raise typer.Exit(EXIT_SOLVED)
+    _print_regress_table(reports)
+    for r in reports:
+        for c in r.checks:
+            if not c.ok or c.quantity == "problem":
+                mark = "[red]✗[/]" if not c.ok else "[yellow]![/]"
+                out.print(f"{mark} {escape(r.name)}: {escape(c.describe())}", soft_wrap=True)
+    failed = sum(not r.ok for r in reports)
+    out.print(
+        f"{len(reports)} problems: {len(reports) - failed} hold, {failed} regressed; MCAPs in {runs}",
+        markup=False,
+        soft_wrap=True,
+    )
+    raise typer.Exit(EXIT_NOT_SOLVED if failed else EXIT_SOLVED)
+
+
+def _regress_problems(problems: list[Path] | None, known: dict, baseline: Path, update: bool) -> list[Path]:
+    """The problems to run: those given, else the baseline's, else all of problems/; each checked."""
+    from cto.regress import key, problem_path
+
+    if problems:
+        paths = list(problems)
+    elif known:
+        paths = [problem_path(k, baseline) for k in sorted(known)]
+    else:
+        paths = sorted(p for p in Path("problems").glob("*") if p.suffix.lower() in (".yaml", ".yml", ".toml"))
+        if not paths:
+            raise CtoError("no problems given and none found in problems/")
+    names = [p.name for p in paths]
+    for p in paths:
+        if not p.is_file():
+            raise CtoError(f"{p}: no such problem file")
+        if names.count(p.name) > 1:
+            raise CtoError(f"{p}: two problems named {p.name} would share one result file; run them separately")
+        if not update and key(p, baseline) not in known:
+            raise CtoError(f"{p}: not in {baseline} (add it with: cto regress --update {p})")
+    return paths
+
+
+def _print_regress_table(reports: list) -> None:
+    """One row per problem; a changed value reads 'baseline → now', red where it fails."""
+    from rich import box
+    from rich.table import Table
+
+    table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True)
+    for column in ("problem", "status", "objective", "residual", "modes", "iter", "time s"):
+        left = column in ("problem", "status", "modes")
+        table.add_column(column, justify="left" if left else "right", no_wrap=column != "modes", min_width=len(column))
+    for r in reports:
+        cells = [Text(Path(r.name).name, style="green" if r.ok else "bold red")]
+        for group in ("status", "objective", "residuals", "modes", "iterations", "wall_time"):
+            cells.append(_regress_cell(group, [c for c in r.checks if c.quantity.split(".")[0] == group]))
+        table.add_row(*cells)
+    out.print(table)
+
+
+def _regress_cell(group: str, checks: list) -> Text:
+    """A table cell for the checks of one group (``residuals`` covers ``residuals.<name>``, ...)."""
+    from cto.result import Residuals
+
+    failed = [c for c in checks if not c.ok]
+    first = checks[0]
+    if group == "residuals":
+        worst = Residuals(**{c.quantity.split(".", 1)[1]: c.current for c in checks}).worst()
+        text = ", ".join(c.quantity.split(".", 1)[1] for c in failed) if failed else f"{worst:.1e}"
+    elif group == "modes":
+        similarity = f"{first.measure:.2f}" if first.measure is not None else "same"
+        text = ", ".join(c.quantity.removeprefix("modes.") for c in failed) if failed else similarity
+    elif group == "wall_time":
+        text = f"{first.current:.2f} ({first.measure:.2f}×)"
+    else:
+        show = ("{:.6g}" if group == "objective" else "{}").format
+        text = f"{show(first.baseline)} → {show(first.current)}" if first.changed else show(first.current)
+    return Text(text, style="red" if failed else "")
+
+
+@app.command()
+def batch(
+    sweep: Annotated[Path, typer.Argument(help="Sweep file (.yaml, .yml or .toml): a base problem and overrides.")],
+    output: Annotated[
+        Path | None,
+        typer.Option("-o", "--output", help="Folder for the results (default: <sweep name>/ beside the sweep file)."),
+    ] = None,
+    jobs: Annotated[
+        int | None,
+        typer.Option(
+            "-j", "--jobs", min=1, help="Local worker processes; 1 solves in this process (default: CPU cores)."
+        ),
+    ] = None,
+    scheduler: Annotated[
+        str | None, typer.Option("--scheduler", help="Run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786.")
+    ] = None,
+    debug: Debug = False,
+) -> None:
+    """Solve every variant of a sweep: one MCAP per variant and summary.csv in one folder.
+
+    Every variant is validated before any is solved; variants whose MCAP is already there for
+    the same problem are not solved again. Exit status: 0 all solved, 1 a variant not solved
+    or failed (each is listed), 2 bad input.
+    """
+    import os
+
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from cto.batch import SOLVED, VariantDone, load_sweep, run_sweep
+    from cto.executors import executor
+
+    try:
+        loaded = load_sweep(sweep)
+        target = output or sweep.parent / loaded.spec.name
+        columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+        with (
+            executor(jobs or os.cpu_count() or 1, scheduler) as ex,
+            Progress(*columns, console=err, transient=True) as bar,
+        ):
+            task = bar.add_task(loaded.spec.name, total=len(loaded.variants))
+
+            def show(event: VariantDone) -> None:
+                bar.update(task, completed=event.done)
+                o = event.outcome
+                if o.status != SOLVED:
+                    bar.console.print(
+                        Text.assemble(("✗ ", "red"), f"{o.name}: {o.status}" + (f": {o.error}" if o.error else ""))
+                    )
+
+            done = run_sweep(loaded, target, ex, show)
+    except CtoError as e:
+        raise _fail(e, debug) from None
+    _print_batch_table(loaded.spec.name, loaded.paths, loaded.variants, done.outcomes)
+    total = len(done.outcomes)
+    solved = sum(o.status == SOLVED for o in done.outcomes)
+    resumed = sum(o.resumed for o in done.outcomes)
+    files = ", ".join(str(p) for p in done.summary)
+    out.print(
+        f"{total} variants: {solved} solved, {total - solved} not, {resumed} resumed; wrote {files}",
+        markup=False,
+        soft_wrap=True,
+    )
+    raise typer.Exit(EXIT_SOLVED if solved == total else EXIT_NOT_SOLVED)
+
+
+def _print_batch_table(name: str, paths: list[str], variants: tuple, outcomes: list) -> None:
+    """One row per variant (``#``: its number in ``<name>-<number>.mcap``): its overridden values,
+    status, objective, worst residual, iterations, solver time."""
+    import json
+
+    from rich import box
+    from rich.table import Table
+
+    from cto.batch import SOLVED
+    from cto.result import Residuals
+
+    table = Table(
+        box=box.SIMPLE_HEAD,
+        title=f"{name}: {len(variants)} variants",
+        title_justify="left",
+        pad_edge=False,
+        collapse_padding=True,
+    )
+    table.add_column("#")
+    for p in paths:
+        header = p.replace(".", "\n.") if len(p) > 12 else p  # long paths on several lines
+        table.add_column(Text(header), justify="right", min_width=max(map(len, header.split("\n"))))
+    for column in ("status", "objective", "residual", "iter", "time s"):
+        table.add_column(column, justify="left" if column == "status" else "right", no_wrap=True)
+    table.add_column("", min_width=7)
+    for v, o in zip(variants, outcomes):
+        values = [Text(json.dumps(v.overrides[p]) if p in v.overrides else "") for p in paths]
+        worst = Residuals(**o.residuals).worst() if o.residuals else None
+        note = "resumed" if o.resumed else (f"seed {o.seed.removeprefix(f'{name}-')}" if o.seed else "")
+        table.add_row(
+            Text(v.name.removeprefix(f"{name}-")),
+            *values,
+            Text(o.status, style="green" if o.status == SOLVED else "red"),
+            f"{o.objective:.6g}" if o.objective is not None else "",
+            f"{worst:.1e}" if worst is not None else "",
+            str(o.iterations),
+            f"{o.solve_time:.2f}",
+            Text(o.error or note, style="red" if o.error else "dim"),
+        )
+    out.print(table)
 
 
 def main() -> None:  # pragma: no cover - console entry point

@@ -220,7 +220,7 @@ def test_topics_and_counts(written: Path, record: RunRecord) -> None:
         "/modes/contacts/right",
         "/modes/limits/theta",
     }
-    assert set(topics) == knots | {"/solver/iterations"}
+    assert set(topics) == knots | {"/solver/iterations", "/robot_description"}  # JSON topics only
     assert all(len(topics[name]) == N + 1 for name in knots)
     assert [t for t, _ in topics["/solver/iterations"]] == list(range(len(record.iterations)))
     assert [m for _, m in topics["/solver/iterations"]] == record.iterations
@@ -278,6 +278,8 @@ def check(value: Any, schema: dict[str, Any], where: str) -> None:
 def test_messages_match_their_schemas(written: Path) -> None:
     titles = {}
     for schema, channel, message in raw(written)["messages"]:
+        if channel.message_encoding == "protobuf":  # the 3D scene: tests/test_scene.py
+            continue
         assert channel.message_encoding == "json" and schema.encoding == "jsonschema"
         definition = json.loads(schema.data)
         assert definition["title"] == schema.name
@@ -291,6 +293,7 @@ def test_messages_match_their_schemas(written: Path) -> None:
         "/modes/contacts/right": "cto.ContactMode",
         "/modes/limits/theta": "cto.LimitMode",
         "/solver/iterations": "cto.SolverIteration",
+        "/robot_description": "std_msgs/String",
     }
 
 

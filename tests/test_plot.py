@@ -24,8 +24,10 @@ PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 PROBLEM_TEXT = "name: walker\n"
 URDF_TEXT = """<robot name="walker">
   <link name="world"/><link name="slider"/><link name="body"/>
-  <joint name="x" type="prismatic"><parent link="world"/><child link="slider"/><axis xyz="1 0 0"/></joint>
-  <joint name="theta" type="revolute"><parent link="slider"/><child link="body"/><axis xyz="0 1 0"/></joint>
+  <joint name="x" type="prismatic"><parent link="world"/><child link="slider"/><axis xyz="1 0 0"/>
+    <limit lower="-10" upper="10" effort="0" velocity="10"/></joint>
+  <joint name="theta" type="revolute"><parent link="slider"/><child link="body"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="10" velocity="10"/></joint>
 </robot>
 """
 FOOT = ["stick"] * 3 + ["slide+"] * 3 + ["open"] * 2

@@ -18,6 +18,9 @@ Metadata ``cto.timing``: build_time, solve_time, stage_wall_times (a JSON list);
 that differs between two runs of the same problem. Attachments (log and create time 0): the
 problem file, the URDF and ``result.json`` (``Result.to_dict()`` with wall times set to 0.0).
 The file is written zstd-compressed to a temporary file and renamed into place.
+
+The 3D scene (protobuf ``/tf``, ``/scene/robot``, ``/scene/environment``, ``/scene/contacts`` and
+the JSON ``/robot_description``) is described in :mod:`cto.io.scene`.
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ from cto.io.record import (
     TIMING_METADATA,
     RunRecord,
 )
+from cto.io.scene import scene_messages
 from cto.modes import CONTACT_MODES, LIMIT_MODES
 from cto.result import Result
 
@@ -74,20 +78,21 @@ class _Logged:
     message: Any
 
 
-def write_record(path: Path, record: RunRecord) -> None:
+def write_record(path: Path, record: RunRecord, *, mesh_dir: Path | None = None) -> None:
     """Write ``record`` to ``path`` atomically: a temporary file beside it is renamed into place,
-    and removed if anything fails, so ``path`` is either the old file or the complete new one."""
+    and removed if anything fails, so ``path`` is either the old file or the complete new one.
+    ``mesh_dir``: where the URDF's relative mesh paths start (its directory)."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
     try:
-        _write(tmp, record)
+        _write(tmp, record, mesh_dir)
         os.replace(tmp, path)
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
 
 
-def _write(path: Path, record: RunRecord) -> None:
+def _write(path: Path, record: RunRecord, mesh_dir: Path | None) -> None:
     """The file's contents; one Context per file keeps channels of other files out."""
     ctx = Context()
     with foxglove.open_mcap(path, context=ctx, writer_options=_OPTIONS) as writer:
@@ -99,6 +104,7 @@ def _write(path: Path, record: RunRecord) -> None:
             *_contact_messages(ctx, record),
             *_mode_messages(ctx, record),
             *_iteration_messages(ctx, record.iterations),
+            *(_Logged(*m) for m in scene_messages(ctx, record, mesh_dir)),
         ]
         for m in sorted(messages, key=lambda m: m.log_time):
             m.channel.log(m.message, log_time=m.log_time)

@@ -1,0 +1,365 @@
+"""The 3D scene of a result file: link poses, robot geometry, surfaces, contacts and the URDF.
+
+Everything is derived from the record: link poses from its URDF text and ``result.q``
+(pinocchio forward kinematics), the surfaces from its problem text, so a record read back and
+written again gives the same scene. The fixed frame is ``world``; knot k is logged at
+``log_time = round(t[k] * 1e9)`` ns and every message timestamp equals its log time.
+
+| topic | schema (encoding) | content | published |
+| --- | --- | --- | --- |
+| `/tf` | `foxglove.FrameTransforms` (protobuf) | world → every link (parent `world`, child the link; a link named `world` is the fixed frame itself) | every knot |
+| `/scene/robot` | `foxglove.SceneUpdate` (protobuf) | one entity per link with visuals, id and frame the link, `frame_locked`: URDF boxes, cylinders, spheres; meshes embedded as GLB | once, t = 0 |
+| `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn) | once, t = 0 |
+| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ orange, slide- purple); an arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; metadata `mode` and `m_per_N` | every knot |
+| `/robot_description` | `std_msgs/String` (json) | `{"data": <URDF text>}` | once, t = 0 |
+
+``m_per_N`` is the largest of 1, 2 or 5 × 10ⁿ m/N that draws the file's median force at most
+0.1 m long (the median of the forces above 5 % of the largest; 0.01 when there is no force),
+the same for every message of a file, so arrows are comparable within a file.
+Keep Foxglove's URDF layer (fed by ``/robot_description``) hidden, as cto's layout does: it adds
+the URDF's joint transforms at zero angles, which re-parent the links and freeze the robot.
+Relative mesh paths of the URDF are resolved against ``mesh_dir`` (the URDF's directory; default
+the current directory); a mesh that cannot be found or read is left out of the scene.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import tomllib
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from tempfile import TemporaryDirectory
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+import trimesh
+import yaml
+import yourdfpy
+from foxglove import Channel, Context
+from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
+from foxglove.messages import (
+    ArrowPrimitive,
+    Color,
+    CubePrimitive,
+    CylinderPrimitive,
+    FrameTransform,
+    FrameTransforms,
+    KeyValuePair,
+    ModelPrimitive,
+    Pose,
+    Quaternion,
+    SceneEntity,
+    SceneUpdate,
+    SpherePrimitive,
+    Timestamp,
+    Vector3,
+)
+
+from cto.contacts import GEOMETRIES, SurfaceParams
+from cto.contacts.ellipse import EllipseParams
+from cto.contacts.plane import PlaneParams
+from cto.contacts.terrain import TerrainParams
+from cto.errors import SpecError
+from cto.io.record import RunRecord
+from cto.robot import Robot
+from cto.spec import Raw, Where, parse, parse_dataclass
+from cto.spec.load import SUFFIXES
+
+WORLD = "world"
+TF_TOPIC = "/tf"
+ROBOT_TOPIC = "/scene/robot"
+ENVIRONMENT_TOPIC = "/scene/environment"
+CONTACTS_TOPIC = "/scene/contacts"
+ROBOT_DESCRIPTION_TOPIC = "/robot_description"
+
+MODE_COLORS = {
+    "open": (0.6, 0.6, 0.6, 1.0),
+    "stick": (0.2, 0.75, 0.3, 1.0),
+    "slide+": (1.0, 0.55, 0.1, 1.0),
+    "slide-": (0.7, 0.3, 0.9, 1.0),
+}
+TYPICAL_ARROW = 0.1  # m, the median force's arrow is at most this long
+CONTACT_DIAMETER = 0.02  # m
+PLANE_MARGIN = 0.5  # m beyond the contact points
+PLANE_THICKNESS = 0.01  # m
+ELLIPSE_DEPTH = 0.04  # m, along y
+_DEFAULT_COLOR = (0.7, 0.7, 0.7, 1.0)
+_SURFACE_COLOR = (0.45, 0.5, 0.55, 1.0)
+_ELLIPSE_COLOR = (0.3, 0.55, 0.85, 1.0)
+_SPOKE_COLOR = (0.1, 0.2, 0.4, 1.0)
+_FORCE_COLOR = (0.9, 0.15, 0.15, 1.0)
+_GLTF_TO_Z_UP = trimesh.transformations.rotation_matrix(-math.pi / 2, [1.0, 0.0, 0.0])
+
+Logged = tuple[int, Any, Any]  # (log_time ns, channel, message)
+Poses = dict[str, list[pin.SE3]]  # link → world pose at every knot
+
+
+def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None) -> list[Logged]:
+    """Every message of the scene topics, unsorted."""
+    poses = link_poses(record)
+    times = [round(float(t) * 1e9) for t in record.result.t]
+    urdf = yourdfpy.URDF.load(io.StringIO(record.urdf_text), build_scene_graph=False, load_meshes=False).robot
+    description = Channel(
+        ROBOT_DESCRIPTION_TOPIC,
+        schema={"title": "std_msgs/String", "type": "object", "properties": {"data": {"type": "string"}},
+                "required": ["data"]},
+        context=ctx,
+    )
+    return [
+        *_tf_messages(ctx, poses, times),
+        (0, SceneUpdateChannel(ROBOT_TOPIC, context=ctx), SceneUpdate(entities=list(_robot_entities(urdf, mesh_dir)))),
+        (0, SceneUpdateChannel(ENVIRONMENT_TOPIC, context=ctx),
+         SceneUpdate(entities=[e for s in surfaces(record) if (e := _surface_entity(s, record, poses))])),
+        *_contact_messages(ctx, record, times),
+        (0, description, {"data": record.urdf_text}),
+    ]
+
+
+def link_poses(record: RunRecord) -> Poses:
+    """World pose of every link at every knot, from the record's URDF and q (matched by joint name)."""
+    with TemporaryDirectory() as tmp:
+        path = Path(tmp) / Path(record.urdf_name).name
+        path.write_text(record.urdf_text)
+        robot = Robot(path)
+    result = record.result
+    rows = [result.joint(j.name) for j in robot.joints]
+    data = robot.model.createData()
+    frames = {link.name: robot.link_frame_id(link.name) for link in robot.links if link.name != WORLD}
+    poses: Poses = {name: [] for name in frames}
+    for k in range(result.N + 1):
+        pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(result.q[rows, k]))
+        for name, frame in frames.items():
+            poses[name].append(data.oMf[frame].copy())
+    return poses
+
+
+def surfaces(record: RunRecord) -> list[SurfaceParams]:
+    """The surfaces of the record's problem text; none when the text has no valid
+    ``environment.surfaces`` (the text is a copy for the reader, the scene must not fail on it)."""
+    syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
+    try:
+        data = yaml.safe_load(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
+        raws = parse(tuple[Raw, ...], data["environment"]["surfaces"], Where(record.problem_file))
+        return [parse_dataclass(GEOMETRIES.get(raw.kind).params, raw.params, raw.where) for raw in raws]
+    except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, KeyError, TypeError):
+        return []
+
+
+def force_scale(force_world: np.ndarray) -> float:
+    """m/N: the largest 1, 2 or 5 × 10ⁿ that draws the median force ≤ TYPICAL_ARROW long, the
+    median over the forces above 5 % of the largest (0.01 when there is no force)."""
+    norms = np.linalg.norm(force_world, axis=1)
+    largest = float(np.max(norms, initial=0.0))
+    if largest <= 1e-9:
+        return 0.01
+    forces = norms[norms > 0.05 * largest]
+    limit = TYPICAL_ARROW / float(np.median(forces))
+    exponent = math.floor(math.log10(limit))
+    return max(m * 10.0**exponent for m in (1, 2, 5) if m * 10.0**exponent <= limit * (1 + 1e-12))
+
+
+def _timestamp(ns: int) -> Timestamp:
+    return Timestamp(sec=ns // 10**9, nsec=ns % 10**9)
+
+
+def _color(rgba: tuple[float, ...] | np.ndarray) -> Color:
+    r, g, b, a = (float(c) for c in rgba)
+    return Color(r=r, g=g, b=b, a=a)
+
+
+def _vector(v: np.ndarray) -> Vector3:
+    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _quaternion(rotation: np.ndarray) -> Quaternion:
+    x, y, z, w = (float(c) for c in pin.Quaternion(rotation).coeffs())
+    return Quaternion(x=x, y=y, z=z, w=w)
+
+
+def _pose(rotation: np.ndarray, translation: np.ndarray) -> Pose:
+    return Pose(position=_vector(translation), orientation=_quaternion(rotation))
+
+
+def _tf_messages(ctx: Context, poses: Poses, times: list[int]) -> list[Logged]:
+    """``/tf``: world → every link at every knot."""
+    channel = FrameTransformsChannel(TF_TOPIC, context=ctx)
+    return [
+        (ns, channel, FrameTransforms(transforms=[
+            FrameTransform(timestamp=_timestamp(ns), parent_frame_id=WORLD, child_frame_id=name,
+                           translation=_vector(p[k].translation), rotation=_quaternion(p[k].rotation))
+            for name, p in poses.items()
+        ]))
+        for k, ns in enumerate(times)
+    ]
+
+
+def _robot_entities(urdf: yourdfpy.urdf.Robot, mesh_dir: Path | None) -> Iterator[SceneEntity]:
+    """One frame-locked entity per link with visual geometry."""
+    materials = {m.name: m.color.rgba for m in urdf.materials if m.color is not None}
+    for link in urdf.links:
+        shapes: dict[str, list[Any]] = {"cubes": [], "cylinders": [], "spheres": [], "models": []}
+        for visual in link.visuals:
+            material = visual.material
+            rgba = _DEFAULT_COLOR
+            if material is not None:
+                rgba = material.color.rgba if material.color is not None else materials.get(material.name, rgba)
+            origin = np.eye(4) if visual.origin is None else visual.origin
+            shape = _shape(visual.geometry, _pose(origin[:3, :3], origin[:3, 3]), _color(rgba), mesh_dir)
+            if shape is not None:
+                shapes[shape[0]].append(shape[1])
+        if any(shapes.values()):
+            yield SceneEntity(timestamp=_timestamp(0), frame_id=link.name, id=link.name, frame_locked=True, **shapes)
+
+
+def _shape(geometry: yourdfpy.urdf.Geometry, pose: Pose, color: Color, mesh_dir: Path | None) -> tuple[str, Any] | None:
+    """A URDF geometry as (SceneEntity field, primitive); a cylinder's axis is its local z, as in both."""
+    if geometry.box is not None:
+        return "cubes", CubePrimitive(pose=pose, size=_vector(geometry.box.size), color=color)
+    if geometry.cylinder is not None:
+        d, length = 2 * float(geometry.cylinder.radius), float(geometry.cylinder.length)
+        return "cylinders", CylinderPrimitive(pose=pose, size=Vector3(x=d, y=d, z=length), bottom_scale=1.0,
+                                              top_scale=1.0, color=color)
+    if geometry.sphere is not None:
+        d = 2 * float(geometry.sphere.radius)
+        return "spheres", SpherePrimitive(pose=pose, size=Vector3(x=d, y=d, z=d), color=color)
+    if geometry.mesh is not None:
+        mesh = _load_mesh(geometry.mesh.filename, mesh_dir)
+        if mesh is None:
+            return None
+        scale = np.broadcast_to(np.asarray(1.0 if geometry.mesh.scale is None else geometry.mesh.scale, float), (3,))
+        return "models", ModelPrimitive(pose=pose, scale=_vector(scale), color=color, override_color=True,
+                                        media_type="model/gltf-binary", data=_glb_bytes(mesh))
+    return None
+
+
+def _load_mesh(filename: str, mesh_dir: Path | None) -> trimesh.Trimesh | None:
+    """The mesh file of a URDF visual (relative paths from ``mesh_dir``, default the current
+    directory), or None when it cannot be found or read."""
+    path = Path(yourdfpy.filename_handler_magic(filename, dir=str(mesh_dir or Path("."))))
+    if not path.is_file():
+        return None
+    try:
+        return trimesh.load(path, force="mesh")
+    except (ValueError, OSError):
+        return None
+
+
+def _glb_bytes(mesh: trimesh.Trimesh) -> bytes:
+    """GLB, rotated so that the viewer's glTF Y-up → Z-up turn brings it back to the URDF's axes."""
+    mesh = mesh.copy()
+    mesh.apply_transform(_GLTF_TO_Z_UP)
+    return bytes(mesh.export(file_type="glb"))
+
+
+def _surface_frame(params: SurfaceParams, poses: Poses, k: int) -> pin.SE3:
+    return pin.SE3.Identity() if params.link is None or params.link == WORLD else poses[params.link][k]
+
+
+def _surface_entity(params: SurfaceParams, record: RunRecord, poses: Poses) -> SceneEntity | None:
+    """A surface drawn in the frame it is defined in (None for a kind without a drawing)."""
+    draw = _SURFACES.get(type(params))
+    if draw is None:
+        return None
+    frame = WORLD if params.link is None else params.link
+    return SceneEntity(timestamp=_timestamp(0), frame_id=frame, id=params.name, frame_locked=True,
+                       **draw(params, record, poses))
+
+
+def _local_points(params: SurfaceParams, record: RunRecord, poses: Poses) -> np.ndarray:
+    """Every contact point at every knot in the surface's frame, (M, 3)."""
+    points = record.result.contact_point
+    return np.array([
+        _surface_frame(params, poses, k).actInv(points[i, :, k])
+        for i in range(points.shape[0]) for k in range(points.shape[2])
+    ]).reshape(-1, 3)
+
+
+def _plane(params: PlaneParams, record: RunRecord, poses: Poses) -> dict[str, list[Any]]:
+    """A thin box under the plane, spanning every contact point (in the plane's frame) + margin."""
+    n = np.asarray(params.normal, float) / np.linalg.norm(params.normal)
+    t1 = np.array([1.0, 0.0, 0.0]) - n[0] * n
+    if np.linalg.norm(t1) < 1e-6:
+        t1 = np.array([0.0, 1.0, 0.0]) - n[1] * n
+    t1 /= np.linalg.norm(t1)
+    rotation = np.column_stack([t1, np.cross(n, t1), n])
+    local = _local_points(params, record, poses) - np.asarray(params.point)
+    uv = local @ rotation[:, :2] if len(local) else np.zeros((1, 2))
+    lo, hi = uv.min(axis=0), uv.max(axis=0)
+    mid, span = (lo + hi) / 2, hi - lo + 2 * PLANE_MARGIN
+    center = np.asarray(params.point) + rotation[:, :2] @ mid - n * PLANE_THICKNESS / 2
+    size = Vector3(x=float(span[0]), y=float(span[1]), z=PLANE_THICKNESS)
+    return {"cubes": [CubePrimitive(pose=_pose(rotation, center), size=size, color=_color(_SURFACE_COLOR))]}
+
+
+def _terrain(params: TerrainParams, record: RunRecord, poses: Poses) -> dict[str, list[Any]]:
+    """One box per block, cut in x to the contact points + margin (blocks outside are left out)
+    and as deep in y as the contact points + margin."""
+    local = _local_points(params, record, poses)
+    xy = local[:, :2] if len(local) else np.zeros((1, 2))
+    lo, hi = xy.min(axis=0) - PLANE_MARGIN, xy.max(axis=0) + PLANE_MARGIN
+    cubes = []
+    for block in params.blocks:
+        x0, x1 = max(block.x[0], lo[0]), min(block.x[1], hi[0])
+        if x1 <= x0:
+            continue
+        center = np.array([(x0 + x1) / 2, (lo[1] + hi[1]) / 2, (block.top + block.bottom) / 2])
+        size = Vector3(x=x1 - x0, y=float(hi[1] - lo[1]), z=block.top - block.bottom)
+        cubes.append(CubePrimitive(pose=_pose(np.eye(3), center), size=size, color=_color(_SURFACE_COLOR)))
+    return {"cubes": cubes}
+
+
+def _ellipse(params: EllipseParams, record: RunRecord, poses: Poses) -> dict[str, list[Any]]:
+    """An elliptic cylinder along y (a along x, b along z) and a spoke from its centre along +x."""
+    a, b = params.semi_axes
+    center = np.asarray(params.center, float)
+    along_y = pin.rpy.rpyToMatrix(math.pi / 2, 0.0, 0.0)  # local z (the cylinder axis) → −y, local y → z
+    body = CylinderPrimitive(pose=_pose(along_y, center), size=Vector3(x=2 * a, y=2 * b, z=ELLIPSE_DEPTH),
+                             bottom_scale=1.0, top_scale=1.0, color=_color(_ELLIPSE_COLOR))
+    spoke = CubePrimitive(pose=_pose(np.eye(3), center + [a / 2, 0.0, 0.0]),
+                          size=Vector3(x=a, y=ELLIPSE_DEPTH * 1.1, z=0.1 * b), color=_color(_SPOKE_COLOR))
+    return {"cylinders": [body], "cubes": [spoke]}
+
+
+_SURFACES: dict[type, Callable[[Any, RunRecord, Poses], dict[str, list[Any]]]] = {
+    PlaneParams: _plane,
+    TerrainParams: _terrain,
+    EllipseParams: _ellipse,
+}
+
+
+def _contact_messages(ctx: Context, record: RunRecord, times: list[int]) -> list[Logged]:
+    """``/scene/contacts``: per knot, every contact's point coloured by mode and its force arrow."""
+    r = record.result
+    channel = SceneUpdateChannel(CONTACTS_TOPIC, context=ctx)
+    scale = force_scale(r.force_world)
+    diameter = Vector3(x=CONTACT_DIAMETER, y=CONTACT_DIAMETER, z=CONTACT_DIAMETER)
+    out: list[Logged] = []
+    for k, ns in enumerate(times):
+        entities = []
+        for i, name in enumerate(r.contact_names):
+            steps = record.timeline.contacts[name]
+            mode = steps[max(k - 1, 0)]  # knot k shows step k's mode, knot 0 step 1's
+            point = r.contact_point[i, :, k]
+            sphere = SpherePrimitive(pose=_pose(np.eye(3), point), size=diameter, color=_color(MODE_COLORS[mode]))
+            force = r.force_world[i, :, k - 1] if k > 0 else np.zeros(3)
+            entities.append(SceneEntity(
+                timestamp=_timestamp(ns), frame_id=WORLD, id=name, spheres=[sphere],
+                arrows=_arrow(point, force, scale),
+                metadata=[KeyValuePair(key="mode", value=mode), KeyValuePair(key="m_per_N", value=repr(scale))],
+            ))
+        out.append((ns, channel, SceneUpdate(entities=entities)))
+    return out
+
+
+def _arrow(tail: np.ndarray, force: np.ndarray, scale: float) -> list[ArrowPrimitive]:
+    """An arrow from ``tail`` along ``force``, ``|force| * scale`` long (none for a zero force)."""
+    length = float(np.linalg.norm(force)) * scale
+    if length < 1e-6:
+        return []
+    rotation = pin.Quaternion.FromTwoVectors(np.array([1.0, 0.0, 0.0]), force / np.linalg.norm(force)).matrix()
+    head = min(0.25 * length, 0.03)
+    return [ArrowPrimitive(pose=_pose(rotation, tail), shaft_length=length - head, head_length=head,
+                           shaft_diameter=0.3 * CONTACT_DIAMETER, head_diameter=0.6 * CONTACT_DIAMETER,
+                           color=_color(_FORCE_COLOR))]

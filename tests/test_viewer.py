@@ -1,0 +1,122 @@
+"""End to end in a real viewer: the solved finger opens in the Foxglove Studio 1.48 web build
+(npm @foxglove/studio-base, headless Debian chromium) with cto's layout; the viewer reports no
+problem for any topic and the 3D panel draws the finger, the ellipse and the contact force.
+
+Needs tests/viewer/setup.sh (chromium, node, the npm packages in ``$CTO_VIEWER_CACHE``, default
+``~/.cache/cto-viewer``). Run with ``pytest -m viewer``; ``CTO_VIEWER_SCREENSHOT=docs/finger.png``
+keeps the screenshot of the 3D panel.
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import json
+import os
+import re
+import shutil
+import subprocess
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+from matplotlib.image import imread
+
+from cto.io import write_record
+from cto.layout import layout
+from cto.pipeline import plan
+
+pytestmark = pytest.mark.viewer
+
+ROOT = Path(__file__).resolve().parent.parent
+VIEWER = ROOT / "tests/viewer"
+CACHE = Path(os.environ.get("CTO_VIEWER_CACHE", Path.home() / ".cache/cto-viewer"))
+CHROMIUM, NODE = shutil.which("chromium"), shutil.which("node")
+NEEDS = {
+    "chromium": CHROMIUM is not None,
+    "node": NODE is not None,
+    f"{CACHE}/node_modules/@foxglove/studio-base": (CACHE / "node_modules/@foxglove/studio-base/assets").is_dir(),
+    f"{CACHE}/node_modules/puppeteer-core": (CACHE / "node_modules/puppeteer-core").is_dir(),
+}
+if not all(NEEDS.values()):
+    pytest.skip(f"run tests/viewer/setup.sh first (missing: {', '.join(k for k, ok in NEEDS.items() if not ok)})",
+                allow_module_level=True)
+KNOT = 1  # the seek position: the finger pushes on the ellipse (the largest force)
+
+
+class _RangeHandler(http.server.SimpleHTTPRequestHandler):
+    """Static files with HTTP Range requests (the viewer's remote-file source needs them)."""
+
+    def log_message(self, format: str, *args: object) -> None:
+        pass
+
+    def end_headers(self) -> None:
+        self.send_header("Accept-Ranges", "bytes")
+        super().end_headers()
+
+    def do_GET(self) -> None:
+        match = re.match(r"bytes=(\d+)-(\d*)", self.headers.get("Range", ""))
+        path = self.translate_path(self.path)
+        if not match or not os.path.isfile(path):
+            return super().do_GET()
+        size = os.path.getsize(path)
+        start, end = int(match[1]), min(int(match[2] or size - 1), size - 1)
+        with open(path, "rb") as f:
+            f.seek(start)
+            data = f.read(end - start + 1)
+        self.send_response(206)
+        self.send_header("Content-Range", f"bytes {start}-{end}/{size}")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+
+@pytest.fixture
+def site(tmp_path: Path) -> Iterator[tuple[str, float]]:
+    """The host page, the npm packages, the finger's result and its layout on a loopback server:
+    (base URL, seek time in s)."""
+    record = plan(ROOT / "problems/finger.toml").record()
+    folder = tmp_path / "site"
+    folder.mkdir()
+    shutil.copy(VIEWER / "index.html", folder / "index.html")
+    (folder / "node_modules").symlink_to(CACHE / "node_modules")
+    write_record(folder / "result.mcap", record, mesh_dir=ROOT / "robots")
+    (folder / "layout.json").write_text(json.dumps(layout(record)))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_RangeHandler, directory=folder))
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}", float(record.result.t[KNOT])
+    finally:
+        server.shutdown()
+        thread.join()
+
+
+def colour_share(image: np.ndarray, test: np.ndarray) -> float:
+    return float(np.count_nonzero(test)) / (image.shape[0] * image.shape[1])
+
+
+def test_the_finger_opens_without_problems_and_shows_the_robot(site: tuple[str, float], tmp_path: Path) -> None:
+    base, seek = site
+    ns = round(seek * 1e9)
+    url = f"{base}/?layoutId=cto&ds=remote-file&ds.url={base}/result.mcap&time=1970-01-01T00:00:00.{ns:09d}Z"
+    screenshot = tmp_path / "3d.png"
+    run = subprocess.run(
+        [NODE, VIEWER / "view.mjs", url, screenshot], capture_output=True, text=True, timeout=240,
+        env={**os.environ, "CHROMIUM": CHROMIUM, "CTO_VIEWER_CACHE": str(CACHE)},
+    )
+    assert run.returncode == 0, run.stderr
+    report = json.loads(run.stdout.strip().splitlines()[-1])
+    assert "No problems found" in report["problems"], report["problems"]
+    assert report["playerProblems"] == [] and report["errors"] == []
+    assert [e for e in report["settingsErrors"] if e.startswith("[topics")] == []
+    if os.environ.get("CTO_VIEWER_SCREENSHOT"):
+        shutil.copy(screenshot, os.environ["CTO_VIEWER_SCREENSHOT"])
+
+    rgb = imread(screenshot)[..., :3]
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    assert colour_share(rgb, (b > 0.5) & (b > r + 0.25)) > 0.02  # the blue ellipse
+    assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.04) & (b > r) & (b < r + 0.1)) > 0.002  # the grey links
+    assert colour_share(rgb, (r > 0.5) & (g < 0.25) & (b < 0.25)) > 0.0005  # the red force arrow
