@@ -11,6 +11,7 @@ along the schedule with warm starts.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from itertools import pairwise
 from typing import Protocol
 
 import casadi as ca
@@ -70,7 +71,7 @@ class Relaxed:
             raise where.error("must not be empty")
         if any(e < 0 for e in schedule):
             raise where.error(f"ε must be ≥ 0, got {list(schedule)}")
-        if any(b > a for a, b in zip(schedule, schedule[1:])):
+        if any(b > a for a, b in pairwise(schedule)):
             raise where.error(f"ε must not increase along the schedule, got {list(schedule)}")
         if schedule[-1] != 0:
             raise where.error(f"must end at ε = 0 for a complementarity-exact result, got {list(schedule)}")
@@ -97,7 +98,7 @@ class Penalty:
             raise where.error("must not be empty")
         if any(r <= 0 for r in schedule):
             raise where.error(f"ρ must be > 0, got {list(schedule)}")
-        if any(b < a for a, b in zip(schedule, schedule[1:])):
+        if any(b < a for a, b in pairwise(schedule)):
             raise where.error(f"ρ must not decrease along the schedule, got {list(schedule)}")
 
 

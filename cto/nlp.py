@@ -9,12 +9,16 @@ unpacked by name, never by stride arithmetic.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import casadi as ca
 import numpy as np
 
 from cto.complementarity import Form
 from cto.robot import Robot
+
+if TYPE_CHECKING:
+    from cto.problem import Contact
 
 
 @dataclass(frozen=True)
@@ -63,7 +67,7 @@ class Layout:
         self.blocks[name] = block
         sym = ca.SX.sym(name, rows, cols)
         self._symbols.append(ca.vec(sym))
-        full = lambda x: np.broadcast_to(np.asarray(x, dtype=float), (rows, cols)) / scale_col  # noqa: E731
+        full = lambda x: np.broadcast_to(np.asarray(x, dtype=float), (rows, cols)) / scale_col
         self._lower.append(full(lower).ravel(order="F"))
         self._upper.append(full(upper).ravel(order="F"))
         self._guess.append(full(guess).ravel(order="F"))
@@ -115,7 +119,8 @@ class Vars:
     q, v: (n, N+1); u: (nu, N); h: (1, N) time steps (constants or variables);
     contact: per-contact variables by model name (nc, N); knot k's forces act over interval k.
     robot and gravity (3,) (m/s²) are there for kinds that need masses or kinematics (CoM,
-    cost of transport).
+    cost of transport); contacts (the problem's, in contact_names order: link, point, friction,
+    surface and geometry) for kinds that need contact geometry (force closure).
     """
 
     q: ca.SX
@@ -124,12 +129,14 @@ class Vars:
     h: ca.SX
     contact: dict[str, ca.SX]
     normal_velocity: ca.SX  # (nc, N) m/s, n·v of each contact at the end of each interval
+    contact_position: ca.SX  # (3 nc, N) m, world touching point of each contact at knots 1..N
     joint_names: list[str]
     actuator_names: list[str]
     contact_names: list[str]
     layout: Layout
     robot: Robot
     gravity: np.ndarray
+    contacts: tuple[Contact, ...] = ()
 
     @property
     def N(self) -> int:

@@ -67,7 +67,7 @@ def transcribe(problem: Problem) -> Nlp:
     alpha = layout.add("slack", n_pairs, N, lower=0.0, scale=g_scale)
     _boundary_bounds(problem, layout)
 
-    integ, dyn, G, H, normal_velocity = knot.map(N)(
+    integ, dyn, G, H, normal_velocity, contact_position = knot.map(N)(
         q[:, :-1], v[:, :-1], q[:, 1:], v[:, 1:], u, grid.h, *cvars.values(), lim_lo, lim_hi
     )
     p = ca.SX.sym(problem.form.parameter)
@@ -76,8 +76,8 @@ def transcribe(problem: Problem) -> Nlp:
     comp = problem.form.rows(scaled_alpha, scaled_H, p)
 
     x_vars = Vars(
-        q, v, u, grid.h, cvars, normal_velocity, robot.joint_names, problem.actuator_names, problem.contact_names,
-        layout, robot, problem.gravity,
+        q, v, u, grid.h, cvars, normal_velocity, contact_position, robot.joint_names, problem.actuator_names, problem.contact_names,
+        layout, robot, problem.gravity, contacts=problem.contacts,
     )
     built = [c.kind.build(x_vars, c.params) for c in problem.costs]
     cost_terms = [b.value for b in built]
@@ -141,7 +141,8 @@ def transcribe(problem: Problem) -> Nlp:
 
 def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tuple[ca.Function, list[PairInfo], np.ndarray, np.ndarray]:
     """The residuals, complementarity G and H of one interval, and each contact's normal
-    velocity n·v at the interval's end (m/s), as a CasADi Function."""
+    velocity n·v (m/s) and touching point (3 per contact, m) at the interval's end, as a
+    CasADi Function."""
     robot = problem.robot
     n, nu, nc, nl = robot.nv, len(problem.actuators), len(problem.contacts), len(problem.limits)
     qp, vp, qk, vk = (ca.SX.sym(s, n) for s in ("q_prev", "v_prev", "q", "v"))
@@ -152,7 +153,7 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
 
     kin = Kinematics(robot, qk, vk)
     tau_contact = ca.SX.zeros(n)
-    normal_velocity = []
+    normal_velocity, position = [], []
     pairs: list[Pair] = []
     infos: list[PairInfo] = []
     for i, c in enumerate(problem.contacts):
@@ -161,6 +162,7 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         f_W = problem.friction.force(frame, x_i)
         tau_contact += ca.gradient(ca.dot(frame.rel_velocity, f_W), vk)
         normal_velocity.append(ca.dot(frame.normal, frame.rel_velocity))
+        position.append(frame.point)
         for pair in problem.friction.pairs(frame, x_i, c.spec.friction):
             pairs.append(pair)
             infos.append(PairInfo(c.spec.name, pair.label))
@@ -185,7 +187,14 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     fn = ca.Function(
         "interval",
         [qp, vp, qk, vk, uk, hk, *cv.values(), lo, hi],
-        [integ, momentum / (force_scale * h_nominal), G, H, ca.vertcat(*normal_velocity) if normal_velocity else ca.SX(0, 1)],
+        [
+            integ,
+            momentum / (force_scale * h_nominal),
+            G,
+            H,
+            ca.vertcat(*normal_velocity) if normal_velocity else ca.SX(0, 1),
+            ca.vertcat(*position) if position else ca.SX(0, 1),
+        ],
     )
     return fn, infos, g_scale, h_scale
 
@@ -225,7 +234,7 @@ def _outputs_function(problem: Problem) -> ca.Function:
         tangential.append(problem.friction.tangential(frame, x_i))
         force.append(problem.friction.force(frame, x_i))
         point.append(frame.point)
-    cat = lambda xs, rows: ca.horzcat(*xs) if xs else ca.SX(rows, 0)  # noqa: E731
+    cat = lambda xs, rows: ca.horzcat(*xs) if xs else ca.SX(rows, 0)
     return ca.Function(
         "outputs",
         [q, v, *cv.values()],

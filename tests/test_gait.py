@@ -58,7 +58,7 @@ class Trajectory:
         q = layout.add("q", n, N + 1)
         v = layout.add("v", n, N + 1)
         u = layout.add("u", len(ACTUATED), N, scale=effort)
-        self.vars = Vars(q, v, u, h, {}, ca.SX(0, N), robot.joint_names, ACTUATED, [], layout, robot, GRAVITY)
+        self.vars = Vars(q, v, u, h, {}, ca.SX(0, N), ca.SX(0, N), robot.joint_names, ACTUATED, [], layout, robot, GRAVITY)
         rng = np.random.default_rng(11)
         self.values = {
             "h": rng.uniform(0.01, 0.05, (1, N)),

@@ -3,6 +3,9 @@
 from cto.constraints import (  # noqa: F401  (registration)
     com_height,
     com_velocity,
+    foot_placement,
+    force_cap,
+    force_closure,
     periodic,
     stride,
     symmetric,

@@ -1,0 +1,51 @@
+"""Walker solves (long: marked slow, run in CI): physics residuals, and is it walking?"""
+
+from __future__ import annotations
+
+import pytest
+from conftest import PROBLEMS
+
+from cto.gait import gait
+from cto.pipeline import Plan, plan
+
+FEET = {"left": ["toe_left", "heel_left"], "right": ["toe_right", "heel_right"]}
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def step() -> Plan:
+    return plan(PROBLEMS / "walker_step.yaml")
+
+
+def test_walker_from_the_step_guess_is_solved(step: Plan) -> None:
+    r = step.result
+    assert r.status == "solved", r.residuals
+    assert r.residuals is not None and r.residuals.worst() <= 1e-6
+
+
+def test_walker_from_the_step_guess_walks(step: Plan) -> None:
+    """One foot in stance while the other swings clear, then swaps: with the half-gait mirror,
+    each foot is both on the ground and in the air; no foot slides."""
+    g = gait(step.result, step.timeline, FEET)
+    assert g.stride >= 0.30 - 1e-9
+    assert g.alternates()
+    assert g.flight == 0.0
+    assert g.sliding_steps == 0
+    assert min(g.swing_clearance.values()) > 0.0
+    assert g.swing_clearance["left"] > 0.005  # the swinging foot lifts more than 5 mm
+
+
+def test_walker_energy_books_balance(step: Plan) -> None:
+    """The energy audit adds up: its discretisation term is the O(h²) rest, small against the
+    energy that flows (work done plus energy removed by the steps)."""
+    e = step.result.energy
+    flow = e["actuator_positive"] - e["actuator_negative"] + abs(e["contact_normal"]) + e["step_dissipation"]
+    assert abs(e["discretisation"]) <= 0.2 * flow
+
+
+def test_walker_from_the_stand_guess_converges() -> None:
+    """P3 exactly, from the straight-legged stand: no mode schedule, both feet down in the guess."""
+    p = plan(PROBLEMS / "walker.yaml")
+    assert p.result.status == "solved", p.result.residuals
+    x = p.result.q[p.result.joint("base_x")]
+    assert x[-1] - x[0] >= 0.30 - 1e-9
