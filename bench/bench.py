@@ -14,11 +14,11 @@ import statistics
 import time
 from pathlib import Path
 
+from cto.pipeline import bounds_violation, status
 from cto.problem import load
 from cto.solve import Solver, extract
 from cto.transcription import transcribe
 from cto.verify import verify
-from cto.pipeline import bounds_violation, status
 
 ROOT = Path(__file__).resolve().parent.parent
 

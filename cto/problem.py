@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-import cto.constraints  # noqa: F401  (registration)
-import cto.costs  # noqa: F401
+import cto.constraints  # registers the constraint kinds
+import cto.costs  # registers the cost kinds
 from cto.complementarity import FORMS, Form
 from cto.constraints.base import CONSTRAINTS, ConstraintBuild
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams

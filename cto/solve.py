@@ -257,7 +257,7 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
     knots = [np.hstack([np.zeros((nc, 1)), vals[name]]) for name in names]
     gap, slip, tangential, force, point = (np.array(o) for o in nlp.outputs.map(N + 1)(vals["q"], vals["v"], *knots))
     # mapped outputs are concatenated knot after knot: column k * nc + i is contact i at knot k
-    per_knot = lambda a, rows: a.reshape(rows, N + 1, nc).transpose(2, 0, 1)  # noqa: E731
+    per_knot = lambda a, rows: a.reshape(rows, N + 1, nc).transpose(2, 0, 1)
     force, point = per_knot(force, 3)[:, :, 1:], per_knot(point, 3)
     gap, slip, tangential = (per_knot(a, 1)[:, 0, :] for a in (gap, slip, tangential))
     costs = dict(zip(nlp.cost_names, np.array(nlp.cost_terms(x)).ravel().tolist()))

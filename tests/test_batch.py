@@ -8,9 +8,9 @@ from typing import Any
 
 import pytest
 import yaml
+from conftest import ROOT, brick_data
 from typer.testing import CliRunner
 
-from conftest import ROOT, brick_data
 from cto.batch import (
     SUMMARY_CSV,
     apply_overrides,

@@ -6,9 +6,9 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+from conftest import PROBLEMS, brick_data
 from typer.testing import CliRunner
 
-from conftest import PROBLEMS, brick_data
 from cto.cli import app
 from cto.io import read_record, read_topics
 

@@ -14,9 +14,8 @@ import pytest
 from mcap.reader import make_reader
 from mcap.writer import Writer
 
-import cto.io.mcap_write as mcap_write
 from cto.errors import ResultFileError
-from cto.io import RunRecord, read_record, read_topics, write_record
+from cto.io import RunRecord, mcap_write, read_record, read_topics, write_record
 from cto.modes import timeline
 from cto.result import Residuals, Result, StageStats
 

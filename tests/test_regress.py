@@ -8,9 +8,9 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from conftest import ROOT, brick_data
 from typer.testing import CliRunner
 
-from conftest import ROOT, brick_data
 from cto.cli import app
 from cto.errors import SpecError
 from cto.io import read_record

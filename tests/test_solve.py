@@ -8,8 +8,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
-
 from conftest import PROBLEMS, brick_data
+
 from cto.complementarity import FORMS
 from cto.modes import timeline
 from cto.pipeline import Plan, plan

@@ -7,9 +7,9 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import PROBLEMS, brick_data
 from typer.testing import CliRunner
 
-from conftest import PROBLEMS, brick_data
 from cto.cli import app
 
 runner = CliRunner()

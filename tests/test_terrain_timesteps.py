@@ -5,14 +5,14 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 import pytest
+from conftest import ROBOTS
 
 from cto.contacts.terrain import Block, TerrainParams, _block_distance, terrain_distance, terrain_frame
 from cto.nlp import Layout
+from cto.robot import Robot
 from cto.spec.model import ContactSpec
 from cto.symbolic import Kinematics
-from cto.robot import Robot
-from cto.timesteps import FreeCommonParams, FreeDurationParams, fixed, FixedParams, free_common, free_duration, paired
-from conftest import ROBOTS
+from cto.timesteps import FixedParams, FreeCommonParams, FreeDurationParams, fixed, free_common, free_duration, paired
 
 STEP = TerrainParams(name="step", blocks=(Block(x=(-10.0, 0.45), top=0.0), Block(x=(0.45, 10.0), top=0.10)))
 GAP = TerrainParams(name="gap", blocks=(Block(x=(-10.0, 0.10), top=0.0), Block(x=(0.25, 10.0), top=0.0)))

@@ -82,7 +82,7 @@ def ellipse_distance(
     d2 = (x - a * np.cos(s)) ** 2 + (z - b * np.sin(s)) ** 2
     i = int(np.argmin(d2))
     lo, hi = s[i] - 2 * np.pi / 4000, s[i] + 2 * np.pi / 4000
-    dist = lambda t: (x - a * np.cos(t)) ** 2 + (z - b * np.sin(t)) ** 2  # noqa: E731
+    dist = lambda t: (x - a * np.cos(t)) ** 2 + (z - b * np.sin(t)) ** 2
     ratio = (np.sqrt(5) - 1) / 2
     for _ in range(80):
         m1, m2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)

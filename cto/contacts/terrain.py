@@ -47,7 +47,7 @@ class TerrainParams(SurfaceParams):
     smoothing: float = field(default=0.002, metadata=check(exclusive_minimum=0.0))
 
 
-def _block_distance(b: Block, x: ca.SX | float, z: ca.SX | float, lib) -> ca.SX | float:  # noqa: ANN001
+def _block_distance(b: Block, x: ca.SX | float, z: ca.SX | float, lib) -> ca.SX | float:
     """Exact signed distance from (x, z) to a block; ``lib`` is casadi or numpy."""
     cx, hx = 0.5 * (b.x[0] + b.x[1]), 0.5 * (b.x[1] - b.x[0])
     cz, hz = 0.5 * (b.top + b.bottom), 0.5 * (b.top - b.bottom)

@@ -14,6 +14,7 @@ from cto.nlp import Vars
 from cto.registry import Registry
 from cto.spec.parse import check
 
+
 @dataclass(frozen=True)
 class CostTerm:
     """A cost's value and, for costs that add variables of their own (work slacks), the rows

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import casadi as ca
 
 from cto.costs.base import COSTS, CostParams, CostTerm
