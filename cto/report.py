@@ -12,6 +12,14 @@ from cto.problem import Problem
 from cto.result import Result
 from cto.verify import TOLERANCE
 
+IPOPT_SHORT = {
+    "Solve_Succeeded": "ok",
+    "Solved_To_Acceptable_Level": "acceptable",
+    "Maximum_Iterations_Exceeded": "max iter",
+    "Restoration_Failed": "restoration failed",
+    "Infeasible_Problem_Detected": "infeasible",
+    "Error_In_Step_Computation": "step error",
+}
 STATUS_STYLE = {"solved": "bold green", "inaccurate": "bold yellow", "not_converged": "bold red"}
 MODE_STYLE = {
     "open": "white",
@@ -51,11 +59,20 @@ def result_summary(result: Result) -> Group:
     head.add_row("duration", f"{result.t[-1]:.4g} s over {result.N} steps")
     head.add_row("iterations", f"{result.iterations} Ipopt iterations")
     head.add_row("time", f"build {result.build_time:.3f} s, solve {result.solve_time:.3f} s")
-    stages = Table("stage", "parameter", "iterations", "status", "objective", "max |αH|", "wall s", title="schedule", title_justify="left")
+    stages = Table(
+        "#", "ε or ρ", "method", "iter", "Ipopt", "objective", "max|αH|", "s",
+        title="schedule", title_justify="left",
+    )
     for i, s in enumerate(result.stages):
         stages.add_row(
-            str(i + 1), f"{s.parameter:.1e}", str(s.iterations), Text(s.status, style="green" if s.success else "red"),
-            f"{s.objective:.6g}", f"{s.complementarity:.1e}", f"{s.wall_time:.3f}",
+            str(i + 1),
+            f"{s.parameter:.1e}",
+            s.method,
+            str(s.iterations),
+            Text(IPOPT_SHORT.get(s.status, s.status), style="green" if s.success else "red"),
+            f"{s.objective:.6g}",
+            f"{s.complementarity:.1e}",
+            f"{s.wall_time:.3f}",
         )
     parts: list[Table] = [head, stages]
     if result.residuals is not None:
