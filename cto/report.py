@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+from dataclasses import fields
+
 from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
+from cto.energy import EnergyAudit
 from cto.modes import Timeline
 from cto.nlp import Nlp
 from cto.problem import Problem
@@ -90,8 +93,8 @@ def result_summary(result: Result) -> Group:
         parts.append(res)
     if result.energy:
         e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE = work − step dissipation + discretisation", title_justify="left")
-        for name, value in result.energy.items():
-            e.add_row(name.replace("_", " "), f"{value:.4g}")
+        for name in (f.name for f in fields(EnergyAudit)):
+            e.add_row(name.replace("_", " "), f"{result.energy[name]:.4g}")
         parts.append(e)
     return Group(*parts)
 
