@@ -78,9 +78,16 @@ def contact_point(kin: Kinematics, contact: ContactSpec) -> ca.SX:
     return kin.point_position(contact.link, np.asarray(contact.point))
 
 
-def relative_velocity(kin: Kinematics, contact: ContactSpec, params: SurfaceParams, p_W: ca.SX, c_W: ca.SX) -> ca.SX:
-    """Velocity of the contact link's material point at ``p_W`` minus the surface's at ``c_W``."""
-    v = kin.material_velocity(contact.link, p_W)
-    if params.link is None:
-        return v
-    return v - kin.material_velocity(params.link, c_W)
+def sphere_frame(
+    kin: Kinematics, contact: ContactSpec, params: SurfaceParams, center: ca.SX, distance: ca.SX, normal: ca.SX
+) -> ContactFrame:
+    """The frame of a contact sphere (radius 0: a point) whose centre lies at signed ``distance``
+    from the surface along the unit ``normal``: the touching point is the sphere's lowest point,
+    and the surface point under it is where the equal and opposite force acts."""
+    touch = center - contact.radius * normal
+    phi = distance - contact.radius
+    below = touch - phi * normal
+    v = kin.material_velocity(contact.link, touch)
+    if params.link is not None:
+        v = v - kin.material_velocity(params.link, below)
+    return ContactFrame(phi=phi, normal=normal, point=touch, rel_velocity=v)

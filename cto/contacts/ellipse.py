@@ -21,7 +21,7 @@ from cto.contacts.base import (
     Geometry,
     SurfaceParams,
     contact_point,
-    relative_velocity,
+    sphere_frame,
     surface_pose,
 )
 from cto.spec.model import ContactSpec
@@ -59,15 +59,7 @@ def ellipse_frame(kin: Kinematics, contact: ContactSpec, params: EllipseParams) 
     on_ellipse = ca.vertcat(a * ca.cos(s), 0, b * ca.sin(s))
     n_local = ca.vertcat(b * ca.cos(s), 0, a * ca.sin(s))
     n_local = n_local / ca.norm_2(n_local)
-    n = R @ n_local
-    phi = ca.dot(n_local, local - on_ellipse) - contact.radius
-    touch = tip - contact.radius * n
-    return ContactFrame(
-        phi=phi,
-        normal=n,
-        point=touch,
-        rel_velocity=relative_velocity(kin, contact, params, touch, center + R @ on_ellipse),
-    )
+    return sphere_frame(kin, contact, params, tip, ca.dot(n_local, local - on_ellipse), R @ n_local)
 
 
 def ellipse_distance(

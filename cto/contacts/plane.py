@@ -13,7 +13,7 @@ from cto.contacts.base import (
     Geometry,
     SurfaceParams,
     contact_point,
-    relative_velocity,
+    sphere_frame,
     surface_pose,
 )
 from cto.spec.model import ContactSpec
@@ -32,10 +32,7 @@ def plane_frame(kin: Kinematics, contact: ContactSpec, params: PlaneParams) -> C
     n = R @ ca.DM(n_local)
     origin = p + R @ ca.DM(params.point)
     center = contact_point(kin, contact)
-    phi = ca.dot(n, center - origin) - contact.radius
-    touch = center - contact.radius * n
-    below = touch - phi * n
-    return ContactFrame(phi=phi, normal=n, point=touch, rel_velocity=relative_velocity(kin, contact, params, touch, below))
+    return sphere_frame(kin, contact, params, center, ca.dot(n, center - origin), n)
 
 
 def plane_distance(

@@ -24,7 +24,7 @@ from cto.contacts.base import (
     Geometry,
     SurfaceParams,
     contact_point,
-    relative_velocity,
+    sphere_frame,
     surface_pose,
 )
 from cto.spec.model import ContactSpec
@@ -69,11 +69,7 @@ def terrain_frame(kin: Kinematics, contact: ContactSpec, params: TerrainParams) 
     grad = ca.gradient(soft, sym)
     distance = ca.Function("terrain", [sym], [soft, grad / ca.norm_2(grad)])
     phi_center, n_local = distance(local)
-    n = R @ n_local
-    touch = center - contact.radius * n
-    phi = phi_center - contact.radius
-    below = touch - phi * n
-    return ContactFrame(phi=phi, normal=n, point=touch, rel_velocity=relative_velocity(kin, contact, params, touch, below))
+    return sphere_frame(kin, contact, params, center, phi_center, R @ n_local)
 
 
 def terrain_distance(

@@ -1,0 +1,83 @@
+# Seed Fig. 9: one step of the walker up a 10 cm step. Same robot and contacts as walker.yaml
+# (P3); the terrain is two solid blocks with a riser at x = 0.33 m (between the stance toe at
+# 0.25 m and where the swing heel lands), and the half-gait symmetry holds with the base 10 cm
+# higher at the end. The swing foot must clear the riser's edge; the signed distance to the
+# terrain is exact around it (cto/contacts/terrain.py), so it cannot pass through. The stride is
+# kept within [0.30, 0.60] m and floor work counts in the cost of transport (contact_work), so
+# the optimum cannot buy its climb with the end-of-step contact loophole (see README).
+# What cto finds (README, "Locomotion"): not a walk but a bounding leap up the step: push-off
+# from the right foot, a flight phase, landing on the left foot on the step, stride 0.60 m.
+name: walker_step_up
+description: The walker steps up 10 cm (seed Fig. 9).
+
+robot:
+  urdf: ../robots/walker.urdf
+  actuators:
+    - {joint: hip_left,    effort: 50.0}
+    - {joint: knee_left,   effort: 50.0}
+    - {joint: ankle_left,  effort: 50.0}
+    - {joint: hip_right,   effort: 50.0}
+    - {joint: knee_right,  effort: 50.0}
+    - {joint: ankle_right, effort: 50.0}
+
+environment:
+  gravity: [0.0, 0.0, -9.81]
+  surfaces:
+    - name: ground
+      kind: terrain
+      blocks:
+        - {x: [-10.0, 0.33], top: 0.0}    # lower floor
+        - {x: [0.33, 10.0], top: 0.10}    # the step: riser at x = 0.33 m, 10 cm high
+
+contacts:                              # toe 0.10 m ahead of, heel 0.05 m behind the ankle, on the sole
+  - {name: toe_left,   link: toe_left,   surface: ground, friction: 1.0}
+  - {name: heel_left,  link: heel_left,  surface: ground, friction: 1.0}
+  - {name: toe_right,  link: toe_right,  surface: ground, friction: 1.0}
+  - {name: heel_right, link: heel_right, surface: ground, friction: 1.0}
+
+joint_limits:                          # URDF limits as complementarity (eqs. 17-19)
+  source: urdf
+  joints: [hip_left, knee_left, ankle_left, hip_right, knee_right, ankle_right]
+
+horizon:
+  steps: 30
+  time_step: {kind: free_common, h_min: 0.01, h_max: 0.05, guess: 0.03}
+
+initial:
+  q: {base_x: 0.0}
+
+constraints:
+  - kind: symmetric                    # x_N = mirror(x_0): left and right legs swapped (eq. 39)
+    pairs: [[hip_left, hip_right], [knee_left, knee_right], [ankle_left, ankle_right]]
+    exclude: {q: [base_x, base_z]}     # x advances; z rises by the step height (below)
+  - {kind: periodic, q: [base_z], v: [], offset: {base_z: 0.10}}   # 10 cm higher at the end
+  - {kind: stride, joint: base_x, min: 0.30, max: 0.60}
+
+costs:
+  - {kind: cost_of_transport, distance: base_x, contact_work: true}   # floor work counts as energy in (see cto/costs/transport.py)
+
+initial_guess:                         # the "step" guess, rising 10 cm, with a higher swing
+  kind: interpolate
+  states:
+    - knot: 0
+      q: {base_x: 0.0000, base_z: 0.8765, base_pitch: 0.0000, hip_left: 0.1795, knee_left: -0.0000, ankle_left: -0.1795, hip_right: -0.1795, knee_right: 0.0000, ankle_right: 0.1795}
+    - knot: 3
+      q: {base_x: 0.0300, base_z: 0.8914, base_pitch: 0.0000, hip_left: 0.0200, knee_left: -0.2781, ankle_left: 0.2581, hip_right: -0.1433, knee_right: 0.0000, ankle_right: 0.1433}
+    - knot: 6
+      q: {base_x: 0.0600, base_z: 0.9052, base_pitch: 0.0000, hip_left: -0.1274, knee_left: -0.5290, ankle_left: 0.6564, hip_right: -0.1073, knee_right: 0.0000, ankle_right: 0.1073}
+    - knot: 9
+      q: {base_x: 0.0900, base_z: 0.9179, base_pitch: 0.0000, hip_left: -0.2518, knee_left: -0.7281, ankle_left: 0.8000, hip_right: -0.0715, knee_right: 0.0000, ankle_right: 0.0715}
+    - knot: 12
+      q: {base_x: 0.1200, base_z: 0.9295, base_pitch: 0.0000, hip_left: -0.3445, knee_left: -0.8560, ankle_left: 0.8000, hip_right: -0.0357, knee_right: 0.0000, ankle_right: 0.0357}
+    - knot: 15
+      q: {base_x: 0.1500, base_z: 0.9400, base_pitch: 0.0000, hip_left: -0.4000, knee_left: -0.9000, ankle_left: 0.8000, hip_right: 0.0000, knee_right: 0.0000, ankle_right: -0.0000}
+    - knot: 18
+      q: {base_x: 0.1800, base_z: 0.9495, base_pitch: 0.0000, hip_left: -0.4163, knee_left: -0.8560, ankle_left: 0.8000, hip_right: 0.0357, knee_right: 0.0000, ankle_right: -0.0357}
+    - knot: 21
+      q: {base_x: 0.2100, base_z: 0.9579, base_pitch: 0.0000, hip_left: -0.3954, knee_left: -0.7281, ankle_left: 0.8000, hip_right: 0.0715, knee_right: 0.0000, ankle_right: -0.0715}
+    - knot: 24
+      q: {base_x: 0.2400, base_z: 0.9652, base_pitch: 0.0000, hip_left: -0.3428, knee_left: -0.5290, ankle_left: 0.8000, hip_right: 0.1073, knee_right: 0.0000, ankle_right: -0.1073}
+    - knot: 27
+      q: {base_x: 0.2700, base_z: 0.9714, base_pitch: 0.0000, hip_left: -0.2672, knee_left: -0.2781, ankle_left: 0.5453, hip_right: 0.1433, knee_right: 0.0000, ankle_right: -0.1433}
+    - knot: 30
+      q: {base_x: 0.3000, base_z: 0.9765, base_pitch: 0.0000, hip_left: -0.1795, knee_left: -0.0000, ankle_left: 0.1795, hip_right: 0.1795, knee_right: 0.0000, ankle_right: -0.1795}
