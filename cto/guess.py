@@ -116,7 +116,14 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
     q = result.q.copy()
     for j, dq in p.shift.items():
         q[x.joint_names.index(j)] += dq
-    return {"q": q, "v": result.v, "u": result.u, "normal": result.normal_force}
+    return {
+        "q": q,
+        "v": result.v,
+        "u": result.u,
+        "limit_lower": result.limit_lower,
+        "limit_upper": result.limit_upper,
+        **result.extras,  # the friction model's variables by name
+    }
 
 
 def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:

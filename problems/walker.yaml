@@ -52,6 +52,10 @@ constraints:
 costs:
   - {kind: cost_of_transport, distance: base_x}   # (1/(m g d)) sum_k h_k sum_i |qdot_ki u_ki|
 
+complementarity:                       # P3 leaves the schedule open; from the stand guess this one
+  form: relaxed                        # solves in ~8 s here, the default [1e-2, 1e-3, 0] in ~26 s
+  schedule: [1.0e-3, 0.0]
+
 initial_guess:                         # "stand": straight legs, soles on the floor, moved 0.30 m
   kind: interpolate
   states:

@@ -130,3 +130,31 @@ def test_penalty_form_solves_the_brick(write_problem: Callable) -> None:
     r = plan(write_problem(data)).result
     assert r.residuals is not None and r.residuals.complementarity <= 1e-6
     assert r.status == "solved"
+
+
+def test_a_previous_result_is_a_warm_initial_guess(tmp_path: Path, write_problem: Callable) -> None:
+    """Started from a solved brick's MCAP (all variables, forces included) with a short schedule,
+    the same problem needs fewer iterations and finds the same optimum."""
+    from cto.io import write_record
+
+    first = plan(PROBLEMS / "brick.yaml")
+    write_record(tmp_path / "brick.mcap", first.record())
+    data = brick_data()
+    data["initial_guess"] = {"kind": "result", "file": str(tmp_path / "brick.mcap")}
+    data["complementarity"]["schedule"] = [1e-3, 0.0]
+    again = plan(write_problem(data)).result
+    assert again.status == "solved"
+    assert again.objective == pytest.approx(first.result.objective, rel=1e-6)
+    assert again.iterations < first.result.iterations
+
+
+def test_a_result_of_another_shape_is_rejected(tmp_path: Path, write_problem: Callable) -> None:
+    from cto.errors import CtoError
+    from cto.io import write_record
+
+    write_record(tmp_path / "brick.mcap", plan(PROBLEMS / "brick.yaml").record())
+    data = brick_data()
+    data["horizon"]["steps"] = 10
+    data["initial_guess"] = {"kind": "result", "file": str(tmp_path / "brick.mcap")}
+    with pytest.raises(CtoError, match="does not match the problem"):
+        plan(write_problem(data))
