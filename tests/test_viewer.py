@@ -41,8 +41,10 @@ NEEDS = {
     f"{CACHE}/node_modules/puppeteer-core": (CACHE / "node_modules/puppeteer-core").is_dir(),
 }
 if not all(NEEDS.values()):
-    pytest.skip(f"run tests/viewer/setup.sh first (missing: {', '.join(k for k, ok in NEEDS.items() if not ok)})",
-                allow_module_level=True)
+    missing = f"run tests/viewer/setup.sh first (missing: {', '.join(k for k, ok in NEEDS.items() if not ok)})"
+    if os.environ.get("CTO_VIEWER_REQUIRED"):  # CI: a missing viewer is a failure, not a skip
+        raise RuntimeError(missing)
+    pytest.skip(missing, allow_module_level=True)
 KNOT = 1  # the seek position: the finger pushes on the ellipse (the largest force)
 
 
