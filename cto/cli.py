@@ -449,6 +449,97 @@ def _print_batch_table(name: str, paths: list[str], variants: tuple, outcomes: l
     out.print(table)
 
 
+@app.command()
+def replay(
+    result_file: Annotated[Path, typer.Argument(help="Result MCAP written by `cto solve`.")],
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Replay MCAP (default: <result stem>_replay.mcap).")
+    ] = None,
+    rate: Annotated[
+        float, typer.Option("--rate", min=1.0, help="Display rate of the resampled trajectories (Hz).")
+    ] = 60.0,
+    serve: Annotated[
+        bool, typer.Option("--serve", help="Then stream it live to Foxglove (WebSocket on 127.0.0.1); Ctrl-C stops.")
+    ] = False,
+    loop: Annotated[bool, typer.Option("--loop", help="With --serve: play it again and again.")] = False,
+    speed: Annotated[
+        float, typer.Option("--speed", min=0.01, help="With --serve: playback speed, 1 = real time.")
+    ] = 1.0,
+    port: Annotated[
+        int, typer.Option("--port", min=0, max=65535, help="With --serve: WebSocket port (0: any free one).")
+    ] = 8765,
+    debug: Debug = False,
+) -> None:
+    """Re-simulate a result's inputs with a time-stepping rigid-contact simulator (an LCP per step,
+    Lemke's method): one step from every planned state and an open-loop rollout from the first.
+
+    Prints the deviation per step and writes the planned and the simulated robot overlaid (frames
+    plan/... and sim/...). A step is flagged when its one-step velocity error exceeds what a 5 %
+    error of the actuator bounds and of the weight would cause (ratio > 1); the rollout is shown
+    but does not decide. Exit status: 0 consistent, 1 a step flagged, 2 missing or bad result file.
+    """
+    import math
+
+    from rich import box
+    from rich.table import Table
+
+    from cto.io import read_record
+    from cto.io.replay_write import replay_messages, write_replay
+    from cto.io.serve import serve as stream
+    from cto.sim.replay import RATIO_LIMIT, problem_of
+    from cto.sim.replay import replay as simulate
+
+    try:
+        record = read_record(result_file)
+        checked = simulate(problem_of(record), record.result)
+        target = output or Path(f"{result_file.stem}_replay.mcap")
+        write_replay(target, record, checked, rate=rate)
+    except CtoError as e:
+        raise _fail(e, debug) from None
+
+    def show(x: float) -> str:
+        return "—" if math.isnan(x) else f"{x:.1e}"
+
+    N = record.result.N
+    title = f"{record.result.problem}: simulated vs planned (∞-norms, m or rad, m/s or rad/s)"
+    table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True, title=title, title_justify="left")
+    for column in ("step", "t s", "one-step Δq", "Δv", "ratio", "rollout Δq", "Δv", ""):
+        table.add_column(column, justify="right")
+    for k in range(N):
+        flag = bool(checked.flagged[k])
+        table.add_row(
+            str(k + 1),
+            f"{checked.t[k + 1]:.3f}",
+            show(checked.one_step_position[k]),
+            show(checked.one_step_velocity[k]),
+            Text(show(checked.ratio[k]), style="bold red" if flag else ""),
+            show(checked.rollout_position[k + 1]),
+            show(checked.rollout_velocity[k + 1]),
+            Text("flagged", style="red") if flag else "",
+        )
+    out.print(table)
+    flagged = ", ".join(str(k + 1) for k in range(N) if checked.flagged[k])
+    verdict = "[green]consistent[/]" if checked.consistent else f"[red]flagged[/] (steps {flagged})"
+    out.print(
+        f"{verdict}: max one-step ratio {max(checked.ratio):.2g} (limit {RATIO_LIMIT:g}); rollout "
+        f"{checked.rollout_steps}/{N} steps, final Δq {show(checked.rollout_position[-1])}",
+        soft_wrap=True,
+    )
+    out.print(f"wrote {target}", markup=False, soft_wrap=True)
+    if serve:
+        from foxglove import Context
+
+        try:
+            ctx = Context()
+            messages = replay_messages(ctx, record, checked, rate=rate)
+            stream(ctx, messages, port=port, speed=speed, loop=loop,
+                   on_start=lambda url: err.print(f"serving on {url} (Ctrl-C stops)", markup=False, soft_wrap=True))
+        except CtoError as e:
+            raise _fail(e, debug) from None
+        err.print("stopped")
+    raise typer.Exit(EXIT_SOLVED if checked.consistent else EXIT_NOT_SOLVED)
+
+
 def main() -> None:  # pragma: no cover - console entry point
     app(prog_name="cto")
 

@@ -117,19 +117,21 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
     ]
 
 
-def link_poses(record: RunRecord) -> Poses:
-    """World pose of every link at every knot, from the record's URDF and q (matched by joint name)."""
+def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
+    """World pose of every link at every knot, from the record's URDF and q (matched by joint name).
+    ``q``: other configurations (rows as ``result.q``, any number of columns) to pose instead."""
     with TemporaryDirectory() as tmp:
         path = Path(tmp) / Path(record.urdf_name).name
         path.write_text(record.urdf_text)
         robot = Robot(path)
     result = record.result
+    q = result.q if q is None else q
     rows = [result.joint(j.name) for j in robot.joints]
     data = robot.model.createData()
     frames = {link.name: robot.link_frame_id(link.name) for link in robot.links if link.name != WORLD}
     poses: Poses = {name: [] for name in frames}
-    for k in range(result.N + 1):
-        pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(result.q[rows, k]))
+    for k in range(q.shape[1]):
+        pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(q[rows, k]))
         for name, frame in frames.items():
             poses[name].append(data.oMf[frame].copy())
     return poses
@@ -195,8 +197,10 @@ def _tf_messages(ctx: Context, poses: Poses, times: list[int]) -> list[Logged]:
     ]
 
 
-def _robot_entities(urdf: yourdfpy.urdf.Robot, mesh_dir: Path | None) -> Iterator[SceneEntity]:
-    """One frame-locked entity per link with visual geometry."""
+def _robot_entities(urdf: yourdfpy.urdf.Robot, mesh_dir: Path | None, *, prefix: str = "",
+                    color: tuple[float, float, float, float] | None = None) -> Iterator[SceneEntity]:
+    """One frame-locked entity per link with visual geometry; ``prefix`` goes before every frame
+    and id, ``color`` (RGBA) replaces every visual's colour."""
     materials = {m.name: m.color.rgba for m in urdf.materials if m.color is not None}
     for link in urdf.links:
         shapes: dict[str, list[Any]] = {"cubes": [], "cylinders": [], "spheres": [], "models": []}
@@ -205,12 +209,14 @@ def _robot_entities(urdf: yourdfpy.urdf.Robot, mesh_dir: Path | None) -> Iterato
             rgba = _DEFAULT_COLOR
             if material is not None:
                 rgba = material.color.rgba if material.color is not None else materials.get(material.name, rgba)
+            rgba = rgba if color is None else color
             origin = np.eye(4) if visual.origin is None else visual.origin
             shape = _shape(visual.geometry, _pose(origin[:3, :3], origin[:3, 3]), _color(rgba), mesh_dir)
             if shape is not None:
                 shapes[shape[0]].append(shape[1])
         if any(shapes.values()):
-            yield SceneEntity(timestamp=_timestamp(0), frame_id=link.name, id=link.name, frame_locked=True, **shapes)
+            yield SceneEntity(timestamp=_timestamp(0), frame_id=_prefixed(prefix, link.name), id=prefix + link.name,
+                              frame_locked=True, **shapes)
 
 
 def _shape(geometry: yourdfpy.urdf.Geometry, pose: Pose, color: Color, mesh_dir: Path | None) -> tuple[str, Any] | None:
@@ -253,17 +259,23 @@ def _glb_bytes(mesh: trimesh.Trimesh) -> bytes:
     return bytes(mesh.export(file_type="glb"))
 
 
+def _prefixed(prefix: str, frame: str) -> str:
+    """A link's frame under ``prefix``; the fixed frame ``world`` is shared."""
+    return frame if frame == WORLD else prefix + frame
+
+
 def _surface_frame(params: SurfaceParams, poses: Poses, k: int) -> pin.SE3:
     return pin.SE3.Identity() if params.link is None or params.link == WORLD else poses[params.link][k]
 
 
-def _surface_entity(params: SurfaceParams, record: RunRecord, poses: Poses) -> SceneEntity | None:
-    """A surface drawn in the frame it is defined in (None for a kind without a drawing)."""
+def _surface_entity(params: SurfaceParams, record: RunRecord, poses: Poses, *, prefix: str = "") -> SceneEntity | None:
+    """A surface drawn in the frame it is defined in (None for a kind without a drawing); ``prefix``
+    goes before the id and a link frame."""
     draw = _SURFACES.get(type(params))
     if draw is None:
         return None
-    frame = WORLD if params.link is None else params.link
-    return SceneEntity(timestamp=_timestamp(0), frame_id=frame, id=params.name, frame_locked=True,
+    frame = _prefixed(prefix, WORLD if params.link is None else params.link)
+    return SceneEntity(timestamp=_timestamp(0), frame_id=frame, id=prefix + params.name, frame_locked=True,
                        **draw(params, record, poses))
 
 

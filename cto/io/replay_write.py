@@ -1,0 +1,227 @@
+"""The replay file: the planned and the simulated robot overlaid, resampled for smooth playback.
+
+Both trajectories are resampled at ``rate`` Hz from t[0] to t[N] (the last knot always
+included) by linear interpolation of q between knots; the rollout holds its last state after
+a failed step. The messages are built by :func:`replay_messages`, shared by the file writer
+and the live server (:mod:`cto.io.serve`), which stamps them with its own clock.
+
+| topic | schema (encoding) | content | published |
+| --- | --- | --- | --- |
+| `/tf` | `foxglove.FrameTransforms` (protobuf) | world → `plan/<link>` and world → `sim/<link>` for every link | every resampled time |
+| `/scene/plan_robot` | `foxglove.SceneUpdate` (protobuf) | the robot's visuals in the `plan/` frames, URDF colours | once, t = 0 |
+| `/scene/sim_robot` | `foxglove.SceneUpdate` (protobuf) | the same in the `sim/` frames, tinted ``SIM_COLOR`` | once, t = 0 |
+| `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | surfaces as in :mod:`cto.io.scene`; one carried by a link is drawn on both robots (ids `plan/<name>`, `sim/<name>`) | once, t = 0 |
+| `/replay/state` | `cto.ReplayState` (json) | `t` (s); `plan`, `sim`: {joint: q} | every resampled time |
+| `/replay/deviation` | `cto.ReplayDeviation` (json) | `k`, `t`; `one_step` {position, velocity, ratio} of the step ending at knot k; `rollout` {position, velocity} at knot k; `flagged`. Errors are ∞-norms (m or rad, m/s or rad/s), left out where the simulator has no state (a failed LCP); all 0 at k = 0 | every knot |
+
+Metadata ``cto.replay`` (strings): problem_name, problem_sha256, rate, consistent, flagged
+(JSON list of steps), max_ratio, ratio_limit, force_fraction, rollout_steps. Log times are
+trajectory time in ns and every message timestamp equals its log time.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import os
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import foxglove
+import numpy as np
+import yourdfpy
+from foxglove import Channel, Context
+from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
+from foxglove.mcap import MCAPCompression, MCAPWriteOptions
+from foxglove.messages import FrameTransform, FrameTransforms, SceneUpdate
+
+from cto.io.record import RunRecord
+from cto.io.scene import (
+    ENVIRONMENT_TOPIC,
+    TF_TOPIC,
+    WORLD,
+    Poses,
+    _quaternion,
+    _robot_entities,
+    _surface_entity,
+    _timestamp,
+    _vector,
+    link_poses,
+    surfaces,
+)
+from cto.sim.replay import FORCE_FRACTION, RATIO_LIMIT, Replay
+
+METADATA = "cto.replay"
+PLAN_PREFIX, SIM_PREFIX = "plan/", "sim/"
+PLAN_ROBOT_TOPIC, SIM_ROBOT_TOPIC = "/scene/plan_robot", "/scene/sim_robot"
+STATE_TOPIC, DEVIATION_TOPIC = "/replay/state", "/replay/deviation"
+SIM_COLOR = (0.2, 0.55, 1.0, 0.55)  # RGBA, translucent blue over the planned robot
+_OPTIONS = MCAPWriteOptions(compression=MCAPCompression.Zstd)
+_NUMBER = {"type": "number"}
+
+
+@dataclass(frozen=True)
+class ReplayMessage:
+    """One message: ``time`` (ns of trajectory time) and ``build(stamp_ns)``, the message
+    stamped with a given time. ``static``: scene set-up at time 0, resent by a live server."""
+
+    time: int
+    channel: Any
+    build: Callable[[int], Any]
+    static: bool = False
+
+
+def write_replay(path: Path, record: RunRecord, replay: Replay, *, rate: float = 60.0,
+                 mesh_dir: Path | None = None) -> None:
+    """Write the replay MCAP atomically (a temporary file beside ``path`` renamed into place)."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
+    try:
+        ctx = Context()
+        with foxglove.open_mcap(tmp, context=ctx, writer_options=_OPTIONS) as writer:
+            writer.write_metadata(METADATA, _metadata(record, replay, rate))
+            for m in replay_messages(ctx, record, replay, rate=rate, mesh_dir=mesh_dir):
+                m.channel.log(m.build(m.time), log_time=m.time)
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def resample_times(t: np.ndarray, rate: float) -> np.ndarray:
+    """t[0], t[0] + 1/rate, … up to t[N], with t[N] itself always the last sample (s)."""
+    count = math.floor((t[-1] - t[0]) * rate + 1e-9)
+    times = t[0] + np.arange(count + 1) / rate
+    return times if times[-1] >= t[-1] - 1e-12 else np.append(times, t[-1])
+
+
+def resample(t: np.ndarray, q: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """q (nq, N+1) at knot times t, linearly interpolated at ``times``; columns with NaN (a
+    stopped rollout) are dropped, so the last finite state is held."""
+    valid = np.all(np.isfinite(q), axis=0)
+    return np.array([np.interp(times, t[valid], row[valid]) for row in q]).reshape(len(q), len(times))
+
+
+def replay_messages(ctx: Context, record: RunRecord, replay: Replay, *, rate: float,
+                    mesh_dir: Path | None = None) -> list[ReplayMessage]:
+    """Every message of the replay in time order (static ones first)."""
+    times = resample_times(replay.t, rate)
+    plan_q = resample(replay.t, record.result.q, times)
+    sim_q = resample(replay.t, replay.rollout_q, times)
+    ns = [round(float(t) * 1e9) for t in times]
+    urdf = yourdfpy.URDF.load(io.StringIO(record.urdf_text), build_scene_graph=False, load_meshes=False).robot
+    knot_poses = link_poses(record)
+
+    environment = [
+        e for params in surfaces(record)
+        for prefix in ((PLAN_PREFIX, SIM_PREFIX) if params.link not in (None, WORLD) else ("",))
+        if (e := _surface_entity(params, record, knot_poses, prefix=prefix))
+    ]
+    static = [
+        _scene(ctx, PLAN_ROBOT_TOPIC, list(_robot_entities(urdf, mesh_dir, prefix=PLAN_PREFIX))),
+        _scene(ctx, SIM_ROBOT_TOPIC, list(_robot_entities(urdf, mesh_dir, prefix=SIM_PREFIX, color=SIM_COLOR))),
+        _scene(ctx, ENVIRONMENT_TOPIC, environment),
+    ]
+    timed = [
+        *_tf_messages(ctx, link_poses(record, plan_q), link_poses(record, sim_q), ns),
+        *_state_messages(ctx, replay.joint_names, times, plan_q, sim_q, ns),
+        *_deviation_messages(ctx, replay),
+    ]
+    return static + sorted(timed, key=lambda m: m.time)
+
+
+def _scene(ctx: Context, topic: str, entities: list[Any]) -> ReplayMessage:
+    """A static SceneUpdate of ``entities`` at time 0."""
+    update = SceneUpdate(entities=entities)
+    return ReplayMessage(0, SceneUpdateChannel(topic, context=ctx), lambda _: update, static=True)
+
+
+def _tf_messages(ctx: Context, plan: Poses, sim: Poses, ns: list[int]) -> list[ReplayMessage]:
+    """``/tf``: world → plan/<link> and world → sim/<link> at every resampled time."""
+    channel = FrameTransformsChannel(TF_TOPIC, context=ctx)
+
+    def build(i: int) -> Callable[[int], FrameTransforms]:
+        def message(stamp: int) -> FrameTransforms:
+            return FrameTransforms(transforms=[
+                FrameTransform(timestamp=_timestamp(stamp), parent_frame_id=WORLD, child_frame_id=prefix + name,
+                               translation=_vector(p[i].translation), rotation=_quaternion(p[i].rotation))
+                for prefix, poses in ((PLAN_PREFIX, plan), (SIM_PREFIX, sim)) for name, p in poses.items()
+            ])
+        return message
+
+    return [ReplayMessage(t, channel, build(i)) for i, t in enumerate(ns)]
+
+
+def _state_messages(ctx: Context, joints: list[str], times: np.ndarray, plan_q: np.ndarray, sim_q: np.ndarray,
+                    ns: list[int]) -> list[ReplayMessage]:
+    """``/replay/state``: both robots' joint positions at every resampled time."""
+    named = {"type": "object", "properties": {j: _NUMBER for j in joints}, "required": joints}
+    schema = {"title": "cto.ReplayState", "type": "object", "properties": {"t": _NUMBER, "plan": named, "sim": named},
+              "required": ["t", "plan", "sim"]}
+    channel = Channel(STATE_TOPIC, schema=schema, context=ctx)
+    out = []
+    for i, t in enumerate(ns):
+        message = {"t": float(times[i]), "plan": dict(zip(joints, map(float, plan_q[:, i]), strict=True)),
+                   "sim": dict(zip(joints, map(float, sim_q[:, i]), strict=True))}
+        out.append(ReplayMessage(t, channel, lambda _, m=message: m))
+    return out
+
+
+def _deviation_messages(ctx: Context, replay: Replay) -> list[ReplayMessage]:
+    """``/replay/deviation``: per knot, the one-step check of the step ending there and the rollout's error."""
+    schema = {
+        "title": "cto.ReplayDeviation",
+        "type": "object",
+        "properties": {"k": {"type": "integer"}, "t": _NUMBER, "one_step": _optional("position", "velocity", "ratio"),
+                       "rollout": _optional("position", "velocity"), "flagged": {"type": "boolean"}},
+        "required": ["k", "t", "one_step", "rollout", "flagged"],
+    }
+    channel = Channel(DEVIATION_TOPIC, schema=schema, context=ctx)
+    position, velocity = _at_knots(replay.one_step_position), _at_knots(replay.one_step_velocity)
+    ratio, flagged = _at_knots(replay.ratio), _at_knots(replay.flagged)
+    out = []
+    for k, t in enumerate(replay.t):
+        message = {
+            "k": k,
+            "t": float(t),
+            "one_step": _finite(position=position[k], velocity=velocity[k], ratio=ratio[k]),
+            "rollout": _finite(position=replay.rollout_position[k], velocity=replay.rollout_velocity[k]),
+            "flagged": bool(flagged[k]),
+        }
+        out.append(ReplayMessage(round(float(t) * 1e9), channel, lambda _, m=message: m))
+    return out
+
+
+def _optional(*names: str) -> dict[str, Any]:
+    """Schema of an object of numbers, each left out where there is none (Foxglove reads no
+    union types such as ["number", "null"])."""
+    return {"type": "object", "properties": {n: _NUMBER for n in names}}
+
+
+def _at_knots(steps: np.ndarray) -> np.ndarray:
+    """Step columns 1..N → knot columns 0..N, 0 at knot 0."""
+    return np.concatenate([np.zeros(1, dtype=steps.dtype), steps])
+
+
+def _finite(**values: float) -> dict[str, float]:
+    """The finite values as floats; infinite or NaN ones are left out."""
+    return {name: float(x) for name, x in values.items() if np.isfinite(x)}
+
+
+def _metadata(record: RunRecord, replay: Replay, rate: float) -> dict[str, str]:
+    """The ``cto.replay`` metadata record: what was replayed and the verdict."""
+    return {
+        "problem_name": record.result.problem,
+        "problem_sha256": record.problem_sha256,
+        "rate": repr(float(rate)),
+        "consistent": json.dumps(replay.consistent),
+        "flagged": json.dumps([int(k) + 1 for k in np.flatnonzero(replay.flagged)]),
+        "max_ratio": repr(float(np.max(replay.ratio, initial=0.0))),
+        "ratio_limit": repr(RATIO_LIMIT),
+        "force_fraction": repr(FORCE_FRACTION),
+        "rollout_steps": str(replay.rollout_steps),
+    }

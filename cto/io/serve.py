@@ -1,0 +1,84 @@
+"""Stream replay messages live to Foxglove over its WebSocket protocol (foxglove-sdk), on localhost.
+
+Messages are played at their trajectory times divided by ``speed`` and stamped with the wall
+clock when sent (log time and every timestamp inside), so the viewer's live clock and the
+transforms agree and a loop never goes back in time. The static scene set-up is sent at the
+start of every pass and again whenever a client subscribes to a channel (the protocol keeps no
+history, so a viewer that connects mid-pass still gets the robots). Connect Foxglove to
+``ws://127.0.0.1:<port>``.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Sequence
+
+import foxglove
+from foxglove import Context
+from foxglove.websocket import ChannelView, Client, ServerListener
+
+from cto.errors import CtoError
+from cto.io.replay_write import ReplayMessage
+
+HOST = "127.0.0.1"
+DEFAULT_PORT = 8765
+_POLL = 0.1  # s, longest wait between checks for a new subscriber
+
+
+class _Subscriptions(ServerListener):
+    """Notes a new subscription, so the static messages are sent again (the other callbacks
+    keep ServerListener's no-op defaults)."""
+
+    def __init__(self) -> None:
+        self.new = threading.Event()
+
+    def on_subscribe(self, client: Client, channel: ChannelView) -> None:
+        self.new.set()
+
+
+def serve(ctx: Context, messages: Sequence[ReplayMessage], *, port: int = DEFAULT_PORT, speed: float = 1.0,
+          loop: bool = False, on_start: Callable[[str], None] | None = None) -> None:
+    """Serve ``messages`` (built on ``ctx``) on ws://127.0.0.1:``port`` (0: any free port) in
+    real time × ``speed``, once or, with ``loop``, until interrupted. ``on_start`` gets the URL
+    once listening. Returns at the end or on KeyboardInterrupt (Ctrl-C), the server stopped;
+    CtoError if the port cannot be bound."""
+    if speed <= 0:
+        raise ValueError(f"speed must be > 0, got {speed}")
+    listener = _Subscriptions()
+    try:
+        server = foxglove.start_server(name="cto replay", host=HOST, port=port, context=ctx, server_listener=listener)
+    except RuntimeError as e:
+        raise CtoError(f"cannot serve on {HOST}:{port}: {e}") from None
+    try:
+        if on_start is not None:
+            on_start(f"ws://{HOST}:{server.port}")
+        _play(messages, speed, listener)
+        while loop:
+            _play(messages, speed, listener)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.stop()
+
+
+def _play(messages: Sequence[ReplayMessage], speed: float, listener: _Subscriptions) -> None:
+    """One pass: static messages now, the others when their time comes."""
+    static = [m for m in messages if m.static]
+    timed = [m for m in messages if not m.static]
+    _send(static)
+    start = time.monotonic()
+    first = min((m.time for m in timed), default=0)
+    for m in timed:
+        due = start + (m.time - first) / 1e9 / speed
+        while (left := due - time.monotonic()) > 0:
+            if listener.new.wait(min(left, _POLL)):
+                listener.new.clear()
+                _send(static)
+        _send([m])
+
+
+def _send(messages: Sequence[ReplayMessage]) -> None:
+    stamp = time.time_ns()
+    for m in messages:
+        m.channel.log(m.build(stamp), log_time=stamp)

@@ -1,0 +1,168 @@
+"""Re-simulate a plan's inputs with the time stepper of :mod:`cto.sim.step` and compare.
+
+Two checks, both driven by the stored inputs u and time steps h of the plan:
+
+* **one-step**: from every planned knot (q_k, v_k), one simulator step with u and h of the
+  interval ending at knot k+1, compared with (q_{k+1}, v_{k+1});
+* **open-loop rollout**: the simulator alone from (q_0, v_0) through every interval.
+
+Why a perfect plan and the simulator still differ. The planner is backward Euler at the
+position level: M, c, J and the input act at the end of the interval, (q_{k+1}, v_{k+1}), and
+the gap complements the force as φ(q_{k+1}) λ = 0. The simulator evaluates everything at the
+start, (q_k, v_k), and keeps the *linearised* gap φ(q_k) + h ∂φ/∂q v⁺ ≥ 0. In free motion the
+two velocities differ by exactly h (f(q_k, v_k) − f(q_{k+1}, v_{k+1})), f = M⁻¹(Bu − c + forces),
+which is O(h²) (on the finger's free phases this identity holds to 1e-16). At a contact the
+linearised and the true gap after the step differ by ½ h² v⁺ᵀ ∇²φ v⁺, so the positions the two
+accept differ by O(h²) on a curved surface or for a turning body (not for the brick on flat
+ground, which agrees to round-off). The open-loop rollout compounds these differences; an
+unstable motion (the finger's passive swing) drifts far from a correct plan, so the rollout is
+reported but does not decide the verdict.
+
+Verdict. A step is *flagged* when its one-step velocity error, measured in the kinetic-energy
+norm ‖x‖_M = √(xᵀ M(q_k) x) so that joints of different units add up, exceeds the velocity
+change that a small force error would cause over the step:
+
+    ratio_k = ‖v_sim − v_{k+1}‖_M / ‖h M⁻¹ F_ref‖_M > 1,   F_ref = FORCE_FRACTION (|B| effort + |g(q_k)|)
+
+i.e. more than a 5 % error of every actuator's effort bound plus 5 % of the weight each joint
+carries (g = RNEA(q, 0, 0)); a failed LCP counts as ratio ∞ (and with neither actuators nor
+gravity any deviation above round-off is flagged). Measured on the shipped problems: brick max
+ratio 6e-10, finger 0.32 (its O(h²) discretisation gap at h = 0.04 s, though its one-step
+velocity error reaches 8 rad/s on the light distal link); flagged copies: the brick with
+u + 2 N on three sliding intervals (10 % of its 20 N bound) 1.8, the finger with + 0.1 N m on
+the distal joint over three free-flight intervals 1.4 (on the proximal joint 0.85: the
+reference loads both actuators at once, so the smallest flagged error depends on direction).
+A perturbation absorbed by static friction or a stop is no physical inconsistency and is not
+flagged: the simulator then produces the planned motion too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from tempfile import TemporaryDirectory
+
+import numpy as np
+
+from cto.io.record import RunRecord
+from cto.problem import Problem, compile_problem
+from cto.result import Result
+from cto.sim.step import Simulator
+from cto.spec import load_problem
+from cto.spec.load import read_data
+
+FORCE_FRACTION = 0.05  # of each actuator's effort bound and of the gravity load: the reference force error
+RATIO_LIMIT = 1.0  # a step whose ratio exceeds this is flagged
+
+
+@dataclass(frozen=True)
+class Replay:
+    """The simulated trajectories and their deviations from the plan.
+
+    Step k (k = 1..N) ends at knot k; its arrays have N columns (column k−1). one_step_q/_v
+    (nq, N): the state the simulator reaches from planned knot k−1. rollout_q/_v (nq, N+1):
+    the open-loop rollout, NaN after a step whose LCP failed. Errors are ∞-norms over joints
+    (m or rad, m/s or rad/s): one_step_position/_velocity (N,), ∞ where the step's LCP failed,
+    and rollout_position/_velocity (N+1,), NaN after the rollout stopped. ratio (N,): see the
+    module docstring.
+    """
+
+    t: np.ndarray
+    joint_names: list[str]
+    one_step_q: np.ndarray
+    one_step_v: np.ndarray
+    rollout_q: np.ndarray
+    rollout_v: np.ndarray
+    one_step_position: np.ndarray
+    one_step_velocity: np.ndarray
+    ratio: np.ndarray
+    rollout_position: np.ndarray
+    rollout_velocity: np.ndarray
+
+    @property
+    def flagged(self) -> np.ndarray:
+        """(N,) bool: steps whose one-step ratio exceeds RATIO_LIMIT."""
+        return ~(self.ratio <= RATIO_LIMIT)
+
+    @property
+    def consistent(self) -> bool:
+        return not bool(np.any(self.flagged))
+
+    @property
+    def rollout_steps(self) -> int:
+        """How many steps the rollout completed (N unless an LCP failed)."""
+        return int(np.sum(np.all(np.isfinite(self.rollout_q[:, 1:]), axis=0)))
+
+
+def replay(problem: Problem, result: Result) -> Replay:
+    """One-step checks and the open-loop rollout of ``result``'s inputs (see the module docstring)."""
+    sim = Simulator(problem)
+    one_q, one_v, ratio = _one_step(sim, problem, result)
+    roll_q, roll_v = _rollout(sim, result)
+    return Replay(
+        t=result.t,
+        joint_names=list(result.joint_names),
+        one_step_q=one_q,
+        one_step_v=one_v,
+        rollout_q=roll_q,
+        rollout_v=roll_v,
+        one_step_position=_deviation(one_q, result.q[:, 1:], missing=np.inf),
+        one_step_velocity=_deviation(one_v, result.v[:, 1:], missing=np.inf),
+        ratio=ratio,
+        rollout_position=_deviation(roll_q, result.q, missing=np.nan),
+        rollout_velocity=_deviation(roll_v, result.v, missing=np.nan),
+    )
+
+
+def _one_step(sim: Simulator, problem: Problem, result: Result) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """q, v (nq, N) reached from each planned knot (NaN where the LCP failed) and the ratios (N,)."""
+    N, nq = result.N, result.q.shape[0]
+    effort = np.array([a.effort for a in problem.actuators])
+    one_q, one_v = np.full((nq, N), np.nan), np.full((nq, N), np.nan)
+    ratio = np.full(N, np.inf)
+    for k in range(N):
+        q, h = result.q[:, k], float(result.h[k])
+        step = sim.step(q, result.v[:, k], result.u[:, k], h)
+        if not step.ok:
+            continue
+        one_q[:, k], one_v[:, k] = step.q, step.v
+        M = sim.mass_matrix(q)
+        error = step.v - result.v[:, k + 1]
+        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
+        reference = h * np.sqrt(force @ np.linalg.solve(M, force))
+        ratio[k] = np.sqrt(error @ M @ error) / max(reference, 1e-300)
+    return one_q, one_v, ratio
+
+
+def _rollout(sim: Simulator, result: Result) -> tuple[np.ndarray, np.ndarray]:
+    """q, v (nq, N+1) of the open-loop rollout from knot 0; NaN after a failed LCP."""
+    nq, N = result.q.shape[0], result.N
+    q, v = np.full((nq, N + 1), np.nan), np.full((nq, N + 1), np.nan)
+    q[:, 0], v[:, 0] = result.q[:, 0], result.v[:, 0]
+    for k in range(N):
+        step = sim.step(q[:, k], v[:, k], result.u[:, k], float(result.h[k]))
+        if not step.ok:
+            break
+        q[:, k + 1], v[:, k + 1] = step.q, step.v
+    return q, v
+
+
+def _deviation(simulated: np.ndarray, planned: np.ndarray, missing: float) -> np.ndarray:
+    """Per column ∞-norm of the difference; ``missing`` where the simulation has no state."""
+    error = np.max(np.abs(simulated - planned), axis=0, initial=0.0)
+    return np.where(np.all(np.isfinite(simulated), axis=0), error, missing)
+
+
+def problem_of(record: RunRecord) -> Problem:
+    """The problem a record was solved from, compiled from its stored problem and URDF texts
+    (the URDF path of the problem text is pointed at the stored URDF)."""
+    with TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        urdf = folder / Path(record.urdf_name).name
+        urdf.write_text(record.urdf_text)
+        path = folder / Path(record.problem_file).name
+        path.write_text(record.problem_text)
+        _, data = read_data(path)
+        if isinstance(data, dict) and isinstance(data.get("robot"), dict):
+            data["robot"]["urdf"] = str(urdf)
+        return compile_problem(load_problem(path, data))

@@ -1,0 +1,134 @@
+"""One step of a time-stepping rigid-contact simulator (Stewart–Trinkle / Anitescu–Potra).
+
+Given (q, v) at the start of a step of length h and the input u held over it, the velocity at
+its end solves, with everything evaluated at q (semi-implicit, velocity level):
+
+    M(q) (v⁺ − v) = h (B u − c(q, v)) + N̂ᵀ p_n + Dᵀ p_d + Lᵀ p_l        (impulses p, N s)
+    0 ≤ p_n ⊥ φ(q)/h + N̂ v⁺ ≥ 0                      normal: the linearised gap stays open
+    0 ≤ p_d ⊥ γ E + D v⁺ ≥ 0                          friction along ±t, the cone's 2 edges
+    0 ≤ γ   ⊥ μ p_n − Eᵀ p_d ≥ 0                       γ (m/s): the sliding speed
+    0 ≤ p_l ⊥ (q − lower)/h + v⁺_j ≥ 0, (upper − q)/h − v⁺_j ≥ 0   joint limits
+    q⁺ = q + h v⁺
+
+N̂ = nᵀ J and D = [tᵀ J; −tᵀ J] per contact, J the contact point's relative-velocity Jacobian
+and t = ŷ × n the in-plane tangent, as in the planner's planar friction (so p_d's two rows are
+the planner's λ⁺, λ⁻ times h). Substituting v⁺ gives one LCP in (p_n, p_d, p_l, γ), solved by
+Lemke's method. M comes from pinocchio's CRBA, c = RNEA(q, v, 0) (gravity and Coriolis), and
+φ, n, J from :class:`cto.verify.PinocchioModel`. A contact whose gap after a free step,
+φ + h min(0, N̂ v_free), exceeds ``margin`` cannot close within the step and is left out; the
+linearisation of a curved surface is poor that far away anyway.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from cto.problem import Problem
+from cto.sim.lcp import LcpSolution, lemke
+from cto.verify import PinocchioModel
+
+MARGIN = 0.05  # m; contacts farther than this after a free step are left out of the LCP
+_Y = np.array([0.0, 1.0, 0.0])
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """The state after one step, the impulses that produced it and the LCP's outcome.
+
+    q, v: (nq,), (nv,); NaN when the LCP failed. normal, tangent: (nc,) N s per contact
+    (tangent along t, λ⁺ − λ⁻; 0 for a contact left out). limit: (nl,) N s or N m s, lower
+    minus upper stop.
+    """
+
+    q: np.ndarray
+    v: np.ndarray
+    normal: np.ndarray
+    tangent: np.ndarray
+    limit: np.ndarray
+    lcp: LcpSolution
+
+    @property
+    def ok(self) -> bool:
+        return self.lcp.ok
+
+
+class Simulator:
+    """The time stepper of one problem: its robot, gravity, actuators, contacts and limits."""
+
+    def __init__(self, problem: Problem, margin: float = MARGIN) -> None:
+        self.problem = problem
+        self.margin = margin
+        self.pin = PinocchioModel(problem)
+        robot = problem.robot
+        self.B = robot.actuation_matrix(problem.actuator_names)
+        self.mu = np.array([c.spec.friction for c in problem.contacts])
+        self.limit_rows = [robot.joint_index[lim.joint] for lim in problem.limits]
+        self.lower = np.array([lim.lower for lim in problem.limits])
+        self.upper = np.array([lim.upper for lim in problem.limits])
+        nl = len(problem.limits)
+        self.L = np.zeros((2 * nl, robot.nv))  # lower stops (+e_j), then upper stops (−e_j)
+        self.L[np.arange(nl), self.limit_rows] = 1.0
+        self.L[nl + np.arange(nl), self.limit_rows] = -1.0
+
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        """M(q) (nv, nv), kg or kg m²."""
+        m = self.pin
+        M = pin.crba(m.model, m.data, m.robot.to_pinocchio_q(q))
+        return np.triu(M) + np.triu(M, 1).T
+
+    def gravity(self, q: np.ndarray) -> np.ndarray:
+        """g(q) = RNEA(q, 0, 0) (nv,): the generalised force (N or N m) that holds q against gravity."""
+        m = self.pin
+        zero = np.zeros(m.robot.nv)
+        return pin.rnea(m.model, m.data, m.robot.to_pinocchio_q(q), zero, zero).copy()
+
+    def step(self, q: np.ndarray, v: np.ndarray, u: np.ndarray, h: float) -> StepResult:
+        """Advance (q, v) by h (s) with the input u (nu,) held constant."""
+        m = self.pin
+        nc, nl, nv = len(self.problem.contacts), len(self.limit_rows), len(v)
+        m.at(q)
+        contacts = [m.contact(i) for i in range(nc)]
+        M = self.mass_matrix(q)
+        c = pin.rnea(m.model, m.data, m.qp, v, np.zeros(nv))
+        v_free = v + np.linalg.solve(M, h * (self.B @ np.asarray(u, dtype=float) - c))
+
+        phi = np.array([gap for gap, _, _, _ in contacts])
+        normal_rows = np.array([n @ J for _, n, J, _ in contacts]).reshape(nc, nv)
+        tangent_rows = np.array([np.cross(_Y, n) @ J for _, n, J, _ in contacts]).reshape(nc, nv)
+        active = np.flatnonzero(phi + h * np.minimum(0.0, normal_rows @ v_free) <= self.margin)
+        na = len(active)
+        A = np.vstack([normal_rows[active], tangent_rows[active], -tangent_rows[active], self.L])
+        qj = q[self.limit_rows]
+        gaps = np.concatenate([phi[active], np.zeros(2 * na), qj - self.lower, self.upper - qj])
+        lcp_M, lcp_q = _contact_lcp(A @ np.linalg.solve(M, A.T), gaps / h + A @ v_free, self.mu[active])
+
+        solution = lemke(lcp_M, lcp_q)
+        normal, tangent, limit = np.zeros(nc), np.zeros(nc), np.zeros(nl)
+        if not solution.ok:
+            nan = np.full(nv, np.nan)
+            return StepResult(nan, nan, normal, tangent, limit, solution)
+        p = solution.z[: len(A)]
+        v_next = v_free + np.linalg.solve(M, A.T @ p)
+        normal[active] = p[:na]
+        tangent[active] = p[na : 2 * na] - p[2 * na : 3 * na]
+        limit[:] = p[3 * na : 3 * na + nl] - p[3 * na + nl :]
+        return StepResult(q + h * v_next, v_next, normal, tangent, limit, solution)
+
+
+def _contact_lcp(W: np.ndarray, b: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The LCP in z = (p_n, p_+, p_−, p_l, γ) for na = len(mu) contacts.
+
+    W = A M⁻¹ Aᵀ and b = gaps/h + A v_free over the rows A = (N̂, D₊, D₋, L); the friction rows
+    get + γ E, and the γ rows are μ p_n − p₊ − p₋.
+    """
+    na, k = len(mu), len(b)
+    E = np.vstack([np.eye(na), np.eye(na)])
+    M = np.zeros((k + na, k + na))
+    M[:k, :k] = W
+    M[na : 3 * na, k:] = E
+    M[k:, :na] = np.diag(mu)
+    M[k:, na : 3 * na] = -E.T
+    return M, np.concatenate([b, np.zeros(na)])
