@@ -12,8 +12,6 @@ from typing import Any
 
 import numpy as np
 
-import cto.constraints  # registers the constraint kinds
-import cto.costs  # registers the cost kinds
 from cto.complementarity import FORMS, Form
 from cto.constraints.base import CONSTRAINTS, ConstraintBuild
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams

@@ -31,8 +31,11 @@ which contacts form the grasp is left to the solver, among ``contacts``.
 A one-finger grasp is infeasible by construction: the two edge wrenches of one contact have
 force parts with normal component s_i (β₊ + β₋) ≠ 0, so the cone they span contains no line and
 cannot hold both d_j and −d_j. Two frictional contacts whose connecting line lies inside both
-cones (antipodal fingertips on a ball) pass; so does any superset.
+cones (antipodal fingertips on a ball) pass, given enough load: the closer that line is to a
+cone's edge, the larger the load the margin asks for (tests/test_gripper.py). Any superset of a
+closing set passes too.
 
+Size: 12 m variables (m contacts) and 18 equalities + 6 m inequalities per knot of the window.
 Rows are scaled to O(1): equalities divided by δ, load rows by m g. Knots are 1..N (interval k's
 forces λ_n,·,k act at knot k). The friction model is the planar one (eqs. 8–16).
 """

@@ -1,10 +1,15 @@
-"""Waypoint: the state (partial q and v by joint name) at one knot is prescribed."""
+"""Waypoint: the state (partial q and v by joint name) at one knot is prescribed, the knot given by
+its index or, on a fixed time grid, by its time."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import casadi as ca
+import numpy as np
+
 from cto.constraints.base import CONSTRAINTS, ConstraintRows, equal
+from cto.errors import CtoError
 from cto.kinds import Context, Kind, check_joints
 from cto.nlp import Vars
 from cto.spec.parse import Where, check
@@ -12,23 +17,37 @@ from cto.spec.parse import Where, check
 
 @dataclass(frozen=True, kw_only=True)
 class WaypointParams:
-    """State at knot ``knot`` (0..N)."""
+    """State at knot ``knot`` (0..N), or at time ``time`` (s; fixed time steps only: the knot at that time)."""
 
-    knot: int = field(metadata=check(minimum=0))
+    knot: int | None = field(default=None, metadata=check(minimum=0))
+    time: float | None = field(default=None, metadata=check(minimum=0.0))
     q: dict[str, float] = field(default_factory=dict)
     v: dict[str, float] = field(default_factory=dict)
 
 
 def waypoint(x: Vars, p: WaypointParams) -> ConstraintRows:
-    k = p.knot
+    k = p.knot if p.knot is not None else knot_at(x.h, p.time)
     exprs = [x.q[x.joint(j), k] for j in p.q] + [x.v[x.joint(j), k] for j in p.v]
     return equal(exprs, list(p.q.values()) + list(p.v.values()))
+
+
+def knot_at(h: ca.SX, time: float) -> int:
+    """The knot whose time is ``time`` (s), on a grid of constant time steps ``h`` (1, N)."""
+    if not h.is_constant():
+        raise CtoError(f"waypoint at time {time:g} s: the time steps are decision variables, give 'knot' instead")
+    t = np.concatenate([[0.0], np.cumsum(np.array(ca.DM(h)).ravel())])
+    k = int(np.argmin(np.abs(t - time)))
+    if abs(t[k] - time) > 1e-9 * max(1.0, t[-1]):
+        raise CtoError(f"waypoint at time {time:g} s: no knot there (nearest: knot {k} at {t[k]:g} s)")
+    return k
 
 
 def validate(p: WaypointParams, ctx: Context, where: Where) -> None:
     if not p.q and not p.v:
         raise where.error("a waypoint needs at least one joint in 'q' or 'v'")
-    if p.knot > ctx.steps:
+    if (p.knot is None) == (p.time is None):
+        raise where.error("a waypoint needs exactly one of 'knot' and 'time'")
+    if p.knot is not None and p.knot > ctx.steps:
         raise where.key("knot").error(f"must be ≤ the number of steps ({ctx.steps}), got {p.knot}")
     check_joints(p.q, ctx.robot.joint_names, where.key("q"))
     check_joints(p.v, ctx.robot.joint_names, where.key("v"))

@@ -1,0 +1,47 @@
+"""Contact force: weight · Σ_k h_k Σ_i |λ_ik|² over named contacts (N² s), e.g. to handle an
+object gently (seed §4.2: "minimize the total contact forces between fingers and ball").
+
+``component: normal`` counts λ_n² only; ``total`` the whole force on the link,
+λ_n² + (λ⁺ − λ⁻)² (normal and tangential parts of the planar model are orthogonal).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+import casadi as ca
+
+from cto.costs.base import COSTS, CostParams, CostTerm
+from cto.kinds import Context, Kind, check_joints
+from cto.nlp import Vars
+from cto.spec.parse import Where, check
+
+
+@dataclass(frozen=True, kw_only=True)
+class ContactForceParams(CostParams):
+    """``contacts``: the contacts counted (default: all); ``component``: normal or total."""
+
+    contacts: tuple[str, ...] | None = field(default=None, metadata=check(non_empty=True))
+    component: Literal["normal", "total"] = "normal"
+
+
+def contact_force(x: Vars, p: ContactForceParams) -> CostTerm:
+    names = x.contact_names if p.contacts is None else p.contacts
+    rows = [x.contact_names.index(c) for c in names]
+    if not rows:
+        return CostTerm(ca.SX(0.0))
+    normal = ca.vertcat(*[x.contact["normal"][r, :] for r in rows])
+    squared = normal**2
+    if p.component == "total":
+        tangential = ca.vertcat(*[x.contact["tangent_pos"][r, :] - x.contact["tangent_neg"][r, :] for r in rows])
+        squared = squared + tangential**2
+    return CostTerm(p.weight * ca.sum2(x.h * ca.sum1(squared)))
+
+
+def validate(p: ContactForceParams, ctx: Context, where: Where) -> None:
+    if p.contacts is not None:
+        check_joints(p.contacts, ctx.contacts, where.key("contacts"), "contact")
+
+
+COSTS.register("contact_force")(Kind(ContactForceParams, contact_force, validate))
