@@ -13,10 +13,10 @@ from typing import Any
 import numpy as np
 
 from cto.complementarity import FORMS, Form
-from cto.constraints.base import CONSTRAINTS, ConstraintBuild
+from cto.constraints.base import CONSTRAINTS, ConstraintBuild  # the package import registers every kind
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams
 from cto.contacts.friction import FRICTION_MODELS, FrictionModel
-from cto.costs.base import COSTS, CostBuild
+from cto.costs.base import COSTS, CostBuild  # likewise
 from cto.errors import RobotError
 from cto.guess import GUESSES, GuessBuild, InterpolateParams
 from cto.kinds import Context, Kind, check_joints, parse_kind
