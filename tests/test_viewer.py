@@ -3,8 +3,8 @@
 problem for any topic and the 3D panel draws the finger, the ellipse and the contact force.
 
 Needs tests/viewer/setup.sh (chromium, node, the npm packages in ``$CTO_VIEWER_CACHE``, default
-``~/.cache/cto-viewer``). Run with ``pytest -m viewer``; ``CTO_VIEWER_SCREENSHOT=docs/finger.png``
-keeps the screenshot of the 3D panel.
+``~/.cache/cto-viewer``). Run with ``pytest -m viewer``; ``CTO_VIEWER_SCREENSHOTS=docs`` keeps
+the screenshots of the 3D panel (``finger.png``, ``walker_step.png``).
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ if not all(NEEDS.values()):
     if os.environ.get("CTO_VIEWER_REQUIRED"):  # CI: a missing viewer is a failure, not a skip
         raise RuntimeError(missing)
     pytest.skip(missing, allow_module_level=True)
-KNOT = 1  # the seek position: the finger pushes on the ellipse (the largest force)
+SEEK = {"finger": 1, "walker_step": 6}  # knots: the finger's largest push; the walker's legs apart
 
 
 class _RangeHandler(http.server.SimpleHTTPRequestHandler):
@@ -75,11 +75,12 @@ class _RangeHandler(http.server.SimpleHTTPRequestHandler):
         self.wfile.write(data)
 
 
-@pytest.fixture
-def site(tmp_path: Path) -> Iterator[tuple[str, float]]:
-    """The host page, the npm packages, the finger's result and its layout on a loopback server:
-    (base URL, seek time in s)."""
-    record = plan(ROOT / "problems/finger.toml").record()
+@pytest.fixture(params=["finger.toml", "walker_step.yaml"], ids=["finger", "walker_step"])
+def site(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[tuple[str, str, float]]:
+    """The host page, the npm packages, an example's result and its layout on a loopback server:
+    (example name, base URL, seek time in s)."""
+    name = Path(request.param).stem
+    record = plan(ROOT / "problems" / request.param).record()
     folder = tmp_path / "site"
     folder.mkdir()
     shutil.copy(VIEWER / "index.html", folder / "index.html")
@@ -90,7 +91,7 @@ def site(tmp_path: Path) -> Iterator[tuple[str, float]]:
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
     try:
-        yield f"http://127.0.0.1:{server.server_address[1]}", float(record.result.t[KNOT])
+        yield name, f"http://127.0.0.1:{server.server_address[1]}", float(record.result.t[SEEK[name]])
     finally:
         server.shutdown()
         thread.join()
@@ -100,8 +101,8 @@ def colour_share(image: np.ndarray, test: np.ndarray) -> float:
     return float(np.count_nonzero(test)) / (image.shape[0] * image.shape[1])
 
 
-def test_the_finger_opens_without_problems_and_shows_the_robot(site: tuple[str, float], tmp_path: Path) -> None:
-    base, seek = site
+def test_a_result_opens_without_problems_and_shows_the_robot(site: tuple[str, str, float], tmp_path: Path) -> None:
+    name, base, seek = site
     ns = round(seek * 1e9)
     url = f"{base}/?layoutId=cto&ds=remote-file&ds.url={base}/result.mcap&time=1970-01-01T00:00:00.{ns:09d}Z"
     screenshot = tmp_path / "3d.png"
@@ -114,11 +115,16 @@ def test_the_finger_opens_without_problems_and_shows_the_robot(site: tuple[str, 
     assert "No problems found" in report["problems"], report["problems"]
     assert report["playerProblems"] == [] and report["errors"] == []
     assert [e for e in report["settingsErrors"] if e.startswith("[topics")] == []
-    if os.environ.get("CTO_VIEWER_SCREENSHOT"):
-        shutil.copy(screenshot, os.environ["CTO_VIEWER_SCREENSHOT"])
+    if os.environ.get("CTO_VIEWER_SCREENSHOTS"):
+        shutil.copy(screenshot, Path(os.environ["CTO_VIEWER_SCREENSHOTS"]) / f"{name}.png")
 
     rgb = imread(screenshot)[..., :3]
     r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    if name == "walker_step":  # the grey torso, the orange left leg and the blue right leg
+        assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.06) & (abs(b - r) < 0.1)) > 0.01
+        assert colour_share(rgb, (r > 0.6) & (g > 0.3) & (g < 0.6) & (b < 0.3)) > 0.002
+        assert colour_share(rgb, (b > 0.5) & (b > r + 0.25)) > 0.002
+        return
     assert colour_share(rgb, (b > 0.5) & (b > r + 0.25)) > 0.02  # the blue ellipse
     assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.04) & (b > r) & (b < r + 0.1)) > 0.002  # the grey links
     assert colour_share(rgb, (r > 0.5) & (g < 0.25) & (b < 0.25)) > 0.0005  # the red force arrow
