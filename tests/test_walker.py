@@ -49,3 +49,19 @@ def test_walker_from_the_stand_guess_converges() -> None:
     assert p.result.status == "solved", p.result.residuals
     x = p.result.q[p.result.joint("base_x")]
     assert x[-1] - x[0] >= 0.30 - 1e-9
+
+
+def test_no_foot_is_ever_supported_over_the_gap() -> None:
+    """walker_gap.yaml: the floor is missing for 0.25 < x < 0.36 m. Every closed contact lies on
+    the floor, and the landing heel touches down beyond the gap."""
+    p = plan(PROBLEMS / "walker_gap.yaml")
+    r, tl = p.result, p.timeline
+    assert r.status == "solved", r.residuals
+    for i, contact in enumerate(r.contact_names):
+        for k, mode in enumerate(tl.contacts[contact], start=1):
+            if mode != "open":
+                x = r.contact_point[i, 0, k]
+                assert not 0.25 < x < 0.36, f"{contact} supported over the gap at knot {k} (x = {x:.3f} m)"
+    heel = r.contact_names.index("heel_left")
+    assert tl.contacts["heel_left"][-1] != "open" and r.contact_point[heel, 0, -1] >= 0.37 - 1e-9
+    assert gait(r, tl, FEET).alternates()
