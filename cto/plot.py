@@ -13,6 +13,7 @@ import textwrap
 import uuid
 import xml.etree.ElementTree as ET
 from collections.abc import Hashable, Sequence
+from itertools import pairwise
 from pathlib import Path
 from typing import TypeVar
 
@@ -130,7 +131,7 @@ def modes_figure(tl: Timeline, title: str) -> Figure:
 def _segments(states: Sequence[S], t: np.ndarray) -> list[tuple[S, float, float]]:
     """Runs of equal states as (state, start s, end s); step k covers [t[k-1], t[k]]."""
     cuts = [0, *(k for k in range(1, len(states)) if states[k] != states[k - 1]), len(states)]
-    return [(states[a], float(t[a]), float(t[b])) for a, b in zip(cuts, cuts[1:])]
+    return [(states[a], float(t[a]), float(t[b])) for a, b in pairwise(cuts)]
 
 
 def _changes(states: Sequence[Hashable], t: np.ndarray) -> list[float]:

@@ -107,7 +107,7 @@ def test_a_result_opens_without_problems_and_shows_the_robot(site: tuple[str, st
     url = f"{base}/?layoutId=cto&ds=remote-file&ds.url={base}/result.mcap&time=1970-01-01T00:00:00.{ns:09d}Z"
     screenshot = tmp_path / "3d.png"
     run = subprocess.run(
-        [NODE, VIEWER / "view.mjs", url, screenshot], capture_output=True, text=True, timeout=240,
+        [NODE, VIEWER / "view.mjs", url, screenshot], capture_output=True, text=True, timeout=240, check=False,
         env={**os.environ, "CHROMIUM": CHROMIUM, "CTO_VIEWER_CACHE": str(CACHE)},
     )
     assert run.returncode == 0, run.stderr

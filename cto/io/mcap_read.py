@@ -80,7 +80,7 @@ def _load(path: Path) -> _Contents:
             return _contents(f)
         except OSError as e:
             raise ResultFileError(f"{path}: cannot read ({e.strerror or e})") from None
-        except Exception as e:  # on damaged input the mcap reader raises many unrelated types
+        except Exception as e:  # noqa: BLE001  (on damaged input the mcap reader raises many unrelated types)
             raise ResultFileError(f"{path}: truncated or corrupt MCAP file ({type(e).__name__})") from None
 
 
