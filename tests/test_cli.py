@@ -74,6 +74,6 @@ def test_result_file_state_matches_the_result(tmp_path: Path) -> None:
 
 
 def test_every_command_has_help() -> None:
-    for command in ("solve", "check", "inspect"):
+    for command in ("solve", "check", "inspect", "plot", "layout", "regress", "batch", "replay"):
         r = runner.invoke(app, [command, "--help"])
         assert r.exit_code == 0 and "Usage" in r.output
