@@ -13,7 +13,6 @@ The complementarity relaxation bounds the product of the *scaled* factors by ε.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
@@ -22,14 +21,6 @@ from cto.contacts.friction import Pair
 from cto.nlp import Layout, Nlp, Vars
 from cto.problem import Problem
 from cto.symbolic import Kinematics, integrate, rnea
-
-
-@dataclass(frozen=True)
-class PairInfo:
-    """Where each complementarity row comes from, for reports: (contact or joint, label)."""
-
-    owner: str
-    label: str
 
 
 def transcribe(problem: Problem) -> Nlp:
@@ -62,8 +53,8 @@ def transcribe(problem: Problem) -> Nlp:
     lim_lo = layout.add("limit_lower", nl, N, lower=0.0, scale=force_scale)
     lim_hi = layout.add("limit_upper", nl, N, lower=0.0, scale=force_scale)
 
-    knot, infos, g_scale, h_scale = _knot_function(problem, force_scale, h_nominal)
-    n_pairs = len(infos)
+    knot, g_scale, h_scale = _knot_function(problem, force_scale, h_nominal)
+    n_pairs = len(g_scale)
     alpha = layout.add("slack", n_pairs, N, lower=0.0, scale=g_scale)
     _boundary_bounds(problem, layout)
 
@@ -139,7 +130,7 @@ def transcribe(problem: Problem) -> Nlp:
     return nlp
 
 
-def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tuple[ca.Function, list[PairInfo], np.ndarray, np.ndarray]:
+def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tuple[ca.Function, np.ndarray, np.ndarray]:
     """The residuals, complementarity G and H of one interval, and each contact's normal
     velocity n·v (m/s) and touching point (3 per contact, m) at the interval's end, as a
     CasADi Function."""
@@ -155,7 +146,6 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     tau_contact = ca.SX.zeros(n)
     normal_velocity, position = [], []
     pairs: list[Pair] = []
-    infos: list[PairInfo] = []
     for i, c in enumerate(problem.contacts):
         frame = c.geometry.frame(kin, c.spec, c.surface)
         x_i = {name: sym[i] for name, sym in cv.items()}
@@ -163,9 +153,7 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         tau_contact += ca.gradient(ca.dot(frame.rel_velocity, f_W), vk)
         normal_velocity.append(ca.dot(frame.normal, frame.rel_velocity))
         position.append(frame.point)
-        for pair in problem.friction.pairs(frame, x_i, c.spec.friction):
-            pairs.append(pair)
-            infos.append(PairInfo(c.spec.name, pair.label))
+        pairs += problem.friction.pairs(frame, x_i, c.spec.friction)
     tau_limits = ca.SX.zeros(n)
     for i, lim in enumerate(problem.limits):
         j = robot.joint_index[lim.joint]
@@ -174,7 +162,6 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
             Pair("lower", qk[j] - lim.lower, lo[i], ("position", "force")),
             Pair("upper", lim.upper - qk[j], hi[i], ("position", "force")),
         ]
-        infos += [PairInfo(lim.joint, "lower"), PairInfo(lim.joint, "upper")]
 
     B = ca.DM(robot.actuation_matrix(problem.actuator_names))
     momentum = hk * (rnea(kin, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits)
@@ -196,7 +183,7 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
             ca.vertcat(*position) if position else ca.SX(0, 1),
         ],
     )
-    return fn, infos, g_scale, h_scale
+    return fn, g_scale, h_scale
 
 
 def _variable_index(expr: ca.SX, w: ca.SX) -> np.ndarray:
