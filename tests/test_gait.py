@@ -325,3 +325,16 @@ def test_walker_nlp_has_the_work_split() -> None:
     np.testing.assert_array_equal(nlp.lbg[split_rows], 0.0)
     np.testing.assert_array_equal(nlp.ubg[split_rows], 0.0)
     assert float(nlp.cost_terms(nlp.x0)[0]) == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("kind, row", [("com_height", 2), ("com_velocity", 0)])
+def test_com_tracking_costs_by_hand(walker: Robot, kind: str, row: int) -> None:
+    """weight · Σ_k h_k (c_k − target)² over knots 1..N, with c from pinocchio's centre of mass."""
+    traj = Trajectory(walker)
+    q, v, h = (traj.values[k] for k in ("q", "v", "h"))
+    k = COSTS.get(kind)
+    term = k.build(traj.vars, parse_dataclass(k.params, {"weight": 3.0, "target": 0.7}, WHERE))
+    com = [pin_com(walker, q[:, i], v[:, i])[1 if kind == "com_velocity" else 0][row] for i in range(1, N + 1)]
+    expected = 3.0 * sum(h[0, i] * (c - 0.7) ** 2 for i, c in enumerate(com))
+    assert traj.evaluate(term.value)[0] == pytest.approx(expected, rel=1e-12)
+    assert term.rows is None

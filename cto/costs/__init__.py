@@ -1,6 +1,6 @@
 """Cost kinds, one module each; importing this package registers them."""
 
-from cto.costs import contact_force, effort, final_state, transport, velocity  # noqa: F401  (registration)
+from cto.costs import com_tracking, contact_force, effort, final_state, transport, velocity  # noqa: F401  (registration)
 from cto.costs.base import COSTS, CostParams, CostTerm
 
 __all__ = ["COSTS", "CostParams", "CostTerm"]
