@@ -62,6 +62,12 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     solver = Solver(nlp, problem.ipopt, on_event)
     x, stages, log = solver.solve(problem.schedule, nlp.x0)
     result = extract(problem, nlp, x, stages, status="pending")
+    guess = nlp.layout.unpack(nlp.x0)
+    result.extras |= {
+        "com": problem.robot.centre_of_mass(result.q),
+        "guess_com": problem.robot.centre_of_mass(guess["q"]),
+        "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(nlp.x0)).ravel())]),
+    }
     result.residuals = verify(problem, result, bounds_violation(nlp, x))
     result.energy = audit(problem, result).as_dict()
     result.status = status(result)

@@ -54,9 +54,9 @@ class PlotError(CtoError):
     """The pictures cannot be written (the directory cannot be created or written to)."""
 
 
-def plot_record(record: RunRecord, directory: Path, guess: Result | None = None) -> list[Path]:
+def plot_record(record: RunRecord, directory: Path) -> list[Path]:
     """Write ``modes.png``, ``joints.png``, ``forces.png`` (when there are contacts) and ``com.png``
-    (when ``extras["com"]`` holds the CoM, with ``guess``'s for comparison) into ``directory``,
+    (when ``extras["com"]`` holds the CoM; with the guess's, ``extras["guess_com"]``) into ``directory``,
     created if needed. Returns the written paths in that order; PlotError if they cannot be written."""
     directory = Path(directory)
     r = record.result
@@ -67,7 +67,7 @@ def plot_record(record: RunRecord, directory: Path, guess: Result | None = None)
     if r.contact_names:
         figures["forces.png"] = forces_figure(r, record.timeline)
     if "com" in r.extras:
-        figures["com.png"] = com_figure(r, guess)
+        figures["com.png"] = com_figure(r)
     try:
         directory.mkdir(parents=True, exist_ok=True)
         return [_save(fig, directory / name) for name, fig in figures.items()]
@@ -256,12 +256,13 @@ def forces_figure(r: Result, tl: Timeline) -> Figure:
     return fig
 
 
-def com_figure(r: Result, guess: Result | None) -> Figure:
-    """CoM height of the optimum, and of the initial guess when it has one (seed Fig. 5b)."""
+def com_figure(r: Result) -> Figure:
+    """CoM height of the optimum, and of the initial guess when the result holds it (seed Fig. 5b)."""
     fig = _figure(3.2)
     ax = fig.add_subplot()
-    if guess is not None and "com" in guess.extras:
-        ax.plot(guess.t, guess.extras["com"][2], color="0.5", linestyle="--", label="initial guess", **MARKERS)
+    if "guess_com" in r.extras:
+        t = r.extras.get("guess_t", r.t)
+        ax.plot(t, r.extras["guess_com"][2], color="0.5", linestyle="--", label="initial guess", **MARKERS)
     ax.plot(r.t, r.extras["com"][2], color="C0", label="optimized", **MARKERS)
     ax.set_ylabel("CoM height z (m)")
     ax.set_xlabel("time (s)")

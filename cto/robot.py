@@ -145,6 +145,11 @@ class Robot:
                 out[iq] = q[i]
         return out
 
+    def centre_of_mass(self, q: np.ndarray) -> np.ndarray:
+        """CoM positions (3, K) in world, m, of configurations q (nq, K) (pinocchio, numeric)."""
+        data = self.model.createData()
+        return np.column_stack([pin.centerOfMass(self.model, data, self.to_pinocchio_q(qk)) for qk in q.T])
+
     def actuation_matrix(self, joints: list[str]) -> np.ndarray:
         """B (nv, nu): u_j acts as a generalized force on joint j."""
         B = np.zeros((self.nv, len(joints)))

@@ -120,8 +120,9 @@ def test_modes_picture_shows_the_mode_colours(plots: list[Path]) -> None:
 
 
 def test_com_picture_with_the_guess(tmp_path: Path) -> None:
-    record, guess = make_record(make_result(com=True)), make_result(com=True, scale=3.0)
-    written = plot_record(record, tmp_path, guess=guess)
+    result, guess = make_result(com=True), make_result(com=True, scale=3.0)
+    result.extras |= {"guess_com": guess.extras["com"], "guess_t": guess.t}
+    written = plot_record(make_record(result), tmp_path)
     assert [p.name for p in written] == ["modes.png", "joints.png", "forces.png", "com.png"]
     assert_png(written[-1])
     image = imread(written[-1])
