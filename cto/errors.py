@@ -22,9 +22,5 @@ class RobotError(CtoError):
     """A robot model cannot be loaded or does not fit the problem."""
 
 
-class SolveError(CtoError):
-    """The NLP could not be built or the solver could not be run at all."""
-
-
 class ResultFileError(CtoError):
     """A result file (MCAP) is missing, unreadable or not written by cto."""
