@@ -6,6 +6,7 @@ from cto.constraints import (  # noqa: F401  (registration)
     foot_placement,
     force_cap,
     force_closure,
+    joint_velocity,
     periodic,
     stride,
     symmetric,
