@@ -151,7 +151,8 @@ class Solver:
         with the active set of the previous stage fixed: each pair's smaller side is bounded to
         0, which makes complementarity exact and the NLP regular (at ε = 0 the relaxed NLP has
         no multipliers and Ipopt spends its iterations chasing dual infeasibility). If that
-        fails, the stage is solved as the plain relaxed NLP from the same start.
+        fails, the stage is solved as the plain relaxed NLP from the same start. Without any
+        pair (a contact-free problem without joint limits) there is no active set to fix.
         """
         nlp = self.nlp
         start = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
@@ -159,7 +160,7 @@ class Solver:
         log: list[dict[str, float]] = []
         for i, p in enumerate(schedule):
             self._emit(StageStarted(i, len(schedule), p))
-            if i > 0 and nlp.form.exact_at is not None and p == nlp.form.exact_at:
+            if i > 0 and nlp.form.exact_at is not None and p == nlp.form.exact_at and nlp.pair_index.size:
                 ubx, ubg = self._fix_active_set(start.x)
                 end, stage = self._run(i, p, start, ubx, ubg, "active set", log)
                 if not stage.success or stage.complementarity > 1e-9:
