@@ -1,5 +1,6 @@
-"""Re-simulation of plans with the LCP time stepper: physics of one step, the one-step check and
-the rollout on the solved brick and finger, the replay file, live streaming and `cto replay`."""
+"""Re-simulation of plans with the LCP time stepper: physics of one step, the one-step position and
+velocity checks and the rollout on the solved brick and finger, the replay file, live streaming and
+`cto replay`."""
 
 from __future__ import annotations
 
@@ -39,12 +40,15 @@ from cto.modes import timeline
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.result import Result, StageStats
-from cto.sim.replay import RATIO_LIMIT, Replay, problem_of, replay
+from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, problem_of, replay, replay_check
 from cto.sim.step import Simulator
 
 runner = CliRunner()
 ROLLOUT_TOLERANCE = 1e-6  # m and m/s: measured 3.3e-12 m, 3.2e-11 m/s on the brick
 G, MU = 9.81, 0.5
+BRICK_MASS, BRICK_EFFORT, BRICK_H = 1.0, 20.0, 0.05  # kg, N, s
+# the brick's reference position error h² ‖M⁻¹ F_ref‖_M, F_ref = 5 % of (effort on x, weight on z): 2.78 mm
+BRICK_POSITION_REFERENCE = BRICK_H**2 * 0.05 * np.hypot(BRICK_EFFORT, BRICK_MASS * G) / np.sqrt(BRICK_MASS)
 
 
 class _JsonDecoderFactory(_DecoderFactory):
@@ -69,6 +73,14 @@ def with_inputs(record: RunRecord, du: float, intervals: slice, row: int = 0) ->
     """A copy of ``record`` whose stored input ``row`` is changed by ``du`` on ``intervals``."""
     result = copy.deepcopy(record.result)
     result.u[row, intervals] += du
+    return dataclasses.replace(record, result=result)
+
+
+def with_offset(record: RunRecord, dq: float, knots: slice, row: int = 0) -> RunRecord:
+    """A copy of ``record`` whose stored positions ``row`` are moved by ``dq`` at ``knots``
+    (velocities, inputs and forces kept)."""
+    result = copy.deepcopy(record.result)
+    result.q[row, knots] += dq
     return dataclasses.replace(record, result=result)
 
 
@@ -134,7 +146,8 @@ def test_joint_limit_stops_at_the_bound() -> None:
 
 def test_one_step_check_passes_the_solved_brick(brick_replay: Replay) -> None:
     assert brick_replay.consistent
-    assert np.max(brick_replay.ratio) < 1e-6
+    assert np.max(brick_replay.velocity_ratio) < 1e-6
+    assert np.max(brick_replay.position_ratio) < 1e-6
     assert np.max(brick_replay.one_step_velocity) < 1e-8
 
 
@@ -144,7 +157,8 @@ def test_one_step_check_flags_perturbed_inputs(brick: tuple[Problem, RunRecord])
     checked = replay(problem, corrupted.result)
     assert not checked.consistent
     assert list(np.flatnonzero(checked.flagged) + 1) == [7, 8, 9]
-    assert checked.ratio[6:9] == pytest.approx(1.8, abs=0.05)
+    assert checked.velocity_ratio[6:9] == pytest.approx(1.8, abs=0.05)
+    assert checked.position_ratio[6:9] == pytest.approx(checked.velocity_ratio[6:9], rel=1e-6)  # d_k = 0
     assert checked.one_step_velocity[6:9] == pytest.approx(2.0 * 0.05 / 1.0)  # h Δu / m
 
 
@@ -152,6 +166,44 @@ def test_input_absorbed_by_static_friction_is_not_flagged(brick: tuple[Problem, 
     problem, record = brick
     checked = replay(problem, with_inputs(record, 2.0, slice(0, 2)).result)  # |u| < μ m g while sticking
     assert checked.consistent
+
+
+def test_positions_that_jump_at_consistent_velocities_are_flagged(
+    brick: tuple[Problem, RunRecord], brick_replay: Replay
+) -> None:
+    problem, record = brick
+    jumped = replay(problem, with_offset(record, 4.8, slice(11, None)).result)  # every knot from 11 on
+    assert list(np.flatnonzero(jumped.flagged) + 1) == [11]  # only the step into knot 11
+    assert jumped.position_ratio[10] == pytest.approx(4.8 / BRICK_POSITION_REFERENCE, rel=1e-3)
+    np.testing.assert_allclose(jumped.velocity_ratio, brick_replay.velocity_ratio, atol=1e-6)  # blind to it
+
+    one_knot = replay(problem, with_offset(record, 4.8, slice(11, 12)).result)
+    assert list(np.flatnonzero(one_knot.flagged) + 1) == [11, 12]  # into knot 11 and out of it
+    assert np.max(one_knot.velocity_ratio) < 1e-6
+
+
+def test_position_check_flags_a_jump_of_more_than_its_reference(brick: tuple[Problem, RunRecord]) -> None:
+    problem, record = brick
+    assert BRICK_POSITION_REFERENCE == pytest.approx(2.78e-3, abs=1e-5)
+    small = replay(problem, with_offset(record, 0.7 * BRICK_POSITION_REFERENCE, slice(11, None)).result)
+    large = replay(problem, with_offset(record, 1.3 * BRICK_POSITION_REFERENCE, slice(11, None)).result)
+    assert small.consistent and small.position_ratio[10] == pytest.approx(0.7, rel=1e-3)
+    assert list(np.flatnonzero(large.flagged) + 1) == [11]
+
+
+def test_replay_check_sums_up_the_verdict(brick: tuple[Problem, RunRecord], brick_replay: Replay) -> None:
+    problem, record = brick
+    check = replay_check(problem, record.result)
+    assert check == brick_replay.check() and check.consistent
+    assert check.max_position_ratio == pytest.approx(np.max(brick_replay.position_ratio))
+    assert check.max_velocity_ratio == pytest.approx(np.max(brick_replay.velocity_ratio))
+    assert check.rollout_steps == 20 and check.rollout_position < ROLLOUT_TOLERANCE
+    assert check.rollout_velocity < ROLLOUT_TOLERANCE
+    jumped = replay_check(problem, with_offset(record, 4.8, slice(11, None)).result)
+    assert isinstance(jumped, ReplayCheck) and jumped.flagged == (11,) and not jumped.consistent
+    assert jumped.max_position_ratio > 1000 and jumped.max_velocity_ratio < 1e-6
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        jumped.flagged = ()  # type: ignore[misc]
 
 
 def test_open_loop_rollout_of_the_brick_matches_the_plan(brick_replay: Replay) -> None:
@@ -164,7 +216,8 @@ def test_finger_plan_is_consistent_despite_its_coarse_step() -> None:
     solved = plan(PROBLEMS / "finger.toml")
     checked = replay(solved.problem, solved.result)
     assert checked.consistent
-    assert 0.05 < np.max(checked.ratio) < 0.5 * RATIO_LIMIT  # measured 0.32: the O(h²) gap, h = 0.04 s
+    assert 0.05 < np.max(checked.velocity_ratio) < 0.5 * RATIO_LIMIT  # measured 0.32: the O(h²) gap, h = 0.04 s
+    assert checked.position_ratio == pytest.approx(checked.velocity_ratio, rel=1e-6)  # its kinematics hold
     corrupted = with_inputs(solved.record(), 0.1, slice(10, 13), row=1)  # +0.1 N m on distal in free flight
     assert not replay(solved.problem, corrupted.result).consistent
 
@@ -206,7 +259,12 @@ def test_replay_file_has_both_robots_at_the_resampled_rate(
     deviation = topics[DEVIATION_TOPIC]
     assert [m["k"] for _, m in deviation] == list(range(21))
     assert not any(m["flagged"] for _, m in deviation)
-    assert deviation[7][1]["one_step"]["ratio"] == pytest.approx(brick_replay.ratio[6])
+    assert deviation[7][1]["one_step"]["ratio"] == pytest.approx(brick_replay.velocity_ratio[6])
+    assert deviation[7][1]["one_step"]["position_ratio"] == pytest.approx(brick_replay.position_ratio[6])
+    with path.open("rb") as f:
+        (metadata,) = [m.metadata for m in make_reader(f).iter_metadata() if m.name == "cto.replay"]
+    assert float(metadata["max_position_ratio"]) == pytest.approx(np.max(brick_replay.position_ratio))
+    assert float(metadata["max_ratio"]) == pytest.approx(np.max(brick_replay.velocity_ratio))
 
 
 def test_link_carried_surface_is_drawn_on_both_robots(tmp_path: Path) -> None:
@@ -297,6 +355,9 @@ def test_cli_exit_codes(tmp_path: Path, brick: tuple[Problem, RunRecord]) -> Non
     r = runner.invoke(app, ["replay", str(bad), "-o", str(tmp_path / "bad_replay.mcap"), "--rate", "30"])
     assert r.exit_code == 1, r.output
     assert "flagged (steps 7, 8, 9)" in r.output
+    write_record(jumped := tmp_path / "jumped.mcap", with_offset(record, 4.8, slice(11, None)))
+    r = runner.invoke(app, ["replay", str(jumped), "-o", str(tmp_path / "jumped_replay.mcap"), "--rate", "30"])
+    assert r.exit_code == 1 and "flagged (steps 11)" in r.output, r.output
     for path in (PROBLEMS / "brick.yaml", tmp_path / "missing.mcap"):
         r = runner.invoke(app, ["replay", str(path), "-o", str(tmp_path / "x.mcap")])
         assert r.exit_code == 2 and r.output.startswith("error: ")

@@ -12,11 +12,12 @@ and the live server (:mod:`cto.io.serve`), which stamps them with its own clock.
 | `/scene/sim_robot` | `foxglove.SceneUpdate` (protobuf) | the same in the `sim/` frames, tinted ``SIM_COLOR`` | once, t = 0 |
 | `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | surfaces as in :mod:`cto.io.scene`; one carried by a link is drawn on both robots (ids `plan/<name>`, `sim/<name>`) | once, t = 0 |
 | `/replay/state` | `cto.ReplayState` (json) | `t` (s); `plan`, `sim`: {joint: q} | every resampled time |
-| `/replay/deviation` | `cto.ReplayDeviation` (json) | `k`, `t`; `one_step` {position, velocity, ratio} of the step ending at knot k; `rollout` {position, velocity} at knot k; `flagged`. Errors are ∞-norms (m or rad, m/s or rad/s), left out where the simulator has no state (a failed LCP); all 0 at k = 0 | every knot |
+| `/replay/deviation` | `cto.ReplayDeviation` (json) | `k`, `t`; `one_step` {position, velocity, ratio, position_ratio} of the step ending at knot k (`ratio` is the velocity ratio of :mod:`cto.sim.replay`); `rollout` {position, velocity} at knot k; `flagged`. Errors are ∞-norms (m or rad, m/s or rad/s), left out where the simulator has no state (a failed LCP); all 0 at k = 0 | every knot |
 
 Metadata ``cto.replay`` (strings): problem_name, problem_sha256, rate, consistent, flagged
-(JSON list of steps), max_ratio, ratio_limit, force_fraction, rollout_steps. Log times are
-trajectory time in ns and every message timestamp equals its log time.
+(JSON list of steps), max_ratio (velocity), max_position_ratio, ratio_limit (of both),
+force_fraction, rollout_steps. Log times are trajectory time in ns and every message timestamp
+equals its log time.
 """
 
 from __future__ import annotations
@@ -176,19 +177,22 @@ def _deviation_messages(ctx: Context, replay: Replay) -> list[ReplayMessage]:
     schema = {
         "title": "cto.ReplayDeviation",
         "type": "object",
-        "properties": {"k": {"type": "integer"}, "t": _NUMBER, "one_step": _optional("position", "velocity", "ratio"),
+        "properties": {"k": {"type": "integer"}, "t": _NUMBER,
+                       "one_step": _optional("position", "velocity", "ratio", "position_ratio"),
                        "rollout": _optional("position", "velocity"), "flagged": {"type": "boolean"}},
         "required": ["k", "t", "one_step", "rollout", "flagged"],
     }
     channel = Channel(DEVIATION_TOPIC, schema=schema, context=ctx)
     position, velocity = _at_knots(replay.one_step_position), _at_knots(replay.one_step_velocity)
-    ratio, flagged = _at_knots(replay.ratio), _at_knots(replay.flagged)
+    ratio, flagged = _at_knots(replay.velocity_ratio), _at_knots(replay.flagged)
+    position_ratio = _at_knots(replay.position_ratio)
     out = []
     for k, t in enumerate(replay.t):
         message = {
             "k": k,
             "t": float(t),
-            "one_step": _finite(position=position[k], velocity=velocity[k], ratio=ratio[k]),
+            "one_step": _finite(position=position[k], velocity=velocity[k], ratio=ratio[k],
+                                position_ratio=position_ratio[k]),
             "rollout": _finite(position=replay.rollout_position[k], velocity=replay.rollout_velocity[k]),
             "flagged": bool(flagged[k]),
         }
@@ -214,14 +218,16 @@ def _finite(**values: float) -> dict[str, float]:
 
 def _metadata(record: RunRecord, replay: Replay, rate: float) -> dict[str, str]:
     """The ``cto.replay`` metadata record: what was replayed and the verdict."""
+    check = replay.check()
     return {
         "problem_name": record.result.problem,
         "problem_sha256": record.problem_sha256,
         "rate": repr(float(rate)),
-        "consistent": json.dumps(replay.consistent),
-        "flagged": json.dumps([int(k) + 1 for k in np.flatnonzero(replay.flagged)]),
-        "max_ratio": repr(float(np.max(replay.ratio, initial=0.0))),
+        "consistent": json.dumps(check.consistent),
+        "flagged": json.dumps(list(check.flagged)),
+        "max_ratio": repr(check.max_velocity_ratio),
+        "max_position_ratio": repr(check.max_position_ratio),
         "ratio_limit": repr(RATIO_LIMIT),
         "force_fraction": repr(FORCE_FRACTION),
-        "rollout_steps": str(replay.rollout_steps),
+        "rollout_steps": str(check.rollout_steps),
     }

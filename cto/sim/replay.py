@@ -18,22 +18,44 @@ ground, which agrees to round-off). The open-loop rollout compounds these differ
 unstable motion (the finger's passive swing) drifts far from a correct plan, so the rollout is
 reported but does not decide the verdict.
 
-Verdict. A step is *flagged* when its one-step velocity error, measured in the kinetic-energy
-norm ‖x‖_M = √(xᵀ M(q_k) x) so that joints of different units add up, exceeds the velocity
-change that a small force error would cause over the step:
+Verdict. Errors are measured in the kinetic-energy norm ‖x‖_M = √(xᵀ M(q_k) x), so that joints
+of different units add up, against what a small force error would cause over the step. A force
+error F changes the simulator's velocity by h M⁻¹ F and, through q⁺ = q + h v⁺, its position by
+h² M⁻¹ F, so the two ratios of step k are
 
-    ratio_k = ‖v_sim − v_{k+1}‖_M / ‖h M⁻¹ F_ref‖_M > 1,   F_ref = FORCE_FRACTION (|B| effort + |g(q_k)|)
+    velocity_ratio_k = ‖v_sim − v_{k+1}‖_M / ‖h M⁻¹ F_ref‖_M
+    position_ratio_k = ‖q_sim − q_{k+1}‖_M / (h ‖h M⁻¹ F_ref‖_M),
+    F_ref = FORCE_FRACTION (|B| effort + |g(q_k)|),
 
-i.e. more than a 5 % error of every actuator's effort bound plus 5 % of the weight each joint
-carries (g = RNEA(q, 0, 0)); a failed LCP counts as ratio ∞ (and with neither actuators nor
-gravity any deviation above round-off is flagged). Measured on the shipped problems: brick max
-ratio 6e-10, finger 0.32 (its O(h²) discretisation gap at h = 0.04 s, though its one-step
-velocity error reaches 8 rad/s on the light distal link); flagged copies: the brick with
-u + 2 N on three sliding intervals (10 % of its 20 N bound) 1.8, the finger with + 0.1 N m on
-the distal joint over three free-flight intervals 1.4 (on the proximal joint 0.85: the
-reference loads both actuators at once, so the smallest flagged error depends on direction).
-A perturbation absorbed by static friction or a stop is no physical inconsistency and is not
-flagged: the simulator then produces the planned motion too.
+a 5 % error of every actuator's effort bound plus 5 % of the weight each joint carries
+(g = RNEA(q, 0, 0)). A step is *flagged* when either ratio exceeds RATIO_LIMIT = 1; a failed LCP
+counts as ratio ∞ (and with neither actuators nor gravity any deviation above round-off is
+flagged). Why both: q_sim = q_k + h v_sim, so
+
+    q_sim − q_{k+1} = h (v_sim − v_{k+1}) − d_k,   d_k = q_{k+1} − q_k − h v_{k+1},
+
+and a plan that keeps its own kinematic constraint (d_k ≈ 0: eq. (7)'s backward-Euler position
+rows, which this check assumes) has position ratio = velocity ratio; the position ratio differs
+by at most ‖d_k‖_M / (h² ‖M⁻¹ F_ref‖_M) and sees what the velocity check cannot: knots whose
+positions do not follow from their velocities (a plan whose positions jump 4.8 m per step at
+consistent velocities; the brick flags a kinematic defect along x above 2.8 mm, h² times the
+reference acceleration at h = 0.05 s).
+
+Measured on the shipped problems (max ratio; position and velocity ratios agree to 1e-11, their
+kinematic defects being ≤ 1.4e-12 m): brick 5.7e-10, finger 0.32 (its O(h²) discretisation gap
+at h = 0.04 s, though its one-step velocity error reaches 8 rad/s on the light distal link),
+finger_no_gravity 0.25, walker_step 0.12, gripper_lift 1.9, flagged at step 13 alone. There the
+kinetic and potential energy rise by 0.41 J while the actuators do 0.19 J: the left fingertip
+and the ball touch at both ends of the step, yet 8 N push them apart while the contact normal
+turns within the step (the tip approaches at 1.3 m/s along the start's normal and separates at
+1.9 m/s along the end's), so the finger spins up from 0.8 to 21 rad/s and the ball from 2.2 to
+17 rad/s: the end-of-step contact condition's loophole of the README's walker section. The
+simulator's velocity-level contact at the start gives no such push. Flagged copies: the brick
+with u + 2 N on three sliding intervals (10 % of its 20 N bound) velocity ratio 1.8, the finger
+with + 0.1 N m on the distal joint over three free-flight intervals 1.4 (on the proximal joint
+0.85: the reference loads both actuators at once, so the smallest flagged error depends on
+direction). A perturbation absorbed by static friction or a stop is no physical inconsistency
+and is not flagged: the simulator then produces the planned motion too.
 """
 
 from __future__ import annotations
@@ -52,7 +74,29 @@ from cto.spec import load_problem
 from cto.spec.load import read_data
 
 FORCE_FRACTION = 0.05  # of each actuator's effort bound and of the gravity load: the reference force error
-RATIO_LIMIT = 1.0  # a step whose ratio exceeds this is flagged
+RATIO_LIMIT = 1.0  # a step whose position or velocity ratio exceeds this is flagged
+
+
+@dataclass(frozen=True)
+class ReplayCheck:
+    """The verdict of a replay in a few numbers.
+
+    max_position_ratio, max_velocity_ratio: the largest one-step ratios (∞ where an LCP failed,
+    0 without steps); flagged: the steps k = 1..N (ending at knot k) either ratio flags;
+    rollout_position, rollout_velocity: ∞-norm errors of the open-loop rollout at knot N (m or
+    rad, m/s or rad/s), NaN when it stopped early; rollout_steps: the steps it completed.
+    """
+
+    max_position_ratio: float
+    max_velocity_ratio: float
+    flagged: tuple[int, ...]
+    rollout_position: float
+    rollout_velocity: float
+    rollout_steps: int
+
+    @property
+    def consistent(self) -> bool:
+        return not self.flagged
 
 
 @dataclass(frozen=True)
@@ -63,8 +107,8 @@ class Replay:
     (nq, N): the state the simulator reaches from planned knot k−1. rollout_q/_v (nq, N+1):
     the open-loop rollout, NaN after a step whose LCP failed. Errors are ∞-norms over joints
     (m or rad, m/s or rad/s): one_step_position/_velocity (N,), ∞ where the step's LCP failed,
-    and rollout_position/_velocity (N+1,), NaN after the rollout stopped. ratio (N,): see the
-    module docstring.
+    and rollout_position/_velocity (N+1,), NaN after the rollout stopped. position_ratio,
+    velocity_ratio (N,): see the module docstring.
     """
 
     t: np.ndarray
@@ -75,14 +119,15 @@ class Replay:
     rollout_v: np.ndarray
     one_step_position: np.ndarray
     one_step_velocity: np.ndarray
-    ratio: np.ndarray
+    position_ratio: np.ndarray
+    velocity_ratio: np.ndarray
     rollout_position: np.ndarray
     rollout_velocity: np.ndarray
 
     @property
     def flagged(self) -> np.ndarray:
-        """(N,) bool: steps whose one-step ratio exceeds RATIO_LIMIT."""
-        return ~(self.ratio <= RATIO_LIMIT)
+        """(N,) bool: steps whose position or velocity ratio exceeds RATIO_LIMIT (or is NaN)."""
+        return ~(self.position_ratio <= RATIO_LIMIT) | ~(self.velocity_ratio <= RATIO_LIMIT)
 
     @property
     def consistent(self) -> bool:
@@ -93,11 +138,22 @@ class Replay:
         """How many steps the rollout completed (N unless an LCP failed)."""
         return int(np.sum(np.all(np.isfinite(self.rollout_q[:, 1:]), axis=0)))
 
+    def check(self) -> ReplayCheck:
+        """The verdict in a few numbers."""
+        return ReplayCheck(
+            max_position_ratio=float(np.max(self.position_ratio, initial=0.0)),
+            max_velocity_ratio=float(np.max(self.velocity_ratio, initial=0.0)),
+            flagged=tuple(int(k) + 1 for k in np.flatnonzero(self.flagged)),
+            rollout_position=float(self.rollout_position[-1]),
+            rollout_velocity=float(self.rollout_velocity[-1]),
+            rollout_steps=self.rollout_steps,
+        )
+
 
 def replay(problem: Problem, result: Result) -> Replay:
     """One-step checks and the open-loop rollout of ``result``'s inputs (see the module docstring)."""
     sim = Simulator(problem)
-    one_q, one_v, ratio = _one_step(sim, problem, result)
+    one_q, one_v, position_ratio, velocity_ratio = _one_step(sim, problem, result)
     roll_q, roll_v = _rollout(sim, result)
     return Replay(
         t=result.t,
@@ -108,18 +164,28 @@ def replay(problem: Problem, result: Result) -> Replay:
         rollout_v=roll_v,
         one_step_position=_deviation(one_q, result.q[:, 1:], missing=np.inf),
         one_step_velocity=_deviation(one_v, result.v[:, 1:], missing=np.inf),
-        ratio=ratio,
+        position_ratio=position_ratio,
+        velocity_ratio=velocity_ratio,
         rollout_position=_deviation(roll_q, result.q, missing=np.nan),
         rollout_velocity=_deviation(roll_v, result.v, missing=np.nan),
     )
 
 
-def _one_step(sim: Simulator, problem: Problem, result: Result) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """q, v (nq, N) reached from each planned knot (NaN where the LCP failed) and the ratios (N,)."""
+def replay_check(problem: Problem, result: Result) -> ReplayCheck:
+    """The replay's verdict alone: 0.06 s for the 30-step walker on an idle core (0.12 s on a
+    loaded one), most of it in Lemke's pivoting."""
+    return replay(problem, result).check()
+
+
+def _one_step(
+    sim: Simulator, problem: Problem, result: Result
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """q, v (nq, N) reached from each planned knot (NaN where the LCP failed) and the position
+    and velocity ratios (N,) (∞ where it failed)."""
     N, nq = result.N, result.q.shape[0]
     effort = np.array([a.effort for a in problem.actuators])
     one_q, one_v = np.full((nq, N), np.nan), np.full((nq, N), np.nan)
-    ratio = np.full(N, np.inf)
+    position_ratio, velocity_ratio = np.full(N, np.inf), np.full(N, np.inf)
     for k in range(N):
         q, h = result.q[:, k], float(result.h[k])
         step = sim.step(q, result.v[:, k], result.u[:, k], h)
@@ -127,11 +193,12 @@ def _one_step(sim: Simulator, problem: Problem, result: Result) -> tuple[np.ndar
             continue
         one_q[:, k], one_v[:, k] = step.q, step.v
         M = sim.mass_matrix(q)
-        error = step.v - result.v[:, k + 1]
         force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
-        reference = h * np.sqrt(force @ np.linalg.solve(M, force))
-        ratio[k] = np.sqrt(error @ M @ error) / max(reference, 1e-300)
-    return one_q, one_v, ratio
+        reference = max(h * np.sqrt(force @ np.linalg.solve(M, force)), 1e-300)  # ‖h M⁻¹ F_ref‖_M
+        dq, dv = step.q - result.q[:, k + 1], step.v - result.v[:, k + 1]
+        position_ratio[k] = np.sqrt(dq @ M @ dq) / (h * reference)
+        velocity_ratio[k] = np.sqrt(dv @ M @ dv) / reference
+    return one_q, one_v, position_ratio, velocity_ratio
 
 
 def _rollout(sim: Simulator, result: Result) -> tuple[np.ndarray, np.ndarray]:
