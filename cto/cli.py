@@ -474,9 +474,10 @@ def replay(
     Lemke's method): one step from every planned state and an open-loop rollout from the first.
 
     Prints the deviation per step and writes the planned and the simulated robot overlaid (frames
-    plan/... and sim/...). A step is flagged when its one-step velocity error exceeds what a 5 %
-    error of the actuator bounds and of the weight would cause (ratio > 1); the rollout is shown
-    but does not decide. Exit status: 0 consistent, 1 a step flagged, 2 missing or bad result file.
+    plan/... and sim/...). A step is flagged when its one-step position or velocity error (in the
+    kinetic-energy norm) exceeds what a 5 % error of the actuator bounds and of the weight would
+    cause over the step (ratio > 1); the rollout is shown but does not decide. Exit status: 0
+    consistent, 1 a step flagged, 2 missing or bad result file.
     """
     import math
 
@@ -503,8 +504,12 @@ def replay(
     N = record.result.N
     title = f"{record.result.problem}: simulated vs planned (∞-norms, m or rad, m/s or rad/s)"
     table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True, title=title, title_justify="left")
-    for column in ("step", "t s", "one-step Δq", "Δv", "ratio", "rollout Δq", "Δv", ""):
+    for column in ("step", "t s", "one-step Δq", "Δv", "q ratio", "v ratio", "rollout Δq", "Δv", ""):
         table.add_column(column, justify="right")
+
+    def ratio(x: float) -> Text:
+        return Text(show(x), style="" if x <= RATIO_LIMIT else "bold red")
+
     for k in range(N):
         flag = bool(checked.flagged[k])
         table.add_row(
@@ -512,17 +517,20 @@ def replay(
             f"{checked.t[k + 1]:.3f}",
             show(checked.one_step_position[k]),
             show(checked.one_step_velocity[k]),
-            Text(show(checked.ratio[k]), style="bold red" if flag else ""),
+            ratio(checked.position_ratio[k]),
+            ratio(checked.velocity_ratio[k]),
             show(checked.rollout_position[k + 1]),
             show(checked.rollout_velocity[k + 1]),
             Text("flagged", style="red") if flag else "",
         )
     out.print(table)
-    flagged = ", ".join(str(k + 1) for k in range(N) if checked.flagged[k])
-    verdict = "[green]consistent[/]" if checked.consistent else f"[red]flagged[/] (steps {flagged})"
+    summary = checked.check()
+    flagged = ", ".join(map(str, summary.flagged))
+    verdict = "[green]consistent[/]" if summary.consistent else f"[red]flagged[/] (steps {flagged})"
     out.print(
-        f"{verdict}: max one-step ratio {max(checked.ratio):.2g} (limit {RATIO_LIMIT:g}); rollout "
-        f"{checked.rollout_steps}/{N} steps, final Δq {show(checked.rollout_position[-1])}",
+        f"{verdict}: max one-step ratio position {summary.max_position_ratio:.2g}, velocity "
+        f"{summary.max_velocity_ratio:.2g} (limit {RATIO_LIMIT:g}); rollout {summary.rollout_steps}/{N} steps, "
+        f"final Δq {show(summary.rollout_position)}",
         soft_wrap=True,
     )
     out.print(f"wrote {target}", markup=False, soft_wrap=True)
