@@ -1,16 +1,21 @@
 """Energy audit of a trajectory: where the work went, and whether the books balance.
 
-With backward Euler, multiplying eq. (7) by v_{k+1} gives, per step and up to O(h²):
+Multiplying eq. (7) by the step velocity w_k (:mod:`cto.integrators`) gives, per step,
 
-    ΔKE + ΔPE = W_actuators + W_contact_normal + W_friction + W_limits − D_step
+    ΔKE + ΔPE = W_actuators + W_contact_normal + W_friction + W_limits − D_step + rest
 
-where every work term is h f·v_{k+1} of its generalized force, and D_step = ½ Δvᵀ M Δv ≥ 0
-is the kinetic energy the implicit step removes: it is what an inelastic impact dissipates
-(the velocity jump at touch-down), plus O(h) numerical damping during smooth motion. What
-is left, ``discretisation``, is the O(h²) mismatch between the discrete gravity and Coriolis
-work and the exact change of potential energy and of the mass matrix; it is small against
-the gross actuator work for a physical trajectory, so a large value flags a gait that
-exploits the time discretisation. Computed with pinocchio, independently of the solver.
+where every work term is τ·Δ of its generalized force over the step displacement Δ = h w
+(the normal force through the contact condition's direction j̄, :mod:`cto.contacts.conditions`),
+and D_step = Δvᵀ M(q_e) (w − v̄) is the kinetic energy the scheme itself removes: ½ Δvᵀ M Δv ≥ 0
+for backward Euler (an inelastic impact's loss, plus O(h) numerical damping), 0 for the midpoint
+rule. ``rest`` (``discretisation``) is what remains: the mismatch between the discrete gravity
+and Coriolis work and the exact change of potential energy and of the mass matrix, O(h^(p+1))
+per step for a scheme of order p. It is the integrator's own term: small against the energy
+throughput of a physical trajectory, large for one that exploits the time discretisation.
+
+Per-step contact work is also kept per contact, with the *allowance* of the condition: the
+λ_n G_k that the relaxation permits (0 at ε = 0). Normal work above its allowance is work the
+floor did on the robot. Computed with pinocchio, independently of the solver.
 """
 
 from __future__ import annotations
@@ -22,12 +27,37 @@ import pinocchio as pin
 
 from cto.problem import Problem
 from cto.result import Result
-from cto.verify import PinocchioModel
+from cto.verify import PinocchioModel, interval
+
+
+@dataclass(frozen=True)
+class EnergySteps:
+    """Per-step energies (J), step k (1..N) in column k−1.
+
+    actuator (nu, N); kinetic, potential (N,) changes over each step; normal, friction (nc, N)
+    work per contact; normal_allowance (nc, N) λ_n G; limits, dissipation, rest (N,).
+    """
+
+    actuator: np.ndarray
+    kinetic: np.ndarray
+    potential: np.ndarray
+    normal: np.ndarray
+    normal_allowance: np.ndarray
+    friction: np.ndarray
+    limits: np.ndarray
+    dissipation: np.ndarray
+    rest: np.ndarray
 
 
 @dataclass(frozen=True)
 class EnergyAudit:
-    """Energies in J over the whole trajectory."""
+    """Energies in J over the whole trajectory (the first nine balance; the rest are checks).
+
+    contact_normal_excess: Σ over steps and contacts of max(0, W_n − max(0, λ_n G)), the normal
+    work beyond the relaxation's allowance. friction_positive, limits_positive: Σ of positive
+    per-step work. throughput: gross actuator work + Σ |ΔPE_k| + Σ |ΔKE_k|, the scale that the
+    discretisation rest is judged against.
+    """
 
     actuator_positive: float
     actuator_negative: float
@@ -38,44 +68,70 @@ class EnergyAudit:
     limits: float
     step_dissipation: float
     discretisation: float
+    contact_normal_excess: float
+    friction_positive: float
+    limits_positive: float
+    throughput: float
 
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
 
 
-def audit(problem: Problem, result: Result) -> EnergyAudit:
+def energy_steps(problem: Problem, result: Result) -> EnergySteps:
+    """The per-step audit of ``result`` (see the module docstring)."""
     m = PinocchioModel(problem)
     robot = problem.robot
     B = robot.actuation_matrix(problem.actuator_names)
     limit_rows = [robot.joint_index[lim.joint] for lim in problem.limits]
-    h = result.h
-    pos = neg = normal = friction = limits = damping = 0.0
-    energy = []
-    for k in range(result.N + 1):
+    N, nc, nu = result.N, len(problem.contacts), len(problem.actuators)
+    actuator = np.zeros((nu, N))
+    normal, allowance, friction = np.zeros((nc, N)), np.zeros((nc, N)), np.zeros((nc, N))
+    limits, dissipation = np.zeros(N), np.zeros(N)
+    kinetic, potential = np.zeros(N + 1), np.zeros(N + 1)
+    for k in range(N + 1):
         m.at(result.q[:, k])
         v = result.v[:, k]
-        M = pin.crba(m.model, m.data, m.qp)
-        M = np.triu(M) + np.triu(M, 1).T
-        energy.append((0.5 * v @ M @ v, float(pin.computePotentialEnergy(m.model, m.data, m.qp))))
+        kinetic[k] = 0.5 * v @ _mass(m) @ v
+        potential[k] = float(pin.computePotentialEnergy(m.model, m.data, m.qp))
         if k == 0:
             continue
-        power = (B @ result.u[:, k - 1]) * v
-        pos += h[k - 1] * float(np.sum(np.maximum(power, 0.0)))
-        neg += h[k - 1] * float(np.sum(np.minimum(power, 0.0)))
-        for i in range(len(problem.contacts)):
-            _, n, J, _ = m.contact(i)
-            f = result.force_world[i, :, k - 1]
-            rel = J @ v
-            fn = (f @ n) * n
-            normal += h[k - 1] * float(fn @ rel)
-            friction += h[k - 1] * float((f - fn) @ rel)
+        iv = interval(m, result, k)
+        actuator[:, k - 1] = result.u[:, k - 1] * (B.T @ iv.delta)
+        normal[:, k - 1] = iv.normal @ iv.delta
+        allowance[:, k - 1] = np.maximum(result.normal_force[:, k - 1] * iv.gap, 0.0)
+        friction[:, k - 1] = iv.tangential @ iv.delta
         tau_lim = np.zeros(robot.nv)
         np.add.at(tau_lim, limit_rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
-        limits += h[k - 1] * float(tau_lim @ v)
+        limits[k - 1] = tau_lim @ iv.delta
+        m.at(iv.q_eval)
         dv = v - result.v[:, k - 1]
-        damping += 0.5 * float(dv @ M @ dv)
-    dke = energy[-1][0] - energy[0][0]
-    dpe = energy[-1][1] - energy[0][1]
-    rest = dke + dpe - (pos + neg + normal + friction + limits - damping)
-    values = (pos, neg, dke, dpe, normal, friction, limits, damping, rest)
+        dissipation[k - 1] = dv @ _mass(m) @ (iv.w - 0.5 * (v + result.v[:, k - 1]))
+    dke, dpe = np.diff(kinetic), np.diff(potential)
+    work = actuator.sum(axis=0) + normal.sum(axis=0) + friction.sum(axis=0) + limits - dissipation
+    return EnergySteps(actuator, dke, dpe, normal, allowance, friction, limits, dissipation, dke + dpe - work)
+
+
+def audit(problem: Problem, result: Result) -> EnergyAudit:
+    s = energy_steps(problem, result)
+    gross = float(np.sum(np.abs(s.actuator)))
+    values = (
+        np.sum(np.maximum(s.actuator, 0.0)),
+        np.sum(np.minimum(s.actuator, 0.0)),
+        np.sum(s.kinetic),
+        np.sum(s.potential),
+        np.sum(s.normal),
+        np.sum(s.friction),
+        np.sum(s.limits),
+        np.sum(s.dissipation),
+        np.sum(s.rest),
+        np.sum(np.maximum(s.normal - s.normal_allowance, 0.0)),
+        np.sum(np.maximum(s.friction, 0.0)),
+        np.sum(np.maximum(s.limits, 0.0)),
+        gross + np.sum(np.abs(s.potential)) + np.sum(np.abs(s.kinetic)),
+    )
     return EnergyAudit(*(float(x) for x in values))
+
+
+def _mass(m: PinocchioModel) -> np.ndarray:
+    M = pin.crba(m.model, m.data, m.qp)
+    return np.triu(M) + np.triu(M, 1).T

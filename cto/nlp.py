@@ -128,7 +128,7 @@ class Vars:
     u: ca.SX
     h: ca.SX
     contact: dict[str, ca.SX]
-    normal_velocity: ca.SX  # (nc, N) m/s, n·v of each contact at the end of each interval
+    normal_velocity: ca.SX  # (nc, N) m/s, j̄·w of each contact over each interval: λ_n times it is the normal force's power
     contact_position: ca.SX  # (3 nc, N) m, world touching point of each contact at knots 1..N
     joint_names: list[str]
     actuator_names: list[str]

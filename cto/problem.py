@@ -15,9 +15,11 @@ import numpy as np
 from cto.complementarity import FORMS, Form
 from cto.constraints.base import CONSTRAINTS, ConstraintBuild  # the package import registers every kind
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams
+from cto.contacts.conditions import CONDITIONS, Condition
 from cto.contacts.friction import FRICTION_MODELS, FrictionModel
 from cto.costs.base import COSTS, CostBuild  # likewise
 from cto.errors import RobotError
+from cto.integrators import INTEGRATORS, Integrator
 from cto.guess import GUESSES, GuessBuild, InterpolateParams
 from cto.kinds import Context, Kind, check_joints, parse_kind
 from cto.registry import unknown_name_message
@@ -29,9 +31,12 @@ from cto.timesteps import TIME_STEPS, TimeStepBuild
 
 @dataclass(frozen=True)
 class Contact:
+    """A resolved contact. ``chain`` (nv,) of 0/1: the joints that move its link or its surface."""
+
     spec: ContactSpec
     surface: SurfaceParams
     geometry: Geometry
+    chain: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -56,6 +61,8 @@ class Problem:
     actuators: tuple[Actuator, ...]
     contacts: tuple[Contact, ...]
     friction: FrictionModel
+    condition: Condition
+    integrator: Integrator
     max_sliding_speed: float
     limits: tuple[JointLimit, ...]
     steps: int
@@ -115,12 +122,22 @@ def compile_problem(pf: ProblemFile) -> Problem:
         params, geometry = surfaces[c.surface]
         if params.link == c.link:
             raise cw.index(i).key("surface").error(f"surface {c.surface!r} is carried by the contact's own link {c.link!r}")
-        contacts.append(Contact(c, params, geometry))
+        contacts.append(Contact(c, params, geometry, robot.chain_mask([c.link, params.link])))
 
     try:
         friction = FRICTION_MODELS.get(spec.friction.model)
     except KeyError as e:
         raise root.key("friction").key("model").error(e.args[0]) from None
+
+    dyn = root.key("dynamics")
+    try:
+        condition = CONDITIONS.get(spec.dynamics.contact_condition)
+    except KeyError as e:
+        raise dyn.key("contact_condition").error(e.args[0]) from None
+    try:
+        integrator = INTEGRATORS.get(spec.dynamics.integrator)
+    except KeyError as e:
+        raise dyn.key("integrator").error(e.args[0]) from None
 
     ctx = Context(robot, [a.joint for a in actuators], [c.name for c in spec.contacts], spec.horizon.steps)
     limits = _limits(spec, robot, ctx, root.key("joint_limits"))
@@ -153,6 +170,8 @@ def compile_problem(pf: ProblemFile) -> Problem:
         actuators=actuators,
         contacts=tuple(contacts),
         friction=friction,
+        condition=condition,
+        integrator=integrator,
         max_sliding_speed=spec.friction.max_sliding_speed,
         limits=limits,
         steps=spec.horizon.steps,

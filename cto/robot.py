@@ -157,5 +157,15 @@ class Robot:
             B[self.joint_index[name], col] = 1.0
         return B
 
+    def chain_mask(self, links: list[str | None]) -> np.ndarray:
+        """(nv,) of 0.0/1.0: 1 on every joint that moves one of ``links`` (None: the world)."""
+        mask = np.zeros(self.nv)
+        for link in links:
+            j = -1 if link is None else self.links[self.link_index[link]].joint
+            while j >= 0:
+                mask[j] = 1.0
+                j = self.joints[j].parent
+        return mask
+
     def link_frame_id(self, link: str) -> int:
         return self.model.getFrameId(link, pin.FrameType.BODY)

@@ -1,9 +1,12 @@
-"""Backward-Euler direct transcription of a contact problem into one CasADi NLP (eqs. 6–19).
+"""Direct transcription of a contact problem into one CasADi NLP (eqs. 6–19).
 
-Per interval k = 1..N (ending at knot k):
-  q_k − integrate(q_{k−1}, h_k v_k) = 0
-  h_k [RNEA(q_k, v_k, (v_k − v_{k−1})/h_k) − B u_k − Σ_c J_cᵀ f_c − τ_limits] = 0      (eq. 7)
-  α = G(q_k, v_k, λ_k) with α ≥ 0, and 0 ≤ α ⊥ H ≥ 0 relaxed by the chosen form (eqs. 8–19, 26–29)
+Per interval k = 1..N (ending at knot k), with the integrator's step velocity w_k and
+evaluation point (q_e, v_e) (:mod:`cto.integrators`; backward Euler: w = v_k, (q_e, v_e) = (q_k, v_k)):
+  q_k − integrate(q_{k−1}, h_k w_k) = 0
+  h_k [RNEA(q_e, v_e, (v_k − v_{k−1})/h_k) − B u_k − Σ_c (λ_n j̄_c + J_cᵀ f_t,c) − τ_limits] = 0   (eq. 7)
+  α = G(q_k, w_k, λ_k) with α ≥ 0, and 0 ≤ α ⊥ H ≥ 0 relaxed by the chosen form (eqs. 8–19, 26–29)
+where the normal gap G and direction j̄ come from the contact condition
+(:mod:`cto.contacts.conditions`) and friction f_t acts through the contact point's Jacobian.
 The per-interval pieces are one CasADi Function mapped over all intervals, so building is
 fast and the graph stays small. Variables are scaled (forces by m g, inputs by their limits,
 h by its guess) and the dynamics rows are divided by m g h, so Ipopt sees O(1) numbers.
@@ -17,6 +20,8 @@ import time
 import casadi as ca
 import numpy as np
 
+from cto.contacts.base import ContactFrame
+from cto.contacts.conditions import NormalStep
 from cto.contacts.friction import Pair
 from cto.nlp import Layout, Nlp, Vars
 from cto.problem import Problem
@@ -131,9 +136,9 @@ def transcribe(problem: Problem) -> Nlp:
 
 
 def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tuple[ca.Function, np.ndarray, np.ndarray]:
-    """The residuals, complementarity G and H of one interval, and each contact's normal
-    velocity n·v (m/s) and touching point (3 per contact, m) at the interval's end, as a
-    CasADi Function."""
+    """The residuals, complementarity G and H of one interval, and each contact's normal rate
+    j̄·w (m/s; the normal force's power is λ j̄·w) and touching point (3 per contact, m) at the
+    interval's end, as a CasADi Function."""
     robot = problem.robot
     n, nu, nc, nl = robot.nv, len(problem.actuators), len(problem.contacts), len(problem.limits)
     qp, vp, qk, vk = (ca.SX.sym(s, n) for s in ("q_prev", "v_prev", "q", "v"))
@@ -142,18 +147,39 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     cv = {var.name: ca.SX.sym(var.name, nc) for var in problem.friction.variables}
     lo, hi = ca.SX.sym("limit_lower", nl), ca.SX.sym("limit_upper", nl)
 
-    kin = Kinematics(robot, qk, vk)
+    # Contacts are evaluated at the end of the step, moving with the integrator's step
+    # velocity w (a symbol here, substituted below): Δ = h w, and every force works through Δ.
+    w = ca.SX.sym("w", n)
+    w_of_step = problem.integrator.step_velocity(vp, vk)
+    delta = hk * w
+    q_eval, v_eval = problem.integrator.evaluation(qp, vp, qk, vk, hk, integrate)
+    condition = problem.condition
+    kin = Kinematics(robot, qk, w)
+    kin_prev = Kinematics(robot, qp, ca.SX.zeros(n))
+    # J_n at the midpoint: a velocity symbol of its own, so the gradient does not differentiate q_m(w)
+    w_mid = ca.SX.sym("w_mid", n)
+    kin_mid = Kinematics(robot, integrate(qp, 0.5 * delta), w_mid) if condition.needs_midpoint else None
     tau_contact = ca.SX.zeros(n)
     normal_velocity, position = [], []
     pairs: list[Pair] = []
     for i, c in enumerate(problem.contacts):
         frame = c.geometry.frame(kin, c.spec, c.surface)
         x_i = {name: sym[i] for name, sym in cv.items()}
-        f_W = problem.friction.force(frame, x_i)
-        tau_contact += ca.gradient(ca.dot(frame.rel_velocity, f_W), vk)
-        normal_velocity.append(ca.dot(frame.normal, frame.rel_velocity))
+        lam = x_i["normal"]
+        tangential_W = problem.friction.force(frame, x_i) - lam * frame.normal
+        step = NormalStep(
+            phi_prev=c.geometry.frame(kin_prev, c.spec, c.surface).phi,
+            phi=frame.phi,
+            jn=_normal_jacobian(frame, w),
+            jn_mid=None if kin_mid is None else _normal_jacobian(c.geometry.frame(kin_mid, c.spec, c.surface), w_mid),
+            delta=delta,
+            mask=c.chain,
+        )
+        direction = condition.direction(step)
+        tau_contact += ca.gradient(ca.dot(frame.rel_velocity, tangential_W), w) + lam * direction
+        normal_velocity.append(ca.dot(direction, w))
         position.append(frame.point)
-        pairs += problem.friction.pairs(frame, x_i, c.spec.friction)
+        pairs += problem.friction.pairs(frame, x_i, c.spec.friction, condition.gap(step))
     tau_limits = ca.SX.zeros(n)
     for i, lim in enumerate(problem.limits):
         j = robot.joint_index[lim.joint]
@@ -164,26 +190,30 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         ]
 
     B = ca.DM(robot.actuation_matrix(problem.actuator_names))
-    momentum = hk * (rnea(kin, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits)
-    integ = qk - integrate(qp, hk * vk)
+    kin_eval = Kinematics(robot, q_eval, v_eval)
+    momentum = hk * (rnea(kin_eval, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits)
+    integ = qk - integrate(qp, hk * w)
     G = ca.vertcat(*[pr.G for pr in pairs]) if pairs else ca.SX(0, 1)
     H = ca.vertcat(*[pr.H for pr in pairs]) if pairs else ca.SX(0, 1)
     unit_scale = {"distance": 0.1, "force": force_scale, "speed": 1.0, "position": 1.0}
     g_scale = np.array([unit_scale[pr.units[0]] for pr in pairs])
     h_scale = np.array([unit_scale[pr.units[1]] for pr in pairs])
-    fn = ca.Function(
-        "interval",
-        [qp, vp, qk, vk, uk, hk, *cv.values(), lo, hi],
-        [
-            integ,
-            momentum / (force_scale * h_nominal),
-            G,
-            H,
-            ca.vertcat(*normal_velocity) if normal_velocity else ca.SX(0, 1),
-            ca.vertcat(*position) if position else ca.SX(0, 1),
-        ],
-    )
+    outputs = [
+        integ,
+        momentum / (force_scale * h_nominal),
+        G,
+        H,
+        ca.vertcat(*normal_velocity) if normal_velocity else ca.SX(0, 1),
+        ca.vertcat(*position) if position else ca.SX(0, 1),
+    ]
+    outputs = ca.substitute(outputs, [w], [w_of_step])
+    fn = ca.Function("interval", [qp, vp, qk, vk, uk, hk, *cv.values(), lo, hi], outputs, {"cse": True})
     return fn, g_scale, h_scale
+
+
+def _normal_jacobian(frame: ContactFrame, w: ca.SX) -> ca.SX:
+    """J_n = nᵀ J_rel (nv,): the gradient of the normal relative speed n·v_rel in the velocity ``w``."""
+    return ca.gradient(ca.dot(frame.normal, frame.rel_velocity), w)
 
 
 def _variable_index(expr: ca.SX, w: ca.SX) -> np.ndarray:

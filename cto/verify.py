@@ -1,15 +1,20 @@
 """Physics residuals of a result, computed independently of the solver and of cto's CasADi code.
 
 Dynamics come from pinocchio's numerical RNEA and joint Jacobians, distances from each
-geometry's numpy reference, complementarity pairs from the friction model's numpy form.
+geometry's numpy reference, complementarity pairs from the friction model's numpy form; the
+integrator and the contact condition are applied to those numbers through the same
+definitions the transcription uses (:mod:`cto.integrators`, :mod:`cto.contacts.conditions`).
 A trajectory is *solved* only if every residual is within ``TOLERANCE``.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pinocchio as pin
 
+from cto.contacts.conditions import NormalStep
 from cto.problem import Problem
 from cto.result import Residuals, Result
 
@@ -63,6 +68,57 @@ class PinocchioModel:
         return phi - c.spec.radius, n, J, touch
 
 
+@dataclass(frozen=True)
+class Interval:
+    """The generalized forces and contact quantities of interval k (ending at knot k), numeric.
+
+    w, delta: the step velocity and displacement Δ = h w (nv,). q_eval, v_eval: where eq. (7)'s
+    inverse dynamics are evaluated (nv,). normal, tangential: (nc, nv) generalized force of each
+    contact's normal force (λ_n j̄) and friction (J_relᵀ f_t). gap: (nc,) the condition's G.
+    phi, psi: (nc,) φ(q_k) (m) and the slip t·J_rel w (m/s).
+    """
+
+    w: np.ndarray
+    delta: np.ndarray
+    q_eval: np.ndarray
+    v_eval: np.ndarray
+    normal: np.ndarray
+    tangential: np.ndarray
+    gap: np.ndarray
+    phi: np.ndarray
+    psi: np.ndarray
+
+
+def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
+    """Interval k ≥ 1 of ``result`` under its problem's integrator and contact condition."""
+    problem = m.problem
+    nc, nv = len(problem.contacts), problem.robot.nv
+    q_prev, q, v_prev, v = result.q[:, k - 1], result.q[:, k], result.v[:, k - 1], result.v[:, k]
+    h = float(result.h[k - 1])
+    w = problem.integrator.step_velocity(v_prev, v)
+    delta = h * w
+    q_eval, v_eval = problem.integrator.evaluation(q_prev, v_prev, q, v, h, np.add)
+    m.at(q_prev)
+    phi_prev = np.array([m.contact(i)[0] for i in range(nc)])
+    jn_mid = [None] * nc
+    if problem.condition.needs_midpoint:
+        m.at(q_prev + 0.5 * delta)
+        jn_mid = [m.contact(i)[1] @ m.contact(i)[2] for i in range(nc)]
+    m.at(q)
+    normal, tangential = np.zeros((nc, nv)), np.zeros((nc, nv))
+    gap, phi, psi = np.zeros(nc), np.zeros(nc), np.zeros(nc)
+    for i, c in enumerate(problem.contacts):
+        phi[i], n, J, _ = m.contact(i)
+        f = result.force_world[i, :, k - 1]
+        lam = float(f @ n)
+        step = NormalStep(phi_prev=phi_prev[i], phi=phi[i], jn=n @ J, jn_mid=jn_mid[i], delta=delta, mask=c.chain)
+        normal[i] = lam * problem.condition.direction(step)
+        tangential[i] = J.T @ (f - lam * n)
+        gap[i] = problem.condition.gap(step)
+        psi[i] = np.cross([0.0, 1.0, 0.0], n) @ (J @ w)
+    return Interval(w, delta, q_eval, v_eval, normal, tangential, gap, phi, psi)
+
+
 def verify(problem: Problem, result: Result, bounds_violation: float) -> Residuals:
     """Residuals of eq. (7) and of every complementarity pair; ``bounds_violation`` is passed through."""
     m = PinocchioModel(problem)
@@ -71,38 +127,34 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     B = robot.actuation_matrix(problem.actuator_names)
     limit_rows = [robot.joint_index[lim.joint] for lim in problem.limits]
     h = result.h
-    phi = np.zeros((nc, N + 1))
-    psi = np.zeros((nc, N + 1))
+    gap = np.zeros((nc, N))
+    psi = np.zeros((nc, N))
     worst_dyn = 0.0
-    for k in range(N + 1):
-        m.at(result.q[:, k])
-        tau_c = np.zeros(robot.nv)
-        for i in range(nc):
-            phi[i, k], n, J, _ = m.contact(i)
-            t = np.cross([0.0, 1.0, 0.0], n)
-            psi[i, k] = t @ (J @ result.v[:, k])
-            if k > 0:
-                tau_c += J.T @ result.force_world[i, :, k - 1]
-        if k == 0:
-            continue
+    for k in range(1, N + 1):
+        iv = interval(m, result, k)
+        gap[:, k - 1], psi[:, k - 1] = iv.gap, iv.psi
         tau_lim = np.zeros(robot.nv)
         np.add.at(tau_lim, limit_rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
+        m.at(iv.q_eval)
         a = (result.v[:, k] - result.v[:, k - 1]) / h[k - 1]
-        tau = pin.rnea(m.model, m.data, m.qp, result.v[:, k], a)
+        tau = pin.rnea(m.model, m.data, m.qp, iv.v_eval, a)
+        tau_c = np.sum(iv.normal + iv.tangential, axis=0)
         momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - tau_lim)
-        position = result.q[:, k] - result.q[:, k - 1] - h[k - 1] * result.v[:, k]
+        position = result.q[:, k] - result.q[:, k - 1] - iv.delta
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
+    m.at(result.q[:, 0])
+    phi0 = np.array([m.contact(i)[0] for i in range(nc)])
 
     pairs: list[tuple[np.ndarray, np.ndarray]] = []
     for i, c in enumerate(problem.contacts):
         x = {name: result.extras[name][i] for name in (v.name for v in problem.friction.variables)}
-        pairs += problem.friction.numeric_pairs(phi[i, 1:], psi[i, 1:], c.spec.friction, x)
+        pairs += problem.friction.numeric_pairs(gap[i], psi[i], c.spec.friction, x)
     for i, lim in enumerate(problem.limits):
         qj = result.q[robot.joint_index[lim.joint], 1:]
         pairs += [(qj - lim.lower, result.limit_lower[i]), (lim.upper - qj, result.limit_upper[i])]
     G = np.concatenate([g for g, _ in pairs]) if pairs else np.zeros(0)
     H = np.concatenate([hh for _, hh in pairs]) if pairs else np.zeros(0)
-    min_gap = float(min(np.min(G, initial=np.inf), np.min(phi[:, 0], initial=np.inf)))
+    min_gap = float(min(np.min(G, initial=np.inf), np.min(phi0, initial=np.inf)))
     return Residuals(
         dynamics=worst_dyn,
         complementarity=float(np.max(np.abs(G * H), initial=0.0)),

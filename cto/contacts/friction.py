@@ -47,7 +47,7 @@ class FrictionModel(Protocol):
     variables: tuple[Variable, ...]
 
     def numeric_pairs(
-        self, phi: np.ndarray, psi: np.ndarray, mu: float, x: dict[str, np.ndarray]
+        self, gap: np.ndarray, psi: np.ndarray, mu: float, x: dict[str, np.ndarray]
     ) -> list[tuple[np.ndarray, np.ndarray]]: ...
 
     def force(self, frame: ContactFrame, x: dict[str, ca.SX]) -> ca.SX: ...
@@ -56,7 +56,7 @@ class FrictionModel(Protocol):
 
     def slip(self, frame: ContactFrame) -> ca.SX: ...
 
-    def pairs(self, frame: ContactFrame, x: dict[str, ca.SX], mu: float) -> list[Pair]: ...
+    def pairs(self, frame: ContactFrame, x: dict[str, ca.SX], mu: float, gap: ca.SX) -> list[Pair]: ...
 
 
 FRICTION_MODELS: Registry[FrictionModel] = Registry("friction model")
@@ -87,11 +87,12 @@ class Planar:
     def force(self, frame: ContactFrame, x: dict[str, ca.SX]) -> ca.SX:
         return x["normal"] * frame.normal + self.tangential(frame, x) * self.tangent(frame)
 
-    def pairs(self, frame: ContactFrame, x: dict[str, ca.SX], mu: float) -> list[Pair]:
+    def pairs(self, frame: ContactFrame, x: dict[str, ca.SX], mu: float, gap: ca.SX) -> list[Pair]:
+        """``gap``: G of the normal pair, from the contact condition (φ(q_k) in the seed)."""
         psi = self.slip(frame)
         gamma = x["slip_speed"]
         return [
-            Pair("gap", frame.phi, x["normal"], ("distance", "force")),  # (8), (13)
+            Pair("gap", gap, x["normal"], ("distance", "force")),  # (8), (13)
             Pair("cone", mu * x["normal"] - x["tangent_pos"] - x["tangent_neg"], gamma, ("force", "speed")),  # (10), (14)
             Pair("slide_pos", gamma + psi, x["tangent_pos"], ("speed", "force")),  # (11), (15)
             Pair("slide_neg", gamma - psi, x["tangent_neg"], ("speed", "force")),  # (12), (16)
@@ -99,12 +100,12 @@ class Planar:
 
 
     def numeric_pairs(
-        self, phi: np.ndarray, psi: np.ndarray, mu: float, x: dict[str, np.ndarray]
+        self, gap: np.ndarray, psi: np.ndarray, mu: float, x: dict[str, np.ndarray]
     ) -> list[tuple[np.ndarray, np.ndarray]]:
         """The same pairs from numbers, written again in numpy for :mod:`cto.verify`."""
         lp, lm, gamma = x["tangent_pos"], x["tangent_neg"], x["slip_speed"]
         return [
-            (phi, x["normal"]),
+            (gap, x["normal"]),
             (mu * x["normal"] - lp - lm, gamma),
             (gamma + psi, lp),
             (gamma - psi, lm),

@@ -86,6 +86,19 @@ class StateSpec:
 
 
 @dataclass(frozen=True, kw_only=True)
+class DynamicsSpec:
+    """The time discretisation of eq. (7) and the normal contact condition, by name.
+
+    ``integrator``: backward_euler (the seed's eq. 7) or midpoint (see cto/integrators.py).
+    ``contact_condition``: position (the seed's eqs. 8, 13), velocity (Stewart–Trinkle) or
+    discrete_gradient (the floor does no positive work; see cto/contacts/conditions.py).
+    """
+
+    integrator: str = "backward_euler"
+    contact_condition: str = "discrete_gradient"
+
+
+@dataclass(frozen=True, kw_only=True)
 class ComplementaritySpec:
     """Relaxation form of 0 ≤ G ⊥ H ≥ 0 and its parameter schedule (ε, or ρ for ``penalty``)."""
 
@@ -112,6 +125,7 @@ class ProblemSpec:
     friction: FrictionSpec = FrictionSpec()
     joint_limits: JointLimitsSpec = JointLimitsSpec()
     horizon: HorizonSpec
+    dynamics: DynamicsSpec = DynamicsSpec()
     initial: StateSpec = StateSpec()
     final: StateSpec = StateSpec()
     costs: tuple[Raw, ...] = ()
