@@ -19,6 +19,11 @@ contacts: []
 
 joint_limits: {source: "off"}
 
+dynamics:
+  integrator: midpoint                  # backward Euler (eq. 7) lands on a spurious root of its
+                                        # implicit step at this h: the elbow jumps by 48 rad/s in
+                                        # one step (tests/test_integrator_order.py)
+
 horizon:
   steps: 40
   time_step: {kind: fixed, h: 0.05}     # T = 2 s

@@ -1,9 +1,9 @@
 """Order of the time discretisation, measured by replaying plans with the RK4 reference integrator.
 
 The contact-free double pendulum (problems/double_pendulum.yaml) is swung up in T = 2 s at several
-fixed steps h; the plan's inputs u are replayed by :func:`cto.sim.rk4.rollout` (20 RK4 sub-steps
-per interval, error O((h/20)⁴), negligible here). Errors are ‖(q − q̂, v − v̂)‖∞ over both joints,
-rad and rad/s together. Two measures:
+fixed steps h under each integrator (the file's own is midpoint); the plan's inputs u are replayed
+by :func:`cto.sim.rk4.rollout` (20 RK4 sub-steps per interval, error O((h/20)⁴), negligible here).
+Errors are ‖(q − q̂, v − v̂)‖∞ over both joints, rad and rad/s together. Two measures:
 
 - open loop: RK4 from the plan's (q0, v0) under all of u; error at knot N and at the worst knot.
   The swing passes the unstable upright, which amplifies early errors many times, so for backward
@@ -13,7 +13,7 @@ rad and rad/s together. Two measures:
   local error, O(h^{p+1}) for a method of order p, so their sum over the T/h intervals is O(h^p):
   the global error without the amplification.
 
-Measured here (backward Euler, the default; defect sums 10.9, 5.80, 2.65 at h = 12.5, 6.25,
+Measured here (backward Euler; defect sums 10.9, 5.80, 2.65 at h = 12.5, 6.25,
 3.125 ms; midpoint 0.580, 0.141, 0.0350, open-loop final error 1.18, 0.243, 0.0596).
 """
 
@@ -29,24 +29,22 @@ import pytest
 import yaml
 from conftest import PROBLEMS, ROBOTS
 
-import cto.spec.model
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.result import Result
 from cto.sim.rk4 import SmoothDynamics, integrate_interval, rollout
+from cto.verify import TOLERANCE
 
 T = 2.0  # s, the swing-up's duration, kept as h changes
 HALVINGS = (0.0125, 0.00625, 0.003125)  # s
-HAS_DYNAMICS_KEY = hasattr(cto.spec.model, "DynamicsSpec")  # `dynamics: {integrator: ...}` in problem files
 
 
-def pendulum_data(h: float, integrator: str | None = None) -> dict[str, Any]:
-    """problems/double_pendulum.yaml with N = T/h fixed steps of h (s), optionally another integrator."""
+def pendulum_data(h: float, integrator: str) -> dict[str, Any]:
+    """problems/double_pendulum.yaml with N = T/h fixed steps of h (s) and ``integrator``."""
     data = yaml.safe_load((PROBLEMS / "double_pendulum.yaml").read_text())
     data["robot"]["urdf"] = str(ROBOTS / "double_pendulum.urdf")
     data["horizon"] = {"steps": round(T / h), "time_step": {"kind": "fixed", "h": h}}
-    if integrator is not None:
-        data["dynamics"] = {"integrator": integrator}
+    data["dynamics"] = data.get("dynamics", {}) | {"integrator": integrator}
     return data
 
 
@@ -81,16 +79,13 @@ def replay_errors(problem: Problem, result: Result) -> ReplayErrors:
 
 
 def solve_and_replay(path: Path) -> tuple[Result, ReplayErrors]:
-    """Plan the problem file at ``path`` (must be solved) and replay it."""
+    """Plan the problem file at ``path`` and replay it; Ipopt must converge and verify's residuals hold
+    (whatever a physical verdict says: these tests measure how physical a plan is)."""
     problem = load(path)
     result = plan(problem).result
-    assert result.status == "solved", result.status
+    assert result.stages[-1].success and result.residuals is not None, result.status
+    assert result.residuals.worst() <= TOLERANCE, result.residuals
     return result, replay_errors(problem, result)
-
-
-def backward_euler() -> str | None:
-    """The integrator key of backward Euler where problem files have one (it is the default)."""
-    return "backward_euler" if HAS_DYNAMICS_KEY else None
 
 
 def ratios(errors: list[float]) -> np.ndarray:
@@ -98,7 +93,8 @@ def ratios(errors: list[float]) -> np.ndarray:
 
 
 def test_contact_free_problem_solves() -> None:
-    """No complementarity pair at all: the ε = 0 stage has no active set to fix (it raised IndexError)."""
+    """The shipped file (midpoint, h = 50 ms) has no complementarity pair at all: the ε = 0 stage has
+    no active set to fix (it raised IndexError)."""
     result = plan(PROBLEMS / "double_pendulum.yaml").result
     assert result.status == "solved"
     assert all(s.method == "relaxed" for s in result.stages)
@@ -111,7 +107,7 @@ def test_backward_euler_lands_on_a_spurious_root_at_coarse_steps(h: float, write
     """At h = 50 and 25 ms the optimiser exploits a second root of the implicit step: the elbow jumps
     by 48 and 68 rad/s in one step under |u| ≤ 6 N m (one-step RK4 defects 47 and 66 rad/s, max |v|
     41 and 67), and the objective (2.94, 5.23) is below that of the fine plans (≈ 7)."""
-    result, e = solve_and_replay(write_problem(pendulum_data(h, backward_euler())))
+    result, e = solve_and_replay(write_problem(pendulum_data(h, "backward_euler")))
     assert e.defect_max > 0.5 * e.max_speed, e
     assert result.objective < 6.0
 
@@ -119,7 +115,7 @@ def test_backward_euler_lands_on_a_spurious_root_at_coarse_steps(h: float, write
 def test_backward_euler_root_at_h_20ms(write_problem: Callable) -> None:
     """At h = 20 ms backward Euler does not land on an implausible root: max |v| 27.3 rad/s (the
     fine plans whip the elbow at ≈ 29 rad/s), the worst one-step defect 5.5 rad/s."""
-    _, e = solve_and_replay(write_problem(pendulum_data(0.02, backward_euler())))
+    _, e = solve_and_replay(write_problem(pendulum_data(0.02, "backward_euler")))
     assert e.max_speed < 50.0, e
     assert e.defect_max < 0.25 * e.max_speed, e
 
@@ -127,13 +123,12 @@ def test_backward_euler_root_at_h_20ms(write_problem: Callable) -> None:
 @pytest.mark.slow
 def test_backward_euler_first_order(write_problem: Callable) -> None:
     """Defect sums halve with h (measured ratios 1.88, 2.18); the open-loop error does not shrink yet."""
-    errors = [solve_and_replay(write_problem(pendulum_data(h, backward_euler()), f"be_{h}.yaml"))[1] for h in HALVINGS]
+    errors = [solve_and_replay(write_problem(pendulum_data(h, "backward_euler"), f"be_{h}.yaml"))[1] for h in HALVINGS]
     r = ratios([e.defect_sum for e in errors])
     assert np.all((r > 1.6) & (r < 2.6)), (errors, r)
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not HAS_DYNAMICS_KEY, reason="problem files have no `dynamics: {integrator: midpoint}` key yet")
 def test_midpoint_second_order(write_problem: Callable) -> None:
     """Defect sums and the open-loop final error shrink 4× per halving (measured 4.10, 4.04 and 4.85, 4.07)."""
     errors = [solve_and_replay(write_problem(pendulum_data(h, "midpoint"), f"mid_{h}.yaml"))[1] for h in HALVINGS]
