@@ -67,11 +67,13 @@ def test_from_urdf_takes_every_finite_limit(write_problem: Callable) -> None:
 
 
 def test_bound_is_active_on_the_brick(write_problem: Callable) -> None:
-    """Unconstrained, the brick peaks at ~0.96 m/s; bounded at 0.6 m/s it still arrives, at ≤ 0.6 m/s."""
+    """Unconstrained, the brick peaks at 0.96 m/s; bounded at 0.6 m/s it still arrives, at ≤ 0.6 m/s.
+
+    A second, looser bound on z checks that each row gets its own joint's bound at every knot."""
     free = plan(write_problem(brick_data(), "free.yaml")).result
     assert free.status == "solved"
     assert np.max(np.abs(free.v[0])) > 0.8
-    bounded = plan(write_problem(with_constraint(limits={"x": 0.6}), "bounded.yaml")).result
+    bounded = plan(write_problem(with_constraint(limits={"z": 5.0, "x": 0.6}), "bounded.yaml")).result
     assert bounded.status == "solved"
     assert np.max(np.abs(bounded.v[0])) <= 0.6 + 1e-6
     assert np.max(np.abs(bounded.v[0])) >= 0.6 - 1e-6  # active: T = 1 s for 0.5 m leaves little slack
