@@ -35,6 +35,18 @@ def _fail(e: Exception, debug: bool) -> typer.Exit:
     return typer.Exit(EXIT_BAD_INPUT)
 
 
+def _interrupted(progress: _Progress | None, debug: bool) -> typer.Exit:
+    """Ctrl-C: one line, exit 130."""
+    from cto.interrupt import EXIT_INTERRUPTED
+
+    if progress is not None:
+        progress.stop()
+    if debug:
+        err.print_exception()
+    typer.echo("interrupted: nothing written", err=True)
+    return typer.Exit(EXIT_INTERRUPTED)
+
+
 class _Progress:
     """Renders solver events as one live line per stage."""
 
@@ -42,6 +54,11 @@ class _Progress:
         self.console = console
         self.live: Live | None = None
         self.stages = 0
+
+    def stop(self) -> None:
+        """End the live line of an unfinished stage (an interrupted run)."""
+        if self.live is not None:
+            self.live.stop()
 
     def __call__(self, event: Event) -> None:
         if isinstance(event, StageStarted):
@@ -70,25 +87,47 @@ def solve(
     problem: Annotated[Path, typer.Argument(help="Problem file (.yaml, .yml or .toml).")],
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Result MCAP file (default: <problem name>.mcap).")] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress and no tables: one summary line.")] = False,
+    keep_best: Annotated[
+        bool,
+        typer.Option("--keep-best", help="On Ctrl-C, write the last iterate to <output stem>.interrupted.mcap."),
+    ] = False,
     debug: Debug = False,
 ) -> None:
     """Solve a problem and write the trajectory and its mode timeline to an MCAP file.
 
     Exit status: 0 solved (physics residuals within 1e-6), 1 not converged or inaccurate (the
-    best iterate is still written, with its status), 2 bad input.
+    best iterate is still written, with its status), 2 bad input, 130 interrupted (Ctrl-C stops
+    the build and every stage; the output is not touched; --keep-best writes the last iterate,
+    status interrupted, beside it).
     """
+    from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
     from cto.io import write_record
     from cto.pipeline import plan
     from cto.problem import load
     from cto.report import problem_summary, result_summary, timeline_summary
 
+    progress = None if quiet else _Progress(err)
+    interrupt = Interrupt(finish=keep_best)
     try:
-        compiled = load(problem)
-        target = output or Path(f"{compiled.name}.mcap")
-        result = plan(compiled, on_event=None if quiet else _Progress(err))
+        with interrupt:
+            compiled = load(problem)
+            target = output or Path(f"{compiled.name}.mcap")
+            result = plan(compiled, on_event=interrupt.watch(progress))
+        if interrupt.requested:
+            target = interrupted_path(target)
+            result.result.status = "interrupted"
         write_record(target, result.record(), mesh_dir=compiled.robot.urdf.parent)
     except CtoError as e:
         raise _fail(e, debug) from None
+    except Exception:
+        if not interrupt.requested:
+            raise
+        raise _interrupted(progress, debug) from None  # CasADi may turn the interrupt into its own error
+    except KeyboardInterrupt:
+        raise _interrupted(progress, debug) from None
+    if interrupt.requested:
+        typer.echo(f"interrupted: last iterate (not a solution) written to {target}", err=True)
+        raise typer.Exit(EXIT_INTERRUPTED)
     r = result.result
     if quiet:
         out.print(f"{r.problem}: {r.status}, objective {r.objective:.6g}, {r.iterations} iterations, {r.solve_time:.2f} s → {target}")
