@@ -36,6 +36,7 @@ import yaml
 
 from cto.errors import CtoError, ResultFileError
 from cto.executors import Executor
+from cto.paths import atomic
 from cto.result import Result
 from cto.spec.load import load_problem, read_data
 from cto.spec.parse import Where, check, parse_dataclass
@@ -399,7 +400,7 @@ def _scalar(value: Any) -> Any:
 def write_summary(output: Path, rows: list[dict[str, Any]]) -> list[Path]:
     """``summary.csv``, and ``summary.parquet`` too when pyarrow is installed; the paths written."""
     path = output / SUMMARY_CSV
-    with path.open("w", newline="") as f:
+    with atomic(path) as tmp, tmp.open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]) if rows else ["variant"])
         writer.writeheader()
         writer.writerows(rows)
@@ -408,5 +409,6 @@ def write_summary(output: Path, rows: list[dict[str, Any]]) -> list[Path]:
         import pyarrow.parquet
     except ImportError:
         return [path]
-    pyarrow.parquet.write_table(pyarrow.Table.from_pylist(rows), output / SUMMARY_PARQUET)
+    with atomic(output / SUMMARY_PARQUET) as tmp:
+        pyarrow.parquet.write_table(pyarrow.Table.from_pylist(rows), tmp)
     return [path, output / SUMMARY_PARQUET]

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
@@ -14,6 +14,9 @@ from rich.text import Text
 
 from cto.errors import CtoError
 from cto.solve import Event, Iteration, StageFinished, StageStarted
+
+if TYPE_CHECKING:
+    from cto.problem import Problem
 
 app = typer.Typer(
     help="Contact-implicit trajectory optimization: plan through contact without a mode schedule.",
@@ -45,6 +48,15 @@ def _interrupted(progress: _Progress | None, debug: bool) -> typer.Exit:
         err.print_exception()
     typer.echo("interrupted: nothing written", err=True)
     return typer.Exit(EXIT_INTERRUPTED)
+
+
+def _inputs(problem: Problem) -> list[Path]:
+    """The files a problem reads: the problem file, its URDF and any file of its initial guess."""
+    import dataclasses
+
+    _, params = problem.guess
+    guess_files = [getattr(params, f.name) for f in dataclasses.fields(params)] if dataclasses.is_dataclass(params) else []
+    return [problem.file.path, problem.robot.urdf, *(p for p in guess_files if isinstance(p, Path))]
 
 
 class _Progress:
@@ -102,6 +114,7 @@ def solve(
     """
     from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
     from cto.io import write_record
+    from cto.paths import check_output_file, safe_name
     from cto.pipeline import plan
     from cto.problem import load
     from cto.report import problem_summary, result_summary, timeline_summary
@@ -111,7 +124,7 @@ def solve(
     try:
         with interrupt:
             compiled = load(problem)
-            target = output or Path(f"{compiled.name}.mcap")
+            target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
             result = plan(compiled, on_event=interrupt.watch(progress))
         if interrupt.requested:
             target = interrupted_path(target)
@@ -195,11 +208,13 @@ def plot(
     Exit status: 0 written, 2 missing or bad result file, or a directory that cannot be written.
     """
     from cto.io import read_record
+    from cto.paths import check_output_dir
     from cto.plot import plot_record
 
     try:
+        folder = check_output_dir(output or Path(f"{result_file.stem}_plots"), [result_file])
         record = read_record(result_file)
-        written = plot_record(record, output or Path(f"{result_file.stem}_plots"))
+        written = plot_record(record, folder)
     except CtoError as e:
         raise _fail(e, debug) from None
     for path in written:
@@ -281,11 +296,17 @@ def regress(
     """
     from rich.markup import escape
 
+    from cto.paths import check_output_dir, check_output_file, write_text
     from cto.regress import Baseline, Report, Tolerances, compare, junit_xml, key, read_baseline, solve, write_baseline
 
     tol = Tolerances(rtol, residual_ceiling, mode_similarity, max_slowdown)
     runs = output or baseline.parent / "runs"
     try:
+        check_output_dir(runs, problems or [])
+        if update:
+            check_output_file(baseline, problems or [], create_folder=True)
+        if junit is not None:
+            check_output_file(junit, [*(problems or []), baseline])
         known = Baseline() if update and not baseline.exists() else read_baseline(baseline)
         paths = _regress_problems(problems, known.problems, baseline, update)
         reports, entries = [], {}
@@ -297,7 +318,7 @@ def regress(
         if update:
             write_baseline(baseline, Baseline(problems={**known.problems, **entries}))
         elif junit is not None:
-            junit.write_text(junit_xml(reports))
+            write_text(junit, junit_xml(reports))
     except (CtoError, OSError) as e:
         raise _fail(e, debug) from None
     if update:
@@ -411,10 +432,13 @@ def batch(
 
     from cto.batch import SOLVED, VariantDone, load_sweep, run_sweep
     from cto.executors import executor
+    from cto.paths import check_output_dir, safe_name
 
     try:
+        if output is not None:
+            check_output_dir(output, [sweep])
         loaded = load_sweep(sweep)
-        target = output or sweep.parent / loaded.spec.name
+        target = check_output_dir(output or sweep.parent / safe_name(loaded.spec.name), [sweep, loaded.spec.problem])
         columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
         with (
             executor(jobs or os.cpu_count() or 1, scheduler) as ex,
@@ -526,13 +550,14 @@ def replay(
     from cto.io import read_record
     from cto.io.replay_write import replay_messages, write_replay
     from cto.io.serve import serve as stream
+    from cto.paths import check_output_file
     from cto.sim.replay import RATIO_LIMIT, problem_of
     from cto.sim.replay import replay as simulate
 
     try:
+        target = check_output_file(output or Path(f"{result_file.stem}_replay.mcap"), [result_file])
         record = read_record(result_file)
         checked = simulate(problem_of(record), record.result)
-        target = output or Path(f"{result_file.stem}_replay.mcap")
         write_replay(target, record, checked, rate=rate)
     except CtoError as e:
         raise _fail(e, debug) from None

@@ -22,6 +22,7 @@ from typing import Any
 
 from cto.errors import SpecError
 from cto.modes import Timeline
+from cto.paths import write_text
 from cto.result import Result
 from cto.spec.parse import Where, check, parse_dataclass
 from cto.verify import TOLERANCE
@@ -119,7 +120,7 @@ def dumps(baseline: Baseline) -> str:
 def write_baseline(path: Path, baseline: Baseline) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(dumps(baseline))
+    write_text(path, dumps(baseline))
 
 
 def key(problem: Path, baseline_path: Path) -> str:

@@ -171,7 +171,7 @@ def test_cli_plot_of_a_non_result_file_exits_2(tmp_path: Path) -> None:
 
 def test_cli_plot_into_a_file_exits_2(result_file: Path) -> None:
     r = runner.invoke(app, ["plot", str(result_file), "-o", str(result_file)])
-    assert r.exit_code == 2 and "cannot write plots" in r.output
+    assert r.exit_code == 2 and r.output == f"error: {result_file}: is a file, not a directory\n"
 
 
 def test_cli_plot_has_help() -> None:
