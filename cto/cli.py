@@ -99,6 +99,9 @@ def solve(
     problem: Annotated[Path, typer.Argument(help="Problem file (.yaml, .yml or .toml).")],
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Result MCAP file (default: <problem name>.mcap).")] = None,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="No progress and no tables: one summary line.")] = False,
+    strict: Annotated[
+        bool, typer.Option("--strict", help="Exit 1 for a plan that solved but fails the physical verdict (solved_unphysical).")
+    ] = False,
     keep_best: Annotated[
         bool,
         typer.Option("--keep-best", help="On Ctrl-C, write the last iterate to <output stem>.interrupted.mcap."),
@@ -107,8 +110,9 @@ def solve(
 ) -> None:
     """Solve a problem and write the trajectory and its mode timeline to an MCAP file.
 
-    Exit status: 0 solved (physics residuals within 1e-6), 1 not converged or inaccurate (the
-    best iterate is still written, with its status), 2 bad input, 130 interrupted (Ctrl-C stops
+    Exit status: 0 solved (physics residuals within 1e-6; also solved_unphysical, a plan that
+    fails the physical verdict of energy audit and replay, unless --strict), 1 not converged or
+    inaccurate (the best iterate is still written, with its status), 2 bad input, 130 interrupted (Ctrl-C stops
     the build and every stage; the output is not touched; --keep-best writes the last iterate,
     status interrupted, beside it).
     """
@@ -149,7 +153,8 @@ def solve(
         out.print(result_summary(r))
         out.print(timeline_summary(result.timeline))
         out.print(f"wrote {target}")
-    raise typer.Exit(EXIT_SOLVED if r.status == "solved" else EXIT_NOT_SOLVED)
+    accepted = r.status == "solved" or (r.status == "solved_unphysical" and not strict)
+    raise typer.Exit(EXIT_SOLVED if accepted else EXIT_NOT_SOLVED)
 
 
 @app.command()

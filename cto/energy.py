@@ -55,7 +55,7 @@ class EnergyAudit:
 
     contact_normal_excess: Σ over steps and contacts of max(0, W_n − max(0, λ_n G)), the normal
     work beyond the relaxation's allowance. friction_positive, limits_positive: Σ of positive
-    per-step work. throughput: gross actuator work + Σ |ΔPE_k| + Σ |ΔKE_k|, the scale that the
+    per-step work. throughput: gross actuator work + Σ |ΔPE_k|, the scale that the
     discretisation rest is judged against.
     """
 
@@ -127,7 +127,7 @@ def audit(problem: Problem, result: Result) -> EnergyAudit:
         np.sum(np.maximum(s.normal - s.normal_allowance, 0.0)),
         np.sum(np.maximum(s.friction, 0.0)),
         np.sum(np.maximum(s.limits, 0.0)),
-        gross + np.sum(np.abs(s.potential)) + np.sum(np.abs(s.kinetic)),
+        gross + np.sum(np.abs(s.potential)),
     )
     return EnergyAudit(*(float(x) for x in values))
 

@@ -30,8 +30,12 @@ Plus = Callable[[Any, Any], Any]
 
 
 class Integrator(Protocol):
+    """``replayable``: the replay's stepper (:mod:`cto.sim.step`) moves q by h v⁺ as this scheme
+    does, so its one-step position and velocity checks apply to the scheme's plans."""
+
     name: str
     order: int
+    replayable: bool
 
     def step_velocity(self, v_prev: Any, v: Any) -> Any:
         """w_k (nv,)."""
@@ -46,6 +50,7 @@ class Integrator(Protocol):
 class BackwardEuler:
     name: str = "backward_euler"
     order: int = 1
+    replayable: bool = True
 
     def step_velocity(self, v_prev: Any, v: Any) -> Any:
         return v
@@ -58,6 +63,7 @@ class BackwardEuler:
 class Midpoint:
     name: str = "midpoint"
     order: int = 2
+    replayable: bool = False
 
     def step_velocity(self, v_prev: Any, v: Any) -> Any:
         return 0.5 * (v_prev + v)

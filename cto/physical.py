@@ -7,11 +7,26 @@ work Σ |u·Δ|, the tolerance on a leak is E_tol = 1e-4 E_ref + 0.01 W_act, and
 * floor work: normal contact work beyond the relaxation's allowance λ_n G (energy audit
   ``contact_normal_excess``) ≤ E_tol — the ground must not push a separating point;
 * friction work > 0 and joint-stop work > 0 (summed over the steps where they are positive) ≤ E_tol;
-* discretisation: |rest| of the audit ≤ 0.05 · throughput + E_tol, where throughput is
-  W_act + Σ_k |ΔPE_k| + Σ_k |ΔKE_k|: the integrator's own term must stay small against the
-  energy that flows, or the plan lives off the time discretisation;
-* replay (when given): every one-step replay from a planned knot reaches the next planned knot
-  in position and in velocity within the replay's reference (:mod:`cto.sim.replay`, ratio ≤ 1).
+* energy from the discretisation: the audit's rest ≤ 0.05 · throughput + E_tol, where
+  throughput is W_act + Σ_k |ΔPE_k|: energy the scheme creates must stay small against the work
+  that flows through the actuators and gravity, or the plan lives off the time discretisation.
+  A negative rest (the scheme losing energy beyond D_step: the plan pays for more than physics
+  needs) is reported by the audit and not refused;
+* replay (when the integrator is replayable): from every planned knot k, one step of the
+  independent LCP stepper (:mod:`cto.sim.replay`) with the plan's u and h must land near knot
+  k+1. Two consistent first-order schemes differ by O(h²) per step, which can be a sizeable
+  part of a step's velocity change when the motion is fast, so the yardstick is the step itself:
+
+      ratio_v,k = ‖v_sim − v_{k+1}‖_M / (‖v_{k+1} − v_k‖_M + ‖h M⁻¹ F_ref‖_M),
+      ratio_q,k = ‖q_sim − q_{k+1}‖_M / (h (‖v_{k+1} − v_k‖_M + ‖h M⁻¹ F_ref‖_M)),
+
+  (M = M(q_k), F_ref the replay's force reference) and both must be ≤ 1: the simulator may
+  disagree with the plan by at most what the plan says happened in the step. This is a coarse
+  check (measured: a correct plan of a tall box pivoting fast at h = 0.01 s disagrees with the
+  stepper by 30 % of its own velocity change); spurious roots of the implicit step are caught by
+  the discretisation check (the energy they create) and ruled out by ``joint_velocity`` bounds.
+  Steps next to a change of the set of loaded contacts and stops (a touch-down, a lift-off) are
+  left out: there two first-order schemes may put the event in neighbouring steps.
 
 A result that solved but fails a check gets the status ``solved_unphysical``.
 """
@@ -24,6 +39,10 @@ from typing import Any
 import numpy as np
 
 from cto.energy import EnergyAudit
+from cto.problem import Problem
+from cto.result import Result
+from cto.sim.replay import FORCE_FRACTION, replay
+from cto.sim.step import Simulator
 
 LEAK_OF_REFERENCE = 1e-4  # of m |g| · 1 m
 LEAK_OF_ACTUATOR_WORK = 0.01
@@ -68,19 +87,49 @@ def energy_tolerance(mass: float, gravity: np.ndarray, audit: EnergyAudit) -> fl
     return LEAK_OF_REFERENCE * mass * float(np.linalg.norm(gravity)) + LEAK_OF_ACTUATOR_WORK * gross
 
 
+def replay_ratios(problem: Problem, result: Result) -> tuple[float, float]:
+    """The largest ratio_q and ratio_v of the module docstring (∞ where a step's LCP failed)."""
+    rp = replay(problem, result)
+    sim = Simulator(problem)
+    effort = np.array([a.effort for a in problem.actuators])
+    worst_q = worst_v = 0.0
+    loaded = np.vstack([result.normal_force, result.limit_lower, result.limit_upper]) > 1e-6 * _weight(problem)
+    change = np.any(loaded[:, 1:] != loaded[:, :-1], axis=0)  # (N−1,): between intervals k and k+1
+    near_event = np.zeros(result.N, dtype=bool)
+    near_event[1:] |= change
+    near_event[:-1] |= change
+    for k in np.flatnonzero(~near_event):
+        q, h = result.q[:, k], float(result.h[k])
+        M = sim.mass_matrix(q)
+        norm = lambda x: float(np.sqrt(x @ M @ x))  # noqa: E731
+        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
+        scale = norm(result.v[:, k + 1] - result.v[:, k]) + h * np.sqrt(force @ np.linalg.solve(M, force))
+        scale = max(scale, 1e-300)
+        dq, dv = rp.one_step_q[:, k] - result.q[:, k + 1], rp.one_step_v[:, k] - result.v[:, k + 1]
+        if not (np.all(np.isfinite(dq)) and np.all(np.isfinite(dv))):
+            return np.inf, np.inf
+        worst_q = max(worst_q, norm(dq) / (h * scale))
+        worst_v = max(worst_v, norm(dv) / scale)
+    return worst_q, worst_v
+
+
+def _weight(problem: Problem) -> float:
+    return problem.robot.total_mass * float(np.linalg.norm(problem.gravity))
+
+
 def verdict(mass: float, gravity: np.ndarray, audit: EnergyAudit, replay_ratios: tuple[float, float] | None = None) -> Verdict:
-    """The checks of the module docstring. ``replay_ratios``: the largest one-step position and
-    velocity ratios of a replay (None: no replay)."""
+    """The checks of the module docstring. ``replay_ratios``: the largest ratio_q and ratio_v
+    (None: no replay)."""
     tol = energy_tolerance(mass, gravity, audit)
     checks = [
         Check("floor work beyond the relaxation", audit.contact_normal_excess, tol, "J"),
         Check("positive friction work", audit.friction_positive, tol, "J"),
         Check("positive joint-stop work", audit.limits_positive, tol, "J"),
-        Check("discretisation rest", abs(audit.discretisation), REST_OF_THROUGHPUT * audit.throughput + tol, "J"),
+        Check("energy from the discretisation", audit.discretisation, REST_OF_THROUGHPUT * audit.throughput + tol, "J"),
     ]
     if replay_ratios is not None:
         checks += [
-            Check("replay one-step position", replay_ratios[0], 1.0, "ratio"),
-            Check("replay one-step velocity", replay_ratios[1], 1.0, "ratio"),
+            Check("replay one-step position ratio", replay_ratios[0], 1.0, "ratio"),
+            Check("replay one-step velocity ratio", replay_ratios[1], 1.0, "ratio"),
         ]
     return Verdict(tuple(checks))

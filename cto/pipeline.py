@@ -18,6 +18,7 @@ from cto.energy import audit
 from cto.io import RunRecord
 from cto.modes import Timeline, timeline
 from cto.nlp import Nlp
+from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.result import Result
 from cto.solve import OnEvent, Solver, extract
@@ -69,7 +70,10 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(nlp.x0)).ravel())]),
     }
     result.residuals = verify(problem, result, bounds_violation(nlp, x))
-    result.energy = audit(problem, result).as_dict()
+    books = audit(problem, result)
+    result.energy = books.as_dict()
+    ratios = replay_ratios(problem, result) if problem.integrator.replayable else None
+    result.physical = verdict(problem.robot.total_mass, problem.gravity, books, ratios).as_list()
     result.status = status(result)
     return Plan(problem, nlp, result, timeline(result), log, solver.options)
 
@@ -81,8 +85,11 @@ def bounds_violation(nlp: Nlp, x: np.ndarray) -> float:
 
 
 def status(result: Result) -> str:
-    """``solved`` only if Ipopt converged on the last stage and every residual is ≤ TOLERANCE."""
+    """``solved`` only if Ipopt converged on the last stage, every residual is ≤ TOLERANCE and
+    every physical check holds (:mod:`cto.physical`); ``solved_unphysical`` if only the last fails."""
     if not result.stages or not result.stages[-1].success:
         return "not_converged"
     assert result.residuals is not None
-    return "solved" if result.residuals.worst() <= TOLERANCE else "inaccurate"
+    if result.residuals.worst() > TOLERANCE:
+        return "inaccurate"
+    return "solved" if all(c["ok"] for c in result.physical) else "solved_unphysical"

@@ -23,7 +23,7 @@ IPOPT_SHORT = {
     "Infeasible_Problem_Detected": "infeasible",
     "Error_In_Step_Computation": "step error",
 }
-STATUS_STYLE = {"solved": "bold green", "inaccurate": "bold yellow", "not_converged": "bold red"}
+STATUS_STYLE = {"solved": "bold green", "solved_unphysical": "bold magenta", "inaccurate": "bold yellow", "not_converged": "bold red"}
 MODE_STYLE = {
     "open": "white",
     "stick": "green",
@@ -43,6 +43,7 @@ def problem_summary(problem: Problem, nlp: Nlp) -> Table:
     t.add_row("joint limits", ", ".join(f"{lim.joint} [{lim.lower:g}, {lim.upper:g}]" for lim in problem.limits) or "-")
     t.add_row("horizon", f"{problem.steps} steps, time step: {problem.time_step[0].params.__name__.removesuffix('Params')}")
     t.add_row("costs", ", ".join(c.name for c in problem.costs) or "-")
+    t.add_row("dynamics", f"integrator {problem.integrator.name}, contact condition {problem.file.spec.dynamics.contact_condition}")
     t.add_row("complementarity", f"{problem.form.name}, {problem.form.parameter} schedule {list(problem.schedule)}")
     s = nlp.sizes
     t.add_row(
@@ -94,8 +95,15 @@ def result_summary(result: Result) -> Group:
     if result.energy:
         e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE = work − step dissipation + discretisation", title_justify="left")
         for name in (f.name for f in fields(EnergyAudit)):
-            e.add_row(name.replace("_", " "), f"{result.energy[name]:.4g}")
+            if name in result.energy:
+                e.add_row(name.replace("_", " "), f"{result.energy[name]:.4g}")
         parts.append(e)
+    if result.physical:
+        v = Table("check", "value", "limit", title="physical verdict (energy audit and replay)", title_justify="left")
+        for c in result.physical:
+            unit = "" if c["unit"] == "ratio" else f" {c['unit']}"
+            v.add_row(c["name"], Text(f"{c['value']:.3g}{unit}", style="green" if c["ok"] else "red"), f"≤ {c['limit']:.3g}{unit}")
+        parts.append(v)
     return Group(*parts)
 
 

@@ -78,6 +78,7 @@ class Result:
     solve_time: float = 0.0
     extras: dict[str, np.ndarray] = field(default_factory=dict)
     energy: dict[str, float] = field(default_factory=dict)  # cto.energy.EnergyAudit, J
+    physical: list[dict[str, Any]] = field(default_factory=list)  # cto.physical.Check.as_dict() each
 
     @property
     def N(self) -> int:

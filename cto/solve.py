@@ -256,7 +256,11 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
     nc = len(problem.contacts)
     names = [var.name for var in problem.friction.variables]
     knots = [np.hstack([np.zeros((nc, 1)), vals[name]]) for name in names]
-    gap, slip, tangential, force, point = (np.array(o) for o in nlp.outputs.map(N + 1)(vals["q"], vals["v"], *knots))
+    # slip at knot k is that of the step ending there (the integrator's step velocity, as the
+    # friction pairs see it); knot 0 has no step and uses v_0
+    v = vals["v"]
+    w = np.hstack([v[:, :1], problem.integrator.step_velocity(v[:, :-1], v[:, 1:])])
+    gap, slip, tangential, force, point = (np.array(o) for o in nlp.outputs.map(N + 1)(vals["q"], w, *knots))
     # mapped outputs are concatenated knot after knot: column k * nc + i is contact i at knot k
     per_knot = lambda a, rows: a.reshape(rows, N + 1, nc).transpose(2, 0, 1)
     force, point = per_knot(force, 3)[:, :, 1:], per_knot(point, 3)

@@ -21,6 +21,10 @@ contacts:                              # the four corners of the 0.2 m x 0.1 m b
 
 joint_limits: {source: "off"}
 
+dynamics:                              # backward Euler as eq. (7); the normal force through a discrete
+  integrator: backward_euler           # gradient, so the floor cannot do positive work (the seed's
+  contact_condition: discrete_gradient # position-level eqs. (8), (13) are `position`)
+
 horizon:
   steps: 20
   time_step: {kind: fixed, h: 0.05}   # T = 1.0 s

@@ -37,6 +37,10 @@ joint_limits:
   joints: [gripper_pitch, finger_left, finger_right]
   override: {gripper_pitch: [-0.5, 0.5]}
 
+dynamics:                              # backward Euler as eq. (7); the normal force through a discrete
+  integrator: backward_euler           # gradient, so the floor cannot do positive work (the seed's
+  contact_condition: discrete_gradient # position-level eqs. (8), (13) are `position`)
+
 horizon:
   steps: 20
   time_step: {kind: fixed, h: 0.05}

@@ -36,6 +36,10 @@ joint_limits:                          # URDF limits as complementarity (eqs. 17
   source: urdf
   joints: [hip_left, knee_left, ankle_left, hip_right, knee_right, ankle_right]
 
+dynamics:                              # backward Euler as eq. (7); the normal force through a discrete
+  integrator: backward_euler           # gradient, so the floor cannot do positive work (the seed's
+  contact_condition: discrete_gradient # position-level eqs. (8), (13) are `position`)
+
 horizon:
   steps: 30
   time_step: {kind: free_common, h_min: 0.01, h_max: 0.05, guess: 0.03}
