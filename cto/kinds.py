@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
 from cto.errors import SpecError
-from cto.registry import Registry
+from cto.registry import Registry, not_one_of_message
 from cto.robot import Robot
 from cto.spec.parse import Raw, Where, parse_dataclass
 
@@ -53,4 +53,4 @@ def check_joints(names: Any, known: list[str], where: Where, what: str = "joint"
     for i, name in enumerate(names):
         if name not in known:
             at = where.index(i) if isinstance(names, (list, tuple)) else where.key(name)
-            raise SpecError(at.source, at.key_path, f"{name!r} is not a {what} (known: {', '.join(known)})")
+            raise SpecError(at.source, at.key_path, not_one_of_message(name, what, known))

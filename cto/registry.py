@@ -7,7 +7,7 @@ unknown kinds are reported with the list of known ones.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from typing import Generic, TypeVar
 
 T = TypeVar("T")
@@ -47,6 +47,18 @@ class Registry(Generic[T]):
 
 def unknown_name_message(what: str, name: str, known: list[str]) -> str:
     """``unknown cost kind 'efort' (did you mean 'effort'? known: effort, velocity)``."""
-    close = difflib.get_close_matches(name, known, n=1)
-    hint = f"did you mean {close[0]!r}? " if close else ""
-    return f"unknown {what} {name!r} ({hint}known: {', '.join(known)})"
+    return f"unknown {what} {name!r} ({did_you_mean(name, known)}known: {', '.join(known)})"
+
+
+def not_one_of_message(name: str, what: str, known: Sequence[str], owner: str = "") -> str:
+    """``'fot_left' is not a link of walker (did you mean 'foot_left'? links: world, torso, ...)``;
+    without ``owner``: ``'kne' is not a joint (did you mean 'knee'? known: ...)``."""
+    listing = f"{what}s" if owner else "known"
+    of = f" of {owner}" if owner else ""
+    return f"{name!r} is not a {what}{of} ({did_you_mean(name, known)}{listing}: {', '.join(known)})"
+
+
+def did_you_mean(name: str, known: Sequence[str]) -> str:
+    """``"did you mean 'effort'? "`` for the closest of ``known`` (difflib ratio ≥ 0.6), else ``""``."""
+    close = difflib.get_close_matches(str(name), [str(k) for k in known], n=1)
+    return f"did you mean {close[0]!r}? " if close else ""

@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import PROBLEMS, brick_data
+from conftest import PROBLEMS, ROBOTS, brick_data
 from typer.testing import CliRunner
 
 from cto.cli import app
+from cto.registry import not_one_of_message
+from cto.spec.load import load_problem
 
 runner = CliRunner()
 
@@ -59,7 +62,10 @@ CASES = {
     "missing nested key": (delete_key("contacts.2.surface"), "contacts[2].surface: missing key"),
     "unknown joint": (set_key("robot.actuators.0.joint", "xx"), "robot.actuators[0].joint: 'xx' is not a joint of brick (joints: x, z, theta)"),
     "unknown link": (set_key("contacts.0.link", "brik"), "contacts[0].link: 'brik' is not a link of brick"),
-    "unknown joint in a state": (set_key("initial.q.thetaa", 0.0), "initial.q.thetaa: 'thetaa' is not a joint (known: x, z, theta)"),
+    "unknown joint in a state": (
+        set_key("initial.q.thetaa", 0.0),
+        "initial.q.thetaa: 'thetaa' is not a joint (did you mean 'theta'? known: x, z, theta)",
+    ),
     "unknown surface": (set_key("contacts.3.surface", "floor"), "contacts[3].surface: unknown surface 'floor' (known: ground)"),
     "negative friction": (set_key("contacts.0.friction", -0.5), "contacts[0].friction: must be ≥ 0, got -0.5"),
     "empty schedule": (set_key("complementarity.schedule", []), "complementarity.schedule: must not be empty"),
@@ -128,7 +134,58 @@ def test_every_shipped_problem_checks(name: str) -> None:
     assert code == 0, output
 
 
-def test_urdf_path_is_relative_to_the_problem_file(tmp_path: Path) -> None:
+def test_urdf_path_is_relative_to_the_problem_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """The same relative URDF path works from any working directory."""
-    r = runner.invoke(app, ["check", str(PROBLEMS / "brick.yaml")])
-    assert r.exit_code == 0
+    (tmp_path / "robots").mkdir()  # where ../robots/brick.urdf points from the working directory
+    (tmp_path / "robots" / "brick.urdf").write_text("<robot name='decoy'/>")
+    (tmp_path / "work").mkdir()
+    for cwd in (tmp_path / "work", PROBLEMS.parent):
+        monkeypatch.chdir(cwd)
+        r = runner.invoke(app, ["check", os.path.relpath(PROBLEMS / "brick.yaml", cwd)])
+        assert r.exit_code == 0, r.output
+
+
+def brick_text() -> str:
+    """problems/brick.yaml's text with the URDF path made absolute."""
+    return (PROBLEMS / "brick.yaml").read_text().replace("../robots/brick.urdf", str(ROBOTS / "brick.urdf"))
+
+
+@pytest.mark.parametrize("h", ["5e-2", "5.0e-2", "0.5E-1", "+5e-2"])
+def test_numbers_are_read_as_yaml_1_2_reads_them(h: str, tmp_path: Path) -> None:
+    text = brick_text().replace("h: 0.05}", f"h: {h}}}")
+    assert f"h: {h}}}" in text
+    path = tmp_path / "p.yaml"
+    path.write_text(text)
+    assert check(path)[0] == 0
+    assert load_problem(path).spec.horizon.time_step.params["h"] == 0.05
+
+
+def test_yaml_1_1_booleans_are_strings(tmp_path: Path) -> None:
+    path = tmp_path / "p.yaml"
+    path.write_text(brick_text().replace('source: "off"', "source: off"))  # YAML 1.1: false
+    assert check(path)[0] == 0
+
+
+def test_a_duplicate_key_is_an_error_with_its_key_path(tmp_path: Path) -> None:
+    path = tmp_path / "p.yaml"
+    text = brick_text().replace("friction: 0.5}", "friction: 0.5, friction: 0.9}", 2)
+    path.write_text(text)
+    code, output = check(path)
+    line = 1 + text.splitlines().index(next(s for s in text.splitlines() if "friction: 0.9" in s))
+    assert code == 2
+    assert output == f"error: p.yaml: contacts[0].friction: duplicate key (first given at line {line})\n"
+
+
+def test_a_duplicate_key_in_toml_is_an_error(tmp_path: Path) -> None:
+    path = tmp_path / "p.toml"
+    path.write_text('name = "a"\nname = "b"\n')
+    code, output = check(path)
+    assert code == 2 and output.startswith("error: p.toml: invalid TOML:")
+
+
+def test_not_one_of_message_suggests_the_closest_name() -> None:
+    links = ["world", "torso", "foot_left", "foot_right"]
+    assert not_one_of_message("fot_left", "link", links, "walker") == (
+        "'fot_left' is not a link of walker (did you mean 'foot_left'? links: world, torso, foot_left, foot_right)"
+    )
+    assert not_one_of_message("zzz", "link", links) == "'zzz' is not a link (known: world, torso, foot_left, foot_right)"

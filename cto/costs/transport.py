@@ -28,6 +28,7 @@ from cto.costs.base import COSTS, CostParams, CostTerm
 from cto.errors import CtoError
 from cto.kinds import Context, Kind, check_joints
 from cto.nlp import Vars
+from cto.registry import not_one_of_message
 from cto.spec.parse import Where
 
 
@@ -72,7 +73,7 @@ def validate(p: TransportParams, ctx: Context, where: Where) -> None:
     if p.joints is not None:
         check_joints(p.joints, ctx.actuators, where.key("joints"), "actuated joint")
     if p.distance not in ctx.robot.joint_names:
-        raise where.key("distance").error(f"{p.distance!r} is not a joint (known: {', '.join(ctx.robot.joint_names)})")
+        raise where.key("distance").error(not_one_of_message(p.distance, "joint", ctx.robot.joint_names))
 
 
 COSTS.register("cost_of_transport")(Kind(TransportParams, cost_of_transport, validate))

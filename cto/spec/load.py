@@ -13,6 +13,7 @@ import yaml
 from cto.errors import SpecError
 from cto.spec.model import ProblemSpec
 from cto.spec.parse import Where, parse_dataclass
+from cto.spec.yaml12 import DuplicateKey, load_yaml
 
 SUFFIXES = {".yaml": "yaml", ".yml": "yaml", ".toml": "toml"}
 
@@ -34,17 +35,21 @@ class ProblemFile:
 
 
 def read_data(path: Path) -> tuple[str, Any]:
-    """The text and the plain data of a YAML or TOML file."""
+    """The text and the plain data of a YAML (1.2) or TOML file; a key given twice is an error."""
     name = path.name
     syntax = SUFFIXES.get(path.suffix.lower())
     if syntax is None:
         raise SpecError(name, "", f"unknown file type {path.suffix!r} (expected .yaml, .yml or .toml)")
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as e:
         raise SpecError(name, "", f"cannot read file ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise SpecError(name, "", f"not a UTF-8 text file (byte {e.start})") from None
     try:
-        data = yaml.safe_load(text) if syntax == "yaml" else tomllib.loads(text)
+        data = load_yaml(text) if syntax == "yaml" else tomllib.loads(text)
+    except DuplicateKey as e:
+        raise SpecError(name, e.key_path, f"duplicate key (first given at line {e.line})") from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f" at line {mark.line + 1}" if mark is not None else ""
