@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
+import typer
 from conftest import PROBLEMS, brick_data
 from typer.testing import CliRunner
 
@@ -74,6 +76,21 @@ def test_result_file_state_matches_the_result(tmp_path: Path) -> None:
 
 
 def test_every_command_has_help() -> None:
-    for command in ("solve", "check", "inspect", "plot", "layout", "regress", "batch", "replay"):
-        r = runner.invoke(app, [command, "--help"])
-        assert r.exit_code == 0 and "Usage" in r.output
+    """-h and --help: the command's usage line, the first line of its docstring and every option."""
+    group = typer.main.get_command(app)
+    assert sorted(group.commands) == ["batch", "check", "inspect", "layout", "plot", "regress", "replay", "solve"]
+    for name, command in group.commands.items():
+        for flag in ("-h", "--help"):
+            r = runner.invoke(app, [name, flag], prog_name="cto", env={"COLUMNS": "200"})
+            assert r.exit_code == 0, r.output
+            assert f"Usage: cto {name} [OPTIONS]" in r.output
+            assert " ".join(command.help.split("\n\n")[0].split()) in " ".join(r.output.replace("│", " ").split())
+            for param in command.params:
+                assert any(opt in r.output for opt in param.opts if opt.startswith("-")) or not param.opts[0].startswith("-")
+
+
+def test_version_and_top_level_help() -> None:
+    r = runner.invoke(app, ["--version"])
+    assert r.exit_code == 0 and r.output == f"cto {version('cto')}\n"
+    r = runner.invoke(app, ["-h"], prog_name="cto", env={"COLUMNS": "200"})
+    assert r.exit_code == 0 and "Usage: cto [OPTIONS] COMMAND" in r.output and "replay" in r.output

@@ -296,6 +296,28 @@ def test_messages_match_their_schemas(written: Path) -> None:
     }
 
 
+def test_non_finite_numbers_are_written_as_null(tmp_path: Path) -> None:
+    record = make_record()
+    r = record.result
+    r.q[JOINTS.index("z"), 1] = np.nan
+    r.normal_force[CONTACTS.index("right"), 0] = np.inf  # the interval ending at knot 1
+    record.iterations[2]["inf_pr"] = -np.inf
+    path = tmp_path / "failed.mcap"
+    write_record(path, record)
+
+    def refuse(token: str) -> None:
+        raise ValueError(f"not JSON: {token}")
+
+    for _, channel, message in raw(path)["messages"]:
+        if channel.message_encoding == "json":
+            json.loads(message.data, parse_constant=refuse)
+    topics = read_topics(path)
+    assert topics["/state"][1][1]["q"] == {"x": float(r.q[0, 1]), "z": None, "theta": float(r.q[2, 1])}
+    assert topics["/contacts/right"][1][1]["normal_force"] is None
+    assert topics["/solver/iterations"][2][1]["inf_pr"] is None
+    assert np.isnan(read_record(path).result.q[1, 1])  # the result itself keeps its NaN
+
+
 def test_schema_check_rejects_bad_messages() -> None:
     schema = {"type": "object", "properties": {"a": {"type": "number"}, "m": {"type": "string", "enum": ["x"]}},
               "required": ["a", "m"]}

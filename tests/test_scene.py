@@ -8,6 +8,7 @@ import hashlib
 import io
 import json
 import math
+from importlib.metadata import PackageNotFoundError, distribution
 from pathlib import Path
 from typing import Any
 
@@ -21,7 +22,15 @@ from typer.testing import CliRunner
 
 from cto.cli import app
 from cto.io import RunRecord, read_record, write_record
-from cto.io.scene import CONTACT_DIAMETER, ELLIPSE_DEPTH, MODE_COLORS, PLANE_MARGIN, PLANE_THICKNESS, force_scale
+from cto.io.scene import (
+    CONTACT_DIAMETER,
+    ELLIPSE_DEPTH,
+    MODE_COLORS,
+    PLANE_MARGIN,
+    PLANE_THICKNESS,
+    force_scale,
+    parse_urdf,
+)
 from cto.layout import PLOT, RAW, STATES, THREE_D, layout
 from cto.modes import timeline
 from cto.result import Result, StageStats
@@ -214,6 +223,43 @@ def test_robot_entities_are_the_urdf_visuals_locked_to_their_links(tmp_path: Pat
     assert np.allclose(rgba(rod.color), [0.6, 0.6, 0.65, 1.0])
     [tip] = entities["fingertip"].spheres
     assert np.allclose(xyz(tip.size), [0.016] * 3) and np.allclose(rgba(tip.color), [0.95, 0.55, 0.1, 1.0])
+
+
+@pytest.mark.parametrize("declaration", ['<?xml version="1.0" encoding="utf-8"?>', '\ufeff<?xml version="1.0" encoding="UTF-8" ?>'])
+def test_a_urdf_that_declares_its_encoding_gives_the_same_scene(
+    tmp_path: Path, finger: RunRecord, declaration: str
+) -> None:
+    # lxml refuses a str with an encoding declaration; most third-party URDFs begin with one
+    body = finger.urdf_text.split("?>", 1)[1] if finger.urdf_text.startswith("<?xml") else finger.urdf_text
+    declared = dataclasses.replace(finger, urdf_text=f"{declaration}\n{body}")
+    [(_, _, robot)] = scene(written(tmp_path, declared, "declared.mcap"))["/scene/robot"]
+    assert [e.id for e in robot.entities] == ["proximal", "distal", "fingertip"]
+    assert str(robot) == str(scene(written(tmp_path, finger))["/scene/robot"][0][2])  # each file decodes to its own classes
+
+
+def _third_party_urdfs() -> list[Path]:
+    """Every URDF of the example-robot-data package (pip install example-robot-data), if installed."""
+    try:
+        share = distribution("example-robot-data").locate_file("cmeel.prefix/share/example-robot-data/robots")
+    except PackageNotFoundError:
+        return []
+    return sorted(Path(str(share)).rglob("*.urdf"))
+
+
+@pytest.mark.skipif(not _third_party_urdfs(), reason="needs the example-robot-data package")
+def test_every_third_party_urdf_that_pinocchio_loads_gives_a_robot_scene() -> None:
+    checked = declared = 0
+    for path in _third_party_urdfs():
+        text = path.read_text()
+        try:
+            model = pin.buildModelFromXML(text)
+        except ValueError:  # not a URDF cto would load either (e.g. an unexpanded xacro)
+            continue
+        links = {link.name for link in parse_urdf(text).links}
+        assert {f.name for f in model.frames if f.type == pin.FrameType.BODY} <= links, path.name
+        checked += 1
+        declared += text.lstrip().startswith("<?xml") and "encoding" in text.split("?>", 1)[0]
+    assert checked > 50 and declared > 10, (checked, declared)
 
 
 def test_boxes_keep_their_size_and_colour(tmp_path: Path, brick: RunRecord) -> None:

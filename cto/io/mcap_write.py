@@ -2,7 +2,8 @@
 
 Knot k = 0..N is logged at ``log_time = round(t[k] * 1e9)`` ns (trajectory time, starting at
 0). Inputs and forces belong to the interval ending at knot k (see :mod:`cto.result`), so at
-k = 0 they are 0.0. All topics are JSON with a jsonschema named by its ``title``:
+k = 0 they are 0.0. All topics are JSON with a jsonschema named by its ``title``; a number that is not finite
+(NaN or ±inf, in a failed result) is written as ``null``:
 
 | topic | schema | fields | published |
 | --- | --- | --- | --- |
@@ -26,6 +27,7 @@ the JSON ``/robot_description``) is described in :mod:`cto.io.scene`.
 from __future__ import annotations
 
 import json
+import math
 import os
 import uuid
 from dataclasses import asdict, dataclass
@@ -55,7 +57,7 @@ from cto.result import Result
 
 _OPTIONS = MCAPWriteOptions(compression=MCAPCompression.Zstd)
 _MEDIA_TYPES = {".yaml": "application/yaml", ".yml": "application/yaml", ".toml": "application/toml"}
-_NUMBER = {"type": "number"}
+_NUMBER = {"type": "number"}  # also for the nulls of json_safe: Foxglove reads no union types
 _VECTOR = {
     "type": "object",
     "properties": {axis: _NUMBER for axis in "xyz"},
@@ -107,7 +109,19 @@ def _write(path: Path, record: RunRecord, mesh_dir: Path | None) -> None:
             *(_Logged(*m) for m in scene_messages(ctx, record, mesh_dir)),
         ]
         for m in sorted(messages, key=lambda m: m.log_time):
-            m.channel.log(m.message, log_time=m.log_time)
+            m.channel.log(json_safe(m.message) if isinstance(m.message, dict) else m.message, log_time=m.log_time)
+
+
+def json_safe(value: Any) -> Any:
+    """``value`` with every non-finite float (NaN, ±inf) replaced by ``None``: JSON has no such
+    numbers, and Python's ``json`` would write the invalid tokens ``NaN`` and ``Infinity``."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    return value
 
 
 def _json(value: Any) -> str:

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import io
 import math
+import re
 import tomllib
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -66,6 +67,7 @@ from cto.io.record import RunRecord
 from cto.robot import Robot
 from cto.spec import Raw, Where, parse, parse_dataclass
 from cto.spec.load import SUFFIXES
+from cto.spec.yaml12 import load_yaml
 
 WORLD = "world"
 TF_TOPIC = "/tf"
@@ -84,6 +86,7 @@ TYPICAL_ARROW = 0.1  # m, the median force's arrow is at most this long
 CONTACT_DIAMETER = 0.02  # m
 PLANE_MARGIN = 0.5  # m beyond the contact points
 PLANE_THICKNESS = 0.01  # m
+_XML_DECLARATION = re.compile(r"^\ufeff?\s*<\?xml[^>]*\?>")
 ELLIPSE_DEPTH = 0.04  # m, along y
 _DEFAULT_COLOR = (0.7, 0.7, 0.7, 1.0)
 _SURFACE_COLOR = (0.45, 0.5, 0.55, 1.0)
@@ -100,7 +103,7 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
     """Every message of the scene topics, unsorted."""
     poses = link_poses(record)
     times = [round(float(t) * 1e9) for t in record.result.t]
-    urdf = yourdfpy.URDF.load(io.StringIO(record.urdf_text), build_scene_graph=False, load_meshes=False).robot
+    urdf = parse_urdf(record.urdf_text)
     description = Channel(
         ROBOT_DESCRIPTION_TOPIC,
         schema={"title": "std_msgs/String", "type": "object", "properties": {"data": {"type": "string"}},
@@ -117,12 +120,20 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
     ]
 
 
+def parse_urdf(text: str) -> yourdfpy.urdf.Robot:
+    """yourdfpy's model of a URDF text. lxml refuses a ``str`` that declares an encoding
+    (``<?xml version="1.0" encoding="utf-8"?>``, as most third-party URDFs begin); the text is
+    already decoded, so that declaration is dropped."""
+    xml = _XML_DECLARATION.sub("", text, count=1)
+    return yourdfpy.URDF.load(io.StringIO(xml), build_scene_graph=False, load_meshes=False).robot
+
+
 def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
     """World pose of every link at every knot, from the record's URDF and q (matched by joint name).
     ``q``: other configurations (rows as ``result.q``, any number of columns) to pose instead."""
     with TemporaryDirectory() as tmp:
         path = Path(tmp) / Path(record.urdf_name).name
-        path.write_text(record.urdf_text)
+        path.write_text(record.urdf_text, encoding="utf-8")
         robot = Robot(path)
     result = record.result
     q = result.q if q is None else q
@@ -142,7 +153,7 @@ def surfaces(record: RunRecord) -> list[SurfaceParams]:
     ``environment.surfaces`` (the text is a copy for the reader, the scene must not fail on it)."""
     syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
     try:
-        data = yaml.safe_load(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
+        data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
         raws = parse(tuple[Raw, ...], data["environment"]["surfaces"], Where(record.problem_file))
         return [parse_dataclass(GEOMETRIES.get(raw.kind).params, raw.params, raw.where) for raw in raws]
     except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, KeyError, TypeError):
