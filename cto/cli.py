@@ -120,6 +120,14 @@ def solve(
     strict: Annotated[
         bool, typer.Option("--strict", help="Exit 1 for a plan that solved but fails the physical verdict (solved_unphysical).")
     ] = False,
+    max_vars: Annotated[
+        int | None,
+        typer.Option(
+            "--max-variables",
+            min=1,
+            help="Refuse a problem whose NLP would have more variables (default: $CTO_MAX_VARIABLES, else 200000).",
+        ),
+    ] = None,
     keep_best: Annotated[
         bool,
         typer.Option("--keep-best", help="On Ctrl-C, write the last iterate to <output stem>.interrupted.mcap."),
@@ -140,12 +148,14 @@ def solve(
     from cto.pipeline import plan
     from cto.problem import load
     from cto.report import problem_summary, result_summary, timeline_summary
+    from cto.size import check_size, max_variables
 
     progress = None if quiet else _Progress(err)
     interrupt = Interrupt(finish=keep_best)
     try:
         with interrupt:
             compiled = load(problem)
+            check_size(compiled, max_variables(max_vars))
             target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
             result = plan(compiled, on_event=interrupt.watch(progress))
         if interrupt.requested:
@@ -178,15 +188,21 @@ def solve(
 @app.command()
 def check(
     problem: Annotated[Path, typer.Argument(help="Problem file to validate.")],
+    max_vars: Annotated[
+        int | None,
+        typer.Option("--max-variables", min=1, help="As for `cto solve`: refuse a larger NLP before building it."),
+    ] = None,
     debug: Debug = False,
 ) -> None:
     """Validate a problem file against its robot and build its NLP, without solving."""
     from cto.problem import load
     from cto.report import problem_summary
+    from cto.size import check_size, max_variables
     from cto.transcription import transcribe
 
     try:
         compiled = load(problem)
+        check_size(compiled, max_variables(max_vars))
         nlp = transcribe(compiled)
     except CtoError as e:
         raise _fail(e, debug) from None
