@@ -41,8 +41,8 @@ def check_output_file(path: Path, inputs: Iterable[Path] = (), create_folder: bo
         check_output_dir(folder)
         return path
     if not folder.is_dir():
-        what = "is not a directory" if folder.exists() else "no such directory"
-        raise OutputPathError(f"{path}: {folder} {what} (create it first)")
+        what = "is not a directory" if folder.exists() else "does not exist (create it first)"
+        raise OutputPathError(f"{path}: directory {str(folder)!r} {what}")
     _check_writable(folder, path)
     return path
 

@@ -49,7 +49,7 @@ def test_check_output_file(tmp_path: Path, read_only_dir: Path) -> None:
     problem = tmp_path / "p.yaml"
     problem.write_text("x")
     cases = {
-        tmp_path / "missing" / "out.mcap": "no such directory",
+        tmp_path / "missing" / "out.mcap": "directory '.*missing' does not exist",
         tmp_path: "is a directory",
         problem / "out.mcap": "is not a directory",
         read_only_dir / "out.mcap": "cannot write",
@@ -116,7 +116,7 @@ def test_replay_never_replaces_its_input(tmp_path: Path) -> None:
     result = tmp_path / "r.mcap"
     result.write_bytes(b"a result")
     _one_error_line(runner.invoke(app, ["replay", str(result), "-o", str(result)]), "is an input")
-    _one_error_line(runner.invoke(app, ["replay", str(result), "-o", str(tmp_path / "no" / "x.mcap")]), "no such")
+    _one_error_line(runner.invoke(app, ["replay", str(result), "-o", str(tmp_path / "no" / "x.mcap")]), "does not exist")
     assert result.read_bytes() == b"a result"
 
 
@@ -131,5 +131,5 @@ def test_plot_batch_and_regress_refuse_a_file_as_their_folder(tmp_path: Path) ->
     brick = str(PROBLEMS / "brick.yaml")
     _one_error_line(runner.invoke(app, ["regress", brick, "-o", str(taken)]), "is a file")
     junit = tmp_path / "no" / "junit.xml"
-    _one_error_line(runner.invoke(app, ["regress", brick, "--junit", str(junit)]), "no such directory")
+    _one_error_line(runner.invoke(app, ["regress", brick, "--junit", str(junit)]), "does not exist")
     assert taken.read_text() == "x"
