@@ -101,16 +101,20 @@ def replay_ratios(problem: Problem, result: Result) -> tuple[float, float]:
     for k in np.flatnonzero(~near_event):
         q, h = result.q[:, k], float(result.h[k])
         M = sim.mass_matrix(q)
-        norm = lambda x: float(np.sqrt(x @ M @ x))  # noqa: E731
         force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
-        scale = norm(result.v[:, k + 1] - result.v[:, k]) + h * np.sqrt(force @ np.linalg.solve(M, force))
+        scale = _norm(M, result.v[:, k + 1] - result.v[:, k]) + h * np.sqrt(force @ np.linalg.solve(M, force))
         scale = max(scale, 1e-300)
         dq, dv = rp.one_step_q[:, k] - result.q[:, k + 1], rp.one_step_v[:, k] - result.v[:, k + 1]
         if not (np.all(np.isfinite(dq)) and np.all(np.isfinite(dv))):
             return np.inf, np.inf
-        worst_q = max(worst_q, norm(dq) / (h * scale))
-        worst_v = max(worst_v, norm(dv) / scale)
+        worst_q = max(worst_q, _norm(M, dq) / (h * scale))
+        worst_v = max(worst_v, _norm(M, dv) / scale)
     return worst_q, worst_v
+
+
+def _norm(M: np.ndarray, x: np.ndarray) -> float:
+    """‖x‖_M = √(xᵀ M x), the kinetic-energy norm."""
+    return float(np.sqrt(x @ M @ x))
 
 
 def _weight(problem: Problem) -> float:

@@ -19,10 +19,10 @@ from cto.contacts.conditions import CONDITIONS, Condition
 from cto.contacts.friction import FRICTION_MODELS, FrictionModel
 from cto.costs.base import COSTS, CostBuild  # likewise
 from cto.errors import RobotError
-from cto.integrators import INTEGRATORS, Integrator
 from cto.guess import GUESSES, GuessBuild, InterpolateParams
+from cto.integrators import INTEGRATORS, Integrator
 from cto.kinds import Context, Kind, check_joints, parse_kind
-from cto.registry import unknown_name_message
+from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot
 from cto.spec import ProblemFile, Where, load_problem, parse_dataclass
 from cto.spec.model import Actuator, ContactSpec, StateSpec
@@ -107,7 +107,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     at = root.key("robot").key("actuators")
     for i, a in enumerate(actuators):
         if a.joint not in joints:
-            raise at.index(i).key("joint").error(f"{a.joint!r} is not a joint of {robot.name} (joints: {', '.join(joints)})")
+            raise at.index(i).key("joint").error(not_one_of_message(a.joint, "joint", joints, robot.name))
     _unique([a.joint for a in actuators], at, "actuated joint")
 
     surfaces = _surfaces(spec.environment.surfaces, robot, root.key("environment").key("surfaces"))
@@ -116,7 +116,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     _unique([c.name for c in spec.contacts], cw, "contact name")
     for i, c in enumerate(spec.contacts):
         if c.link not in robot.link_index:
-            raise cw.index(i).key("link").error(f"{c.link!r} is not a link of {robot.name} (links: {', '.join(robot.link_names)})")
+            raise cw.index(i).key("link").error(not_one_of_message(c.link, "link", robot.link_names, robot.name))
         if c.surface not in surfaces:
             raise cw.index(i).key("surface").error(unknown_name_message("surface", c.surface, sorted(surfaces)))
         params, geometry = surfaces[c.surface]
@@ -204,7 +204,7 @@ def _surfaces(raws: tuple, robot: Robot, where: Where) -> dict[str, tuple[Surfac
             raise raw.where.key("kind").error(e.args[0]) from None
         params = parse_dataclass(geometry.params, raw.params, raw.where)
         if params.link is not None and params.link not in robot.link_index:
-            raise raw.where.key("link").error(f"{params.link!r} is not a link of {robot.name} (links: {', '.join(robot.link_names)})")
+            raise raw.where.key("link").error(not_one_of_message(params.link, "link", robot.link_names, robot.name))
         if params.name in out:
             raise where.index(i).key("name").error(f"duplicate surface name {params.name!r}")
         out[params.name] = (params, geometry)

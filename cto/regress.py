@@ -45,6 +45,7 @@ class Entry:
     objective: float
     residuals: dict[str, float]  # the fields of cto.result.Residuals
     modes: dict[str, str]
+    physical: dict[str, bool] = field(default_factory=dict)  # verdict check name -> held (cto.physical)
     iterations: int = field(metadata=check(minimum=0))
     wall_time: float = field(metadata=check(minimum=0.0))
 
@@ -78,6 +79,7 @@ def entry(result: Result, timeline: Timeline, problem_sha256: str, wall_time: fl
             row: " ".join(f"{s.mode}*{s.last_step - s.first_step + 1}" for s in segments)
             for row, segments in timeline.segments().items()
         },
+        physical={c["name"]: bool(c["ok"]) for c in result.physical},
         iterations=result.iterations,
         wall_time=_round(wall_time, _DIGITS["time"]),
     )
@@ -193,6 +195,10 @@ def compare(base: Entry, now: Entry, tol: Tolerances) -> list[Check]:
         checks.append(
             Check(f"residuals.{name}", b, n, ok, "" if ok else f"{'-' if sign < 0 else ''}{name} above {ceiling:.1e}")
         )
+    for name in sorted(base.physical):
+        held = now.physical.get(name, False)
+        ok = held or not base.physical[name]
+        checks.append(Check(f"physical.{name}", base.physical[name], held, ok, "" if ok else "the physical check no longer holds"))
     checks += _modes(base, now, tol.mode_similarity)
     checks.append(Check("iterations", base.iterations, now.iterations, True, f"{now.iterations - base.iterations:+d}"))
     ratio = now.wall_time / base.wall_time if base.wall_time > 0 else math.inf

@@ -43,12 +43,44 @@ def test_walker_energy_books_balance(step: Plan) -> None:
     assert abs(e["discretisation"]) <= 0.2 * flow
 
 
-def test_walker_from_the_stand_guess_converges() -> None:
-    """P3 exactly, from the straight-legged stand: no mode schedule, both feet down in the guess."""
-    p = plan(PROBLEMS / "walker.yaml")
-    assert p.result.status == "solved", p.result.residuals
-    x = p.result.q[p.result.joint("base_x")]
-    assert x[-1] - x[0] >= 0.30 - 1e-9
+@pytest.fixture(scope="module")
+def stand() -> Plan:
+    return plan(PROBLEMS / "walker.yaml")
+
+
+def test_walker_from_the_stand_guess_walks_on_its_own_work(stand: Plan) -> None:
+    """P3 exactly, from the straight-legged stand (no mode schedule, both feet down in the
+    guess), under the discrete-gradient contact condition: alternating single support, no
+    flight, no sliding, the floor does no work, and the energy books close within 5 % of the
+    gross actuator work."""
+    r = stand.result
+    assert r.status == "solved", (r.residuals, r.physical)
+    g = gait(r, stand.timeline, FEET)
+    assert g.stride >= 0.30 - 1e-9
+    assert g.alternates() and g.single_support >= 0.5
+    assert g.flight == 0.0
+    assert g.sliding_steps == 0
+    assert min(g.swing_clearance.values()) > 0.0
+    e = r.energy
+    gross = e["actuator_positive"] - e["actuator_negative"]
+    assert e["contact_normal_excess"] <= 0.01 * gross
+    assert abs(e["contact_normal"]) <= 0.01 * gross
+    assert abs(e["discretisation"]) <= 0.05 * gross
+
+
+def test_the_seeds_position_condition_hops_on_floor_work(write_problem) -> None:
+    """The same problem under the seed's position-level condition: the optimum takes its energy
+    from the floor, and the verdict says so."""
+    import yaml
+
+    data = yaml.safe_load((PROBLEMS / "walker.yaml").read_text())
+    data["robot"]["urdf"] = str(PROBLEMS.parent / "robots" / "walker.urdf")
+    data["dynamics"]["contact_condition"] = "position"
+    r = plan(write_problem(data, "walker_position.yaml")).result
+    e = r.energy
+    assert r.status == "solved_unphysical"
+    assert e["contact_normal_excess"] > e["actuator_positive"] - e["actuator_negative"]
+    assert not next(c for c in r.physical if c["name"] == "floor work beyond the relaxation")["ok"]
 
 
 def test_no_foot_is_ever_supported_over_the_gap() -> None:

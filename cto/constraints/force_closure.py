@@ -51,6 +51,7 @@ from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.errors import CtoError
 from cto.kinds import Context, Kind, check_joints
 from cto.nlp import Vars
+from cto.registry import not_one_of_message
 from cto.spec.parse import Where, check
 from cto.symbolic.kinematics import Kinematics
 
@@ -164,7 +165,7 @@ def _block_name(x: Vars, p: ForceClosureParams) -> str:
 def validate(p: ForceClosureParams, ctx: Context, where: Where) -> None:
     if p.object not in ctx.robot.link_index:
         raise where.key("object").error(
-            f"{p.object!r} is not a link of {ctx.robot.name} (links: {', '.join(ctx.robot.link_names)})"
+            not_one_of_message(p.object, "link", ctx.robot.link_names, ctx.robot.name)
         )
     check_joints(p.contacts, ctx.contacts, where.key("contacts"), "contact")
     for i, name in enumerate(p.contacts):

@@ -15,6 +15,7 @@ import numpy as np
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.kinds import Context, Kind
 from cto.nlp import Vars
+from cto.registry import not_one_of_message
 from cto.spec.parse import Where
 from cto.symbolic.com import make_com
 
@@ -46,7 +47,7 @@ def validate(p: StrideParams, ctx: Context, where: Where) -> None:
     if (p.joint is not None) == p.com:
         raise where.error("give exactly one of 'joint' (a coordinate) and 'com: true' (the centre of mass)")
     if p.joint is not None and p.joint not in ctx.robot.joint_names:
-        raise where.key("joint").error(f"{p.joint!r} is not a joint (known: {', '.join(ctx.robot.joint_names)})")
+        raise where.key("joint").error(not_one_of_message(p.joint, "joint", ctx.robot.joint_names))
     if p.max is not None and p.max < p.min:
         raise where.key("max").error(f"impossible bounds: max {p.max:g} < min {p.min:g}")
 

@@ -22,7 +22,6 @@ equals its log time.
 
 from __future__ import annotations
 
-import io
 import json
 import math
 import os
@@ -34,7 +33,6 @@ from typing import Any
 
 import foxglove
 import numpy as np
-import yourdfpy
 from foxglove import Channel, Context
 from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
 from foxglove.mcap import MCAPCompression, MCAPWriteOptions
@@ -52,6 +50,7 @@ from cto.io.scene import (
     _timestamp,
     _vector,
     link_poses,
+    parse_urdf,
     surfaces,
 )
 from cto.sim.replay import FORCE_FRACTION, RATIO_LIMIT, Replay
@@ -114,7 +113,7 @@ def replay_messages(ctx: Context, record: RunRecord, replay: Replay, *, rate: fl
     plan_q = resample(replay.t, record.result.q, times)
     sim_q = resample(replay.t, replay.rollout_q, times)
     ns = [round(float(t) * 1e9) for t in times]
-    urdf = yourdfpy.URDF.load(io.StringIO(record.urdf_text), build_scene_graph=False, load_meshes=False).robot
+    urdf = parse_urdf(record.urdf_text)
     knot_poses = link_poses(record)
 
     environment = [
