@@ -410,12 +410,12 @@ def _print_regress_table(reports: list) -> None:
     from rich.table import Table
 
     table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True)
-    for column in ("problem", "status", "objective", "residual", "modes", "iter", "time s"):
-        left = column in ("problem", "status", "modes")
+    for column in ("problem", "status", "objective", "residual", "physical", "modes", "iter", "time s"):
+        left = column in ("problem", "status", "physical", "modes")
         table.add_column(column, justify="left" if left else "right", no_wrap=column != "modes", min_width=len(column))
     for r in reports:
         cells = [Text(Path(r.name).name, style="green" if r.ok else "bold red")]
-        for group in ("status", "objective", "residuals", "modes", "iterations", "wall_time"):
+        for group in ("status", "objective", "residuals", "physical", "modes", "iterations", "wall_time"):
             cells.append(_regress_cell(group, [c for c in r.checks if c.quantity.split(".")[0] == group]))
         table.add_row(*cells)
     out.print(table)
@@ -426,7 +426,13 @@ def _regress_cell(group: str, checks: list) -> Text:
     from cto.result import Residuals
 
     failed = [c for c in checks if not c.ok]
+    if not checks:  # e.g. no mode rows in a contact-free problem without limits
+        return Text("-")
     first = checks[0]
+    if group == "physical":
+        held = sum(bool(c.current) for c in checks)
+        text = ", ".join(c.quantity.removeprefix("physical.") for c in failed) if failed else f"{held}/{len(checks)} hold"
+        return Text(text, style="bold red" if failed else "")
     if group == "residuals":
         worst = Residuals(**{c.quantity.split(".", 1)[1]: c.current for c in checks}).worst()
         text = ", ".join(c.quantity.split(".", 1)[1] for c in failed) if failed else f"{worst:.1e}"
