@@ -60,7 +60,7 @@ CASES = {
     "wrong type in list": (set_key("contacts.1.point", [0.1, 0.0]), "contacts[1].point: expected a list of 3 items, got 2"),
     "missing key": (delete_key("horizon"), "horizon: missing key"),
     "missing nested key": (delete_key("contacts.2.surface"), "contacts[2].surface: missing key"),
-    "unknown joint": (set_key("robot.actuators.0.joint", "xx"), "robot.actuators[0].joint: 'xx' is not a joint of brick (joints: x, z, theta)"),
+    "unknown joint": (set_key("robot.actuators.0.joint", "xx"), "robot.actuators[0].joint: 'xx' is not a joint of brick (did you mean 'x'? joints: x, z, theta)"),
     "unknown link": (set_key("contacts.0.link", "brik"), "contacts[0].link: 'brik' is not a link of brick"),
     "unknown joint in a state": (
         set_key("initial.q.thetaa", 0.0),
