@@ -14,11 +14,10 @@ import statistics
 import time
 from pathlib import Path
 
-from cto.pipeline import bounds_violation, status
+from cto.pipeline import check_physics
 from cto.problem import load
 from cto.solve import Solver, extract
 from cto.transcription import transcribe
-from cto.verify import verify
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -38,10 +37,12 @@ def bench(path: Path, repeat: int) -> dict[str, str]:
         setups.append(t2 - t1)
         solves.append(t3 - t2)
     result = extract(problem, nlp, x, stages, "pending")
-    result.residuals = verify(problem, result, bounds_violation(nlp, x))
+    check_physics(problem, nlp, x, result)
     s = nlp.sizes
     return {
         "problem": path.name,
+        "contact condition": problem.file.spec.dynamics.contact_condition,
+        "integrator": problem.integrator.name,
         "variables": str(s["variables"]),
         "constraints": str(s["constraints"]),
         "compl. pairs": str(s["complementarity_pairs"]),
@@ -49,8 +50,9 @@ def bench(path: Path, repeat: int) -> dict[str, str]:
         "Ipopt setup s": f"{statistics.median(setups):.3f}",
         "solve s": f"{statistics.median(solves):.3f}",
         "iterations (per stage)": f"{sum(st.iterations for st in stages)} ({' + '.join(str(st.iterations) for st in stages)})",
-        "status": status(result),
+        "status": result.status,
         "max residual": f"{result.residuals.worst():.1e}",
+        "floor work J": f"{result.energy['contact_normal_excess']:.2g}",
     }
 
 

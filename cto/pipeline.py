@@ -69,13 +69,18 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         "guess_com": problem.robot.centre_of_mass(guess["q"]),
         "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(nlp.x0)).ravel())]),
     }
+    check_physics(problem, nlp, x, result)
+    return Plan(problem, nlp, result, timeline(result), log, solver.options)
+
+
+def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, result: Result) -> None:
+    """Fill in the residuals, the energy audit, the physical verdict and the status of ``result``."""
     result.residuals = verify(problem, result, bounds_violation(nlp, x))
     books = audit(problem, result)
     result.energy = books.as_dict()
     ratios = replay_ratios(problem, result) if problem.integrator.replayable else None
     result.physical = verdict(problem.robot.total_mass, problem.gravity, books, ratios).as_list()
     result.status = status(result)
-    return Plan(problem, nlp, result, timeline(result), log, solver.options)
 
 
 def bounds_violation(nlp: Nlp, x: np.ndarray) -> float:
