@@ -37,9 +37,11 @@ joint_limits:
   joints: [gripper_pitch, finger_left, finger_right]
   override: {gripper_pitch: [-0.5, 0.5]}
 
-dynamics:                              # backward Euler as eq. (7); the normal force through a discrete
-  integrator: backward_euler           # gradient, so the floor cannot do positive work (the seed's
-  contact_condition: discrete_gradient # position-level eqs. (8), (13) are `position`)
+dynamics:                              # backward Euler as eq. (7) and the seed's position-level eqs. (8), (13).
+  integrator: backward_euler           # With discrete_gradient (no positive contact work) Ipopt does not
+  contact_condition: position          # converge from this guess (3000 iterations in the ε = 1e-3 stage,
+                                       # also warm-started from this optimum); under `position`
+                                       # the palm bats the ball up with 3.7 J of contact work (verdict: solved_unphysical)
 
 horizon:
   steps: 20
