@@ -49,11 +49,11 @@ def test_strict_accepts_the_same_motion_under_the_discrete_gradient(tipping_file
 
 def _audit(**changes: float) -> EnergyAudit:
     """A balanced audit of 1 J of actuator work, with ``changes``."""
-    base = dict(
-        actuator_positive=1.0, actuator_negative=0.0, kinetic_change=0.0, potential_change=0.5, contact_normal=0.0,
-        friction=-0.4, limits=0.0, step_dissipation=0.1, discretisation=0.0, contact_normal_excess=0.0,
-        friction_positive=0.0, limits_positive=0.0, throughput=1.5,
-    )
+    base = {
+        "actuator_positive": 1.0, "actuator_negative": 0.0, "kinetic_change": 0.0, "potential_change": 0.5,
+        "contact_normal": 0.0, "friction": -0.4, "limits": 0.0, "step_dissipation": 0.1, "discretisation": 0.0,
+        "contact_normal_excess": 0.0, "friction_positive": 0.0, "limits_positive": 0.0, "throughput": 1.5,
+    }
     return EnergyAudit(**(base | changes))
 
 
