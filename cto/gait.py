@@ -7,12 +7,13 @@ its contacts is closed (stick or slide).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from cto.modes import Timeline
 from cto.result import Result
+from cto.robot import Robot
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,9 @@ class GaitSummary:
     sliding_steps: int  # steps in which a closed contact slides
     swing_clearance: dict[str, float]  # m, highest gap of each foot while it swings
     distinct_modes: int
+
+    def as_dict(self) -> dict:
+        return asdict(self)
 
     def alternates(self) -> bool:
         """Every foot is both in stance and in the air at some step."""
@@ -56,3 +60,15 @@ def gait(result: Result, timeline: Timeline, feet: dict[str, list[str]], base: s
         swing_clearance=clearance,
         distinct_modes=timeline.distinct_modes(),
     )
+
+
+def feet_of(robot: Robot, contacts: list[tuple[str, str]]) -> dict[str, list[str]]:
+    """Contacts ``(name, link)`` grouped by the body that carries them (links welded to one
+    moving joint are one body, e.g. a foot with its toe and heel), each group named after the
+    first link of that body."""
+    feet: dict[str, list[str]] = {}
+    for name, link in contacts:
+        joint = robot.links[robot.link_index[link]].joint
+        body = next(lk.name for lk in robot.links if lk.joint == joint)
+        feet.setdefault(body, []).append(name)
+    return feet

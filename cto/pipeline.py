@@ -14,7 +14,9 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
+from cto.constraints.stride import StrideParams
 from cto.energy import audit
+from cto.gait import feet_of, gait
 from cto.io import RunRecord
 from cto.modes import Timeline, timeline
 from cto.nlp import Nlp
@@ -70,7 +72,17 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(nlp.x0)).ravel())]),
     }
     check_physics(problem, nlp, x, result)
-    return Plan(problem, nlp, result, timeline(result), log, solver.options)
+    modes = timeline(result)
+    base = _advancing_joint(problem)
+    if base is not None and len(problem.contacts) > 1:
+        feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts])
+        result.gait = gait(result, modes, feet, base).as_dict()
+    return Plan(problem, nlp, result, modes, log, solver.options)
+
+
+def _advancing_joint(problem: Problem) -> str | None:
+    """The coordinate a ``stride`` constraint advances: the problem is locomotion along it."""
+    return next((p.joint for _, p in problem.constraints if isinstance(p, StrideParams) and p.joint), None)
 
 
 def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, result: Result) -> None:

@@ -98,6 +98,15 @@ def result_summary(result: Result) -> Group:
             if name in result.energy:
                 e.add_row(name.replace("_", " "), f"{result.energy[name]:.4g}")
         parts.append(e)
+    if result.gait:
+        g = result.gait
+        w = Table(show_header=False, title="gait", title_justify="left")
+        w.add_row("stride, speed", f"{g['stride']:.3g} m in {g['duration']:.3g} s, {g['speed']:.3g} m/s")
+        w.add_row("stance", ", ".join(f"{f} {100 * s:.0f} %" for f, s in g["stance"].items()))
+        w.add_row("single support, flight", f"{100 * g['single_support']:.0f} %, {100 * g['flight']:.0f} % of the steps")
+        w.add_row("sliding steps", str(g["sliding_steps"]))
+        w.add_row("swing clearance", ", ".join(f"{f} {1000 * c:.1f} mm" for f, c in g["swing_clearance"].items()))
+        parts.append(w)
     if result.physical:
         v = Table("check", "value", "limit", title="physical verdict (energy audit and replay)", title_justify="left")
         for c in result.physical:

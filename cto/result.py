@@ -79,6 +79,7 @@ class Result:
     extras: dict[str, np.ndarray] = field(default_factory=dict)
     energy: dict[str, float] = field(default_factory=dict)  # cto.energy.EnergyAudit, J
     physical: list[dict[str, Any]] = field(default_factory=list)  # cto.physical.Check.as_dict() each
+    gait: dict[str, Any] = field(default_factory=dict)  # cto.gait.GaitSummary of a locomotion problem
 
     @property
     def N(self) -> int:

@@ -338,3 +338,12 @@ def test_com_tracking_costs_by_hand(walker: Robot, kind: str, row: int) -> None:
     expected = 3.0 * sum(h[0, i] * (c - 0.7) ** 2 for i, c in enumerate(com))
     assert traj.evaluate(term.value)[0] == pytest.approx(expected, rel=1e-12)
     assert term.rows is None
+
+
+def test_feet_are_the_bodies_that_carry_contacts() -> None:
+    """Toe and heel are welded to the foot: one foot per leg, named after its first link."""
+    from cto.gait import feet_of
+
+    robot = Robot(Path(__file__).resolve().parent.parent / "robots" / "walker.urdf")
+    contacts = [("toe_l", "toe_left"), ("heel_l", "heel_left"), ("toe_r", "toe_right"), ("heel_r", "heel_right")]
+    assert feet_of(robot, contacts) == {"foot_left": ["toe_l", "heel_l"], "foot_right": ["toe_r", "heel_r"]}

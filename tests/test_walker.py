@@ -33,6 +33,7 @@ def test_walker_from_the_step_guess_walks(step: Plan) -> None:
     assert g.sliding_steps == 0
     assert min(g.swing_clearance.values()) > 0.0
     assert g.swing_clearance["left"] > 0.005  # the swinging foot lifts more than 5 mm
+    assert step.result.gait["stance"] == {"foot_left": g.stance["left"], "foot_right": g.stance["right"]}  # as printed
 
 
 def test_walker_energy_books_balance(step: Plan) -> None:

@@ -36,7 +36,6 @@ import numpy as np
 from cto.registry import Registry
 
 DELTA = 1e-6  # regularisation δ of the discrete gradient (units of Δ: m or rad)
-C_MAX = 10.0  # 1/m: c is saturated smoothly, c_max tanh(c / c_max), against wild iterates
 
 
 @dataclass(frozen=True)
@@ -53,10 +52,6 @@ class NormalStep:
     jn_mid: Any
     delta: Any
     mask: np.ndarray
-
-
-def _tanh(x: Any) -> Any:
-    return ca.tanh(x) if isinstance(x, ca.SX | ca.MX) else float(np.tanh(x))
 
 
 def _dot(a: Any, b: Any) -> Any:
@@ -107,7 +102,7 @@ class DiscreteGradient:
     def direction(self, s: NormalStep) -> Any:
         w_delta = s.mask * s.delta
         c = (s.phi - s.phi_prev - _dot(s.jn_mid, s.delta)) / (_dot(w_delta, s.delta) + DELTA**2)
-        return s.jn_mid + C_MAX * _tanh(c / C_MAX) * w_delta
+        return s.jn_mid + c * w_delta
 
 
 CONDITIONS: Registry[Condition] = Registry("contact condition")
