@@ -1,9 +1,10 @@
 # Seed Fig. 10: one step of the walker across an 11 cm gap in the floor (0.25 < x < 0.36 m). Same
-# robot, contacts, cost and "step" guess as walker_step.yaml (P3 with its step guess); the floor is
+# robot, contacts and cost as walker_step.yaml (P3 with its step guess); the floor is
 # terrain made of two solid blocks, whose signed distance sees the gap's edges and walls, so no foot
 # can be supported over it. The gap lies between the stance toe (0.23 m) and where the swing heel
-# lands; a foot-placement constraint makes the landing heel touch down beyond it.
-# A 15 cm gap (0.30-0.45 m) with a longer stride did not converge in three tries (see README).
+# lands; a foot-placement constraint makes the landing heel touch down beyond it. The guess is
+# the step walker's optimum (below); the "step" guess of walker_step.yaml is not used here.
+# A 15 cm gap (0.30-0.45 m) with a longer stride did not converge in three tries (seed's condition).
 name: walker_gap
 description: The walker steps over an 11 cm gap (seed Fig. 10).
 
@@ -57,28 +58,12 @@ constraints:
 costs:
   - {kind: cost_of_transport, distance: base_x}   # (1/(m g d)) sum_k h_k sum_i |qdot_ki u_ki|
 
-initial_guess:                         # "step" (see the top of the file)
-  kind: interpolate
-  states:
-    - knot: 0
-      q: {base_x: 0.0000, base_z: 0.8765, base_pitch: 0.0000, hip_left: 0.1795, knee_left: -0.0000, ankle_left: -0.1795, hip_right: -0.1795, knee_right: 0.0000, ankle_right: 0.1795}
-    - knot: 3
-      q: {base_x: 0.0300, base_z: 0.8814, base_pitch: 0.0000, hip_left: 0.0509, knee_left: -0.1854, ankle_left: 0.1345, hip_right: -0.1433, knee_right: 0.0000, ankle_right: 0.1433}
-    - knot: 6
-      q: {base_x: 0.0600, base_z: 0.8852, base_pitch: 0.0000, hip_left: -0.0686, knee_left: -0.3527, ankle_left: 0.4213, hip_right: -0.1073, knee_right: 0.0000, ankle_right: 0.1073}
-    - knot: 9
-      q: {base_x: 0.0900, base_z: 0.8879, base_pitch: 0.0000, hip_left: -0.1709, knee_left: -0.4854, ankle_left: 0.6563, hip_right: -0.0715, knee_right: 0.0000, ankle_right: 0.0715}
-    - knot: 12
-      q: {base_x: 0.1200, base_z: 0.8895, base_pitch: 0.0000, hip_left: -0.2494, knee_left: -0.5706, ankle_left: 0.8000, hip_right: -0.0357, knee_right: 0.0000, ankle_right: 0.0357}
-    - knot: 15
-      q: {base_x: 0.1500, base_z: 0.8900, base_pitch: 0.0000, hip_left: -0.3000, knee_left: -0.6000, ankle_left: 0.8000, hip_right: 0.0000, knee_right: 0.0000, ankle_right: -0.0000}
-    - knot: 18
-      q: {base_x: 0.1800, base_z: 0.8895, base_pitch: 0.0000, hip_left: -0.3212, knee_left: -0.5706, ankle_left: 0.8000, hip_right: 0.0357, knee_right: 0.0000, ankle_right: -0.0357}
-    - knot: 21
-      q: {base_x: 0.2100, base_z: 0.8879, base_pitch: 0.0000, hip_left: -0.3145, knee_left: -0.4854, ankle_left: 0.7999, hip_right: 0.0715, knee_right: 0.0000, ankle_right: -0.0715}
-    - knot: 24
-      q: {base_x: 0.2400, base_z: 0.8852, base_pitch: 0.0000, hip_left: -0.2841, knee_left: -0.3527, ankle_left: 0.6367, hip_right: 0.1073, knee_right: 0.0000, ankle_right: -0.1073}
-    - knot: 27
-      q: {base_x: 0.2700, base_z: 0.8814, base_pitch: 0.0000, hip_left: -0.2363, knee_left: -0.1854, ankle_left: 0.4217, hip_right: 0.1433, knee_right: 0.0000, ankle_right: -0.1433}
-    - knot: 30
-      q: {base_x: 0.3000, base_z: 0.8765, base_pitch: 0.0000, hip_left: -0.1795, knee_left: -0.0000, ankle_left: 0.1795, hip_right: 0.1795, knee_right: 0.0000, ankle_right: -0.1795}
+complementarity:                       # one more stage than the default: the ε = 0 stage then starts closer
+  form: relaxed
+  schedule: [1.0e-2, 1.0e-3, 1.0e-4, 0.0]
+
+initial_guess:                         # the step walker's optimum (walker_step.yaml, the same robot, cost
+  kind: result                         # and stride; remake it with `cto solve walker_step.yaml -o
+  file: guesses/walker_step.mcap       # guesses/walker_step.mcap`). From the "step" guess itself neither
+                                       # discrete_gradient nor position converges (11158 and 11891
+                                       # iterations measured).

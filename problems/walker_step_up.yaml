@@ -3,10 +3,11 @@
 # 0.25 m and where the swing heel lands), and the half-gait symmetry holds with the base 10 cm
 # higher at the end. The swing foot must clear the riser's edge; the signed distance to the
 # terrain is exact around it (cto/contacts/terrain.py), so it cannot pass through. The stride is
-# kept within [0.30, 0.60] m and floor work counts in the cost of transport (contact_work), so
-# the optimum cannot buy its climb with the end-of-step contact loophole (see README).
-# What cto finds (README, "Locomotion"): not a walk but a bounding leap up the step: push-off
-# from the right foot, a flight phase, landing on the left foot on the step, stride 0.60 m.
+# kept within [0.30, 0.60] m and floor work counts in the cost of transport (contact_work),
+# which under the discrete-gradient condition below is zero anyway: the floor cannot push.
+# What cto finds (README, "Locomotion"): a walk up the step, stride 0.60 m, single support and
+# no flight. Under the seed's position-level condition it was a bounding leap with a flight
+# phase that bought its climb with floor work.
 name: walker_step_up
 description: The walker steps up 10 cm (seed Fig. 9).
 
