@@ -128,7 +128,7 @@ def test_debug_shows_the_traceback(write_problem: Callable) -> None:
     assert r.exit_code == 2 and "Traceback" in r.output
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in PROBLEMS.iterdir()))
+@pytest.mark.parametrize("name", sorted(p.name for p in PROBLEMS.iterdir() if p.is_file()))
 def test_every_shipped_problem_checks(name: str) -> None:
     code, output = check(PROBLEMS / name)
     assert code == 0, output
