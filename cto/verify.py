@@ -103,7 +103,7 @@ def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
     jn_mid = [None] * nc
     if problem.condition.needs_midpoint:
         m.at(q_prev + 0.5 * delta)
-        jn_mid = [m.contact(i)[1] @ m.contact(i)[2] for i in range(nc)]
+        jn_mid = [n @ J for _, n, J, _ in (m.contact(i) for i in range(nc))]
     m.at(q)
     normal, tangential = np.zeros((nc, nv)), np.zeros((nc, nv))
     gap, phi, psi = np.zeros(nc), np.zeros(nc), np.zeros(nc)
