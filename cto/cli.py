@@ -233,7 +233,7 @@ def inspect(
 def plot(
     result_file: Annotated[Path, typer.Argument(help="Result MCAP written by `cto solve`.")],
     output: Annotated[
-        Path | None, typer.Option("-o", "--output", help="Directory for the PNGs, created if needed (default: <result stem>_plots).")
+        Path | None, typer.Option("-o", "--output", help="Directory for the PNGs, created if needed (default: <result stem>_plots/ beside the result).")
     ] = None,
     debug: Debug = False,
 ) -> None:
@@ -251,7 +251,7 @@ def plot(
     from cto.plot import plot_record
 
     try:
-        folder = check_output_dir(output or Path(f"{result_file.stem}_plots"), [result_file])
+        folder = check_output_dir(output or result_file.parent / f"{result_file.stem}_plots", [result_file])
         record = read_record(result_file)
         written = plot_record(record, folder)
     except CtoError as e:

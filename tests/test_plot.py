@@ -96,9 +96,15 @@ def result_file(tmp_path: Path) -> Path:
 
 
 def assert_png(path: Path) -> None:
-    data = path.read_bytes()
-    assert data[:8] == PNG_MAGIC, path
-    assert len(data) > 10_000, f"{path}: only {len(data)} bytes"
+    """A real picture: a PNG of at least 600 × 300 pixels that is not one flat colour."""
+    assert path.read_bytes()[:8] == PNG_MAGIC, path
+    image = imread(path)
+    height, width = image.shape[:2]
+    assert width >= 600 and height >= 300, f"{path}: only {width} × {height} pixels"
+    colours = np.unique(image[..., :3].reshape(-1, 3), axis=0)
+    assert len(colours) > 10, f"{path}: {len(colours)} colours"
+    white = pixels_of(image, "white")
+    assert 0.2 < white / (width * height) < 0.99, f"{path}: {white} of {width * height} pixels white"
 
 
 def pixels_of(image: np.ndarray, color: str, tol: float = 0.01) -> int:
@@ -145,13 +151,16 @@ def test_cli_plot_prints_every_written_file(result_file: Path, tmp_path: Path) -
         assert_png(target / name)
 
 
-def test_cli_plot_defaults_to_the_result_stem(
+def test_cli_plot_defaults_to_a_folder_beside_the_result(
     result_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    monkeypatch.chdir(tmp_path)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
     r = runner.invoke(app, ["plot", str(result_file)])
     assert r.exit_code == 0, r.output
-    assert_png(tmp_path / "walk_plots" / "modes.png")
+    assert_png(result_file.parent / "walk_plots" / "modes.png")
+    assert list(elsewhere.iterdir()) == []  # nothing in the working directory
 
 
 def test_cli_plot_of_a_missing_file_exits_2(tmp_path: Path) -> None:
