@@ -14,8 +14,9 @@ A path is keys joined by ``.``, each optionally followed by ``[i]`` (one item of
 as a problem before any is solved. Each variant is written to ``<name>-<index>.mcap`` with its
 own problem text (the variant's data as YAML with sorted keys), so the result file's
 ``problem_sha256`` identifies the variant: a re-run skips variants whose file is already there
-with that hash. With ``warm_start: true`` each variant starts from the result of its nearest
-solved neighbour (:func:`warm_start_rounds`).
+with that hash and a converged status (``solved`` or ``solved_unphysical``); the others (not
+converged, inaccurate) are solved again unless ``skip_failed``. With ``warm_start: true`` each
+variant starts from the result of its nearest solved neighbour (:func:`warm_start_rounds`).
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ SUMMARY_CSV = "summary.csv"
 SUMMARY_PARQUET = "summary.parquet"
 ERROR = "error"  # the status of a variant that gave no result at all
 SOLVED = "solved"
+CONVERGED = (SOLVED, "solved_unphysical")  # a rerun keeps these: solving again gives the same
 _FILE_NAME = re.compile(r"[A-Za-z0-9_.-]+")
 
 
@@ -267,9 +269,16 @@ class VariantDone:
 
 
 def run_sweep(
-    sweep: Sweep, output: Path, executor: Executor, on_event: Callable[[VariantDone], None] | None = None
+    sweep: Sweep,
+    output: Path,
+    executor: Executor,
+    on_event: Callable[[VariantDone], None] | None = None,
+    skip_failed: bool = False,
 ) -> SweepRun:
-    """Solve every variant not already up to date in folder ``output``, then write the summary."""
+    """Solve every variant not already up to date in folder ``output``, then write the summary.
+
+    Up to date: its MCAP holds this very variant and converged, or, with ``skip_failed``, holds
+    it with any status (a variant that gave no MCAP at all is always solved again)."""
     output = Path(output).resolve()
     output.mkdir(parents=True, exist_ok=True)
     total = len(sweep.variants)
@@ -282,7 +291,7 @@ def run_sweep(
 
     for v in sweep.variants:
         resumed = _up_to_date(v, _mcap(output, v))
-        if resumed is not None:
+        if resumed is not None and (skip_failed or resumed.status in CONVERGED):
             finished(v.index, resumed)
     dist = _distances(sweep) if sweep.spec.warm_start else None
     rounds = _rounds(dist) if dist is not None else [list(range(total))]

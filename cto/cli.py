@@ -463,12 +463,16 @@ def batch(
     scheduler: Annotated[
         str | None, typer.Option("--scheduler", help="Run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786.")
     ] = None,
+    skip_failed: Annotated[
+        bool, typer.Option("--skip-failed", help="On a rerun, keep variants that did not converge instead of solving them again.")
+    ] = False,
     debug: Debug = False,
 ) -> None:
     """Solve every variant of a sweep: one MCAP per variant and summary.csv in one folder.
 
     Every variant is validated before any is solved; variants whose MCAP is already there for
-    the same problem are not solved again. Exit status: 0 all solved, 1 a variant not solved
+    the same problem and converged are not solved again (with --skip-failed, nor those that did
+    not converge). Exit status: 0 all solved, 1 a variant not solved
     or failed (each is listed), 2 bad input.
     """
     import os
@@ -499,7 +503,7 @@ def batch(
                         Text.assemble(("✗ ", "red"), f"{o.name}: {o.status}" + (f": {o.error}" if o.error else ""))
                     )
 
-            done = run_sweep(loaded, target, ex, show)
+            done = run_sweep(loaded, target, ex, show, skip_failed=skip_failed)
     except CtoError as e:
         raise _fail(e, debug) from None
     _print_batch_table(loaded.spec.name, loaded.paths, loaded.variants, done.outcomes)

@@ -152,6 +152,47 @@ def test_a_failed_variant_is_reported_not_dropped(tmp_path: Path, base: Path) ->
     assert [(row["variant"], row["status"]) for row in rows] == [("s-000", "solved"), ("s-001", "not_converged")]
 
 
+def test_a_rerun_retries_unconverged_variants_unless_skip_failed(tmp_path: Path, base: Path) -> None:
+    path = str(_sweep(tmp_path, {"variants": [{"final.q.x": 0.4}, {"solver.ipopt.max_iter": 1}]}))
+    out = tmp_path / "out"
+    first = runner.invoke(app, ["batch", path, "-o", str(out), "-j", "1"])
+    assert first.exit_code == 1 and "s-001: not_converged" in first.output
+    stamps = {p.name: p.stat().st_mtime_ns for p in out.glob("*.mcap")}
+    assert sorted(stamps) == ["s-000.mcap", "s-001.mcap"]  # the unconverged best iterate is kept
+
+    again = runner.invoke(app, ["batch", path, "-o", str(out), "-j", "1"])
+    assert again.exit_code == 1 and "1 solved, 1 not, 1 resumed" in again.output
+    assert (out / "s-000.mcap").stat().st_mtime_ns == stamps["s-000.mcap"]
+    assert (out / "s-001.mcap").stat().st_mtime_ns != stamps["s-001.mcap"]  # solved again
+    assert [row["resumed"] for row in _rows(out, ())] == ["True", "False"]
+
+    stamps = {p.name: p.stat().st_mtime_ns for p in out.glob("*.mcap")}
+    skipped = runner.invoke(app, ["batch", path, "-o", str(out), "-j", "1", "--skip-failed"])
+    assert skipped.exit_code == 1 and "1 solved, 1 not, 2 resumed" in skipped.output
+    assert {p.name: p.stat().st_mtime_ns for p in out.glob("*.mcap")} == stamps
+    assert [(row["status"], row["resumed"]) for row in _rows(out, ())] == [
+        ("solved", "True"),
+        ("not_converged", "True"),
+    ]
+
+
+def test_batch_writes_the_summary_as_parquet_too(tmp_path: Path, base: Path) -> None:
+    import pyarrow.parquet
+
+    path = _sweep(tmp_path, {"variants": [{"final.q.x": 0.4}, {"solver.ipopt.max_iter": 1}]})
+    r = runner.invoke(app, ["batch", str(path), "-o", str(tmp_path / "out"), "-j", "1"])
+    assert "summary.parquet" in r.output
+    table = pyarrow.parquet.read_table(tmp_path / "out" / "summary.parquet").to_pylist()
+    csv_rows = _rows(tmp_path / "out", ())
+    assert [row["variant"] for row in table] == ["s-000", "s-001"]
+    assert [row["status"] for row in table] == ["solved", "not_converged"]
+    assert table[0]["final.q.x"] == 0.4 and table[1]["solver.ipopt.max_iter"] == 1  # typed, not text
+    for row, text in zip(table, csv_rows):
+        assert set(row) == set(text)
+        assert row["objective"] == pytest.approx(float(text["objective"]), rel=1e-12)
+        assert row["iterations"] == int(text["iterations"])
+
+
 def test_warm_start_seeds_each_variant_from_its_nearest_solved_neighbour(tmp_path: Path, base: Path) -> None:
     grid = load_sweep(ROOT / "sweeps" / "brick_friction.yaml")
     # (μ, x) with μ in 0.3, 0.5, 0.7 and x in 0.4, 0.5, both scaled to their range: μ steps are nearer
@@ -189,7 +230,7 @@ def test_an_unreachable_scheduler_is_a_cto_error() -> None:
 
 
 def test_the_summary_is_also_parquet_when_pyarrow_is_installed(tmp_path: Path) -> None:
-    parquet = pytest.importorskip("pyarrow.parquet")
+    from pyarrow import parquet  # in the test extra
     rows = [
         {"variant": "s-000", "final.q.x": 0.4, "status": "solved", "objective": 22.4, "error": ""},
         {"variant": "s-001", "final.q.x": 0.5, "status": "error", "objective": None, "error": "boom"},
