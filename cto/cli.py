@@ -571,9 +571,9 @@ def replay(
         float, typer.Option("--rate", min=1.0, help="Display rate of the resampled trajectories (Hz).")
     ] = 60.0,
     serve: Annotated[
-        bool, typer.Option("--serve", help="Then stream it live to Foxglove (WebSocket on 127.0.0.1); Ctrl-C stops.")
+        bool, typer.Option("--serve", help="Then stream it live to Foxglove (WebSocket on 127.0.0.1) once and keep serving the last frame, until Ctrl-C.")
     ] = False,
-    loop: Annotated[bool, typer.Option("--loop", help="With --serve: play it again and again.")] = False,
+    loop: Annotated[bool, typer.Option("--loop", help="With --serve: play it again and again, until Ctrl-C.")] = False,
     speed: Annotated[
         float, typer.Option("--speed", min=0.01, help="With --serve: playback speed, 1 = real time.")
     ] = 1.0,

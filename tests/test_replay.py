@@ -24,6 +24,7 @@ from mcap.decoder import DecoderFactory as _DecoderFactory
 from mcap.reader import make_reader
 from typer.testing import CliRunner
 
+import cto.io.serve as serve_module
 from cto.cli import app
 from cto.io import RunRecord, write_record
 from cto.io.replay_write import (
@@ -301,8 +302,11 @@ def test_serve_streams_every_message_with_wall_clock_stamps(
     ctx = foxglove.Context()
     messages = replay_messages(ctx, record, brick_replay, rate=30.0)
     urls: list[str] = []
+    timer = threading.Timer(1.5, _thread.interrupt_main)  # Ctrl-C, well after the pass (0.2 s)
+    timer.start()
     with foxglove.open_mcap(tmp_path / "live.mcap", context=ctx):  # a second sink sees what clients see
         serve(ctx, messages, port=0, speed=5.0, on_start=urls.append)
+    timer.cancel()
     topics = decoded(tmp_path / "live.mcap")
     tf = topics["/tf"]
     assert len(tf) == 31 and len(topics[SIM_ROBOT_TOPIC]) == 1
@@ -312,6 +316,42 @@ def test_serve_streams_every_message_with_wall_clock_stamps(
     stamp = tf[-1][1].transforms[0].timestamp
     assert stamp.seconds * 10**9 + stamp.nanos == times[-1]
     assert re.fullmatch(r"ws://127\.0\.0\.1:\d+", urls[0])
+
+
+def test_serve_without_loop_holds_the_last_frame_until_ctrl_c(
+    tmp_path: Path, brick: tuple[Problem, RunRecord], brick_replay: Replay, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    listeners: list[serve_module._Subscriptions] = []
+
+    class Recorded(serve_module._Subscriptions):
+        def __init__(self) -> None:
+            super().__init__()
+            listeners.append(self)
+
+    def late_viewer_then_ctrl_c() -> None:
+        time.sleep(1.0)  # the single pass (1 s of trajectory at 5×) is over
+        listeners[0].on_subscribe(None, None)  # what the server calls when a viewer subscribes
+        time.sleep(0.5)
+        if not returned.is_set():  # else the pass ended the server by itself: no stray Ctrl-C
+            _thread.interrupt_main()
+
+    monkeypatch.setattr(serve_module, "_Subscriptions", Recorded)
+    _, record = brick
+    ctx = foxglove.Context()
+    messages = replay_messages(ctx, record, brick_replay, rate=30.0)
+    returned = threading.Event()
+    viewer = threading.Thread(target=late_viewer_then_ctrl_c)
+    start = time.monotonic()
+    viewer.start()
+    with foxglove.open_mcap(tmp_path / "live.mcap", context=ctx):
+        serve(ctx, messages, port=0, speed=5.0)
+    returned.set()
+    viewer.join()
+    assert time.monotonic() - start >= 1.5  # still serving after the pass, until Ctrl-C
+    topics = decoded(tmp_path / "live.mcap")
+    assert len(topics["/tf"]) == 32 and len(topics[SIM_ROBOT_TOPIC]) == 2  # the late viewer got scene and frame
+    pose = [[(tf.translation.x, tf.translation.z) for tf in m.transforms] for _, m in topics["/tf"][-2:]]
+    assert pose[0] == pose[1]  # the frame held is the last one
 
 
 def test_serve_stops_cleanly_on_ctrl_c(brick: tuple[Problem, RunRecord], brick_replay: Replay) -> None:
@@ -364,13 +404,26 @@ def test_cli_exit_codes(tmp_path: Path, brick: tuple[Problem, RunRecord]) -> Non
     assert not (tmp_path / "x.mcap").exists()
 
 
-def test_cli_serve_plays_once_and_exits(tmp_path: Path, brick: tuple[Problem, RunRecord]) -> None:
+def test_cli_serve_keeps_serving_until_ctrl_c(
+    tmp_path: Path, brick: tuple[Problem, RunRecord], monkeypatch: pytest.MonkeyPatch
+) -> None:
     _, record = brick
     write_record(tmp_path / "brick.mcap", record)
+    timer = threading.Timer(1.0, _thread.interrupt_main)  # Ctrl-C 1 s after listening; the pass takes 0.05 s
+    real = serve_module.serve
+
+    def serve_then_ctrl_c(*args: Any, on_start: Any, **kwargs: Any) -> None:
+        real(*args, on_start=lambda url: (on_start(url), timer.start()), **kwargs)
+
+    monkeypatch.setattr(serve_module, "serve", serve_then_ctrl_c)
     r = runner.invoke(app, ["replay", str(tmp_path / "brick.mcap"), "-o", str(tmp_path / "r.mcap"), "--serve",
                             "--speed", "20", "--port", "0", "--rate", "20"])
+    fired = timer.finished.is_set() and not timer.is_alive()
+    timer.cancel()  # had the command ended early, no Ctrl-C may hit the test afterwards
+    assert fired, "the command returned before Ctrl-C"
     assert r.exit_code == 0, r.output
-    assert "serving on ws://127.0.0.1:" in r.output and "stopped" in r.output
+    assert "serving on ws://127.0.0.1:" in r.output and "(Ctrl-C stops)" in r.output and "stopped" in r.output
+    assert "until Ctrl-C" in runner.invoke(app, ["replay", "--help"]).output
 
 
 def test_cli_serve_on_a_busy_port_exits_2(tmp_path: Path, brick: tuple[Problem, RunRecord]) -> None:

@@ -4,8 +4,9 @@ Messages are played at their trajectory times divided by ``speed`` and stamped w
 clock when sent (log time and every timestamp inside), so the viewer's live clock and the
 transforms agree and a loop never goes back in time. The static scene set-up is sent at the
 start of every pass and again whenever a client subscribes to a channel (the protocol keeps no
-history, so a viewer that connects mid-pass still gets the robots). Connect Foxglove to
-``ws://127.0.0.1:<port>``.
+history, so a viewer that connects mid-pass still gets the robots). After a single pass the
+server stays up until Ctrl-C, holding the last frame: a viewer that subscribes then gets the
+scene and the robots where the trajectory ends. Connect Foxglove to ``ws://127.0.0.1:<port>``.
 """
 
 from __future__ import annotations
@@ -40,9 +41,9 @@ class _Subscriptions(ServerListener):
 def serve(ctx: Context, messages: Sequence[ReplayMessage], *, port: int = DEFAULT_PORT, speed: float = 1.0,
           loop: bool = False, on_start: Callable[[str], None] | None = None) -> None:
     """Serve ``messages`` (built on ``ctx``) on ws://127.0.0.1:``port`` (0: any free port) in
-    real time × ``speed``, once or, with ``loop``, until interrupted. ``on_start`` gets the URL
-    once listening. Returns at the end or on KeyboardInterrupt (Ctrl-C), the server stopped;
-    CtoError if the port cannot be bound."""
+    real time × ``speed`` until interrupted: once, then holding the last frame, or, with
+    ``loop``, again and again. ``on_start`` gets the URL once listening. Returns on
+    KeyboardInterrupt (Ctrl-C), the server stopped; CtoError if the port cannot be bound."""
     if speed <= 0:
         raise ValueError(f"speed must be > 0, got {speed}")
     listener = _Subscriptions()
@@ -56,6 +57,7 @@ def serve(ctx: Context, messages: Sequence[ReplayMessage], *, port: int = DEFAUL
         _play(messages, speed, listener)
         while loop:
             _play(messages, speed, listener)
+        _hold(messages, listener)
     except KeyboardInterrupt:
         pass
     finally:
@@ -76,6 +78,17 @@ def _play(messages: Sequence[ReplayMessage], speed: float, listener: _Subscripti
                 listener.new.clear()
                 _send(static)
         _send([m])
+
+
+def _hold(messages: Sequence[ReplayMessage], listener: _Subscriptions) -> None:
+    """Until interrupted: send the static messages and the last message of every channel again
+    whenever a client subscribes."""
+    last = {id(m.channel): m for m in messages if not m.static}  # the last one of each channel wins
+    final = [m for m in messages if m.static] + list(last.values())
+    while True:
+        if listener.new.wait(_POLL):
+            listener.new.clear()
+            _send(final)
 
 
 def _send(messages: Sequence[ReplayMessage]) -> None:
