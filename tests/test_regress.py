@@ -69,9 +69,17 @@ def test_baseline_round_trip_is_stable(tmp_path: Path) -> None:
     text = dumps(Baseline(problems={"../problems/brick.yaml": solved}))
     path = tmp_path / "baseline.json"
     path.write_text(text)
-    assert read_baseline(path).problems["../problems/brick.yaml"] == solved
+    read_back = read_baseline(path).problems["../problems/brick.yaml"]
+    assert read_back == solved
     assert dumps(read_baseline(path)) == text
-    assert _failed(compare(solved, solved, Tolerances())) == []
+    # an independent second solve holds against the entry read back, and equals it but for the wall time
+    (tmp_path / "again").mkdir()
+    second = solve(ROOT / "problems" / "brick.yaml", tmp_path / "again")
+    assert _failed(compare(read_back, second, Tolerances())) == []
+    assert replace(second, wall_time=read_back.wall_time) == read_back
+    # and so does the committed baseline, written by another run on another day
+    shipped = read_baseline(ROOT / "regress" / "baseline.json").problems["../problems/brick.yaml"]
+    assert _failed(compare(shipped, second, Tolerances())) == []
     # the kept result file gives the same entry: everything but the wall time is reproducible
     record = read_record(tmp_path / "brick.yaml.mcap")
     again = entry(record.result, record.timeline, record.problem_sha256, solved.wall_time)
