@@ -14,6 +14,7 @@ from cto.complementarity import FORMS
 from cto.modes import timeline
 from cto.pipeline import Plan, plan
 from cto.problem import load
+from cto.solve import extract
 from cto.transcription import transcribe
 
 TESTS = Path(__file__).resolve().parent
@@ -88,8 +89,16 @@ def test_finger_discovers_contact_and_spins_the_ellipse(name: str) -> None:
     p = plan(PROBLEMS / name)
     r = p.result
     assert r.status == "solved", r.residuals
-    assert "open" != p.timeline.contacts["fingertip"][0] or any(m != "open" for m in p.timeline.contacts["fingertip"])
-    assert np.max(r.normal_force) > 1e-3
+    tip = r.contact_names.index("fingertip")
+    # the guess rests 1.2 cm above the ellipse with no force: contact is nowhere in it
+    guess = extract(p.problem, p.nlp, p.nlp.x0, [], status="guess")
+    assert np.all(guess.gap[tip] > 0.01) and np.all(guess.normal_force[tip] == 0.0)
+    assert set(timeline(guess).contacts["fingertip"]) == {"open"}
+    # the plan starts there (the initial state is fixed), then closes the gap and pushes
+    assert r.gap[tip, 0] == pytest.approx(guess.gap[tip, 0]) and r.gap[tip, 0] > 0.01
+    touching = [k for k in range(1, r.N + 1) if abs(r.gap[tip, k]) < 1e-6 and r.normal_force[tip, k - 1] > 1e-3]
+    assert touching, "the fingertip never touches the ellipse"
+    assert p.timeline.contacts["fingertip"][touching[0] - 1] in ("stick", "slide+", "slide-")
     # from rest with u = 0 and no force, the ellipse ends spinning near the 3 rad/s target
     assert r.v[r.joint("ellipse"), -1] == pytest.approx(3.0, abs=0.1)
     assert r.costs["spin"] < 0.05 * 9.0  # doing nothing would cost T * 3² = 9
