@@ -21,6 +21,7 @@ from cto.costs.base import COSTS, CostBuild  # likewise
 from cto.errors import RobotError
 from cto.guess import GUESSES, GuessBuild, InterpolateParams
 from cto.integrators import INTEGRATORS, Integrator
+from cto.ipopt_options import check_ipopt_options
 from cto.kinds import Context, Kind, check_joints, parse_kind
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot
@@ -155,13 +156,14 @@ def compile_problem(pf: ProblemFile) -> Problem:
     for raw in spec.costs:
         kind, params = parse_kind(COSTS, raw, ctx)
         costs.append(NamedCost(params.name or raw.kind, kind, params))
-    _unique([c.name for c in costs], root.key("costs"), "cost name (set 'name' to tell them apart)")
+    _unique([c.name for c in costs], root.key("costs"), "cost name", " (set 'name' to tell them apart)")
     constraints = tuple(parse_kind(CONSTRAINTS, raw, ctx) for raw in spec.constraints)
     time_step = parse_kind(TIME_STEPS, spec.horizon.time_step, ctx)
     if spec.initial_guess is None:
         guess = (GUESSES.get("interpolate"), InterpolateParams())
     else:
         guess = parse_kind(GUESSES, spec.initial_guess, ctx)
+    check_ipopt_options(spec.solver.ipopt, root.key("solver").key("ipopt"))
 
     return Problem(
         file=pf,
@@ -187,11 +189,11 @@ def compile_problem(pf: ProblemFile) -> Problem:
     )
 
 
-def _unique(names: list[str], where: Where, what: str) -> None:
+def _unique(names: list[str], where: Where, what: str, hint: str = "") -> None:
     seen = set()
     for i, n in enumerate(names):
         if n in seen:
-            raise where.index(i).error(f"duplicate {what} {n!r}")
+            raise where.index(i).error(f"duplicate {what} {n!r}{hint}")
         seen.add(n)
 
 
