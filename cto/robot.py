@@ -8,6 +8,10 @@ configuration (a continuous joint is (cos θ, sin θ) there).
 
 from __future__ import annotations
 
+import os
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,6 +19,49 @@ import numpy as np
 import pinocchio as pin
 
 from cto.errors import RobotError
+
+
+def _read_urdf(path: Path) -> str:
+    """The URDF's text, once it is known to be well-formed XML (urdfdom's own report of a parse
+    error is a numeric code)."""
+    name = path.name
+    try:
+        text = path.read_bytes()
+    except OSError as e:
+        raise RobotError(f"{name}: cannot read URDF ({e.strerror})") from None
+    try:
+        ET.fromstring(text)
+    except ET.ParseError as e:
+        raise RobotError(f"{name}: not well-formed XML ({e})") from None
+    try:
+        return text.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise RobotError(f"{name}: not a UTF-8 text file (byte {e.start})") from None
+
+
+def _build_model(urdf: Path) -> pin.Model:
+    """pinocchio's model of ``urdf``. urdfdom prints why it refuses a file on descriptor 2,
+    apart from the exception; that reason becomes the one-line :class:`RobotError`."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as capture:
+        os.dup2(capture.fileno(), 2)
+        try:
+            model, error = pin.buildModelFromUrdf(str(urdf)), None
+        except (RuntimeError, ValueError) as e:
+            model, error = None, e
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        capture.seek(0)
+        said = capture.read().decode("utf-8", errors="replace")
+    if error is None:
+        sys.stderr.write(said)  # warnings of a model that loaded are not ours to drop
+        return model
+    reasons = [line.removeprefix("Error:").strip() for line in said.splitlines() if line.startswith("Error:")]
+    reason = reasons[0] if reasons else str(error).strip().splitlines()[0].replace(str(urdf), urdf.name)
+    raise RobotError(f"{urdf.name}: cannot load URDF ({reason})")
+
 
 _AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
 
@@ -52,12 +99,9 @@ class Robot:
     """Kinematic tree, inertias and names of a URDF model."""
 
     def __init__(self, urdf: Path) -> None:
-        try:
-            self.model: pin.Model = pin.buildModelFromUrdf(str(urdf))
-        except (RuntimeError, ValueError) as e:
-            raise RobotError(f"{Path(urdf).name}: cannot load URDF ({str(e).strip().splitlines()[0]})") from None
         self.urdf = Path(urdf)
-        self.urdf_text = self.urdf.read_text()
+        self.urdf_text = _read_urdf(self.urdf)
+        self.model: pin.Model = _build_model(self.urdf)
         self.name = self.model.name
         self.joints = self._read_joints()
         self.links = self._read_links()

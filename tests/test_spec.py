@@ -90,7 +90,7 @@ CASES = {
     ),
     "non-positive effort": (set_key("robot.actuators.0.effort", 0.0), "robot.actuators[0].effort: must be > 0, got 0"),
     "duplicate contact": (set_key("contacts.1.name", "bottom_left"), "contacts[1]: duplicate contact name 'bottom_left'"),
-    "missing URDF": (set_key("robot.urdf", "nowhere.urdf"), "robot.urdf: file 'nowhere.urdf' not found (paths are relative to the problem file)"),
+    "missing URDF": (set_key("robot.urdf", "nowhere.urdf"), "robot.urdf: file 'nowhere.urdf' not found (paths are relative to the folder of problem.yaml)"),
 }
 
 

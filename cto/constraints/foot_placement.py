@@ -8,8 +8,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind
 from cto.nlp import Vars
+from cto.registry import not_one_of_message
 from cto.spec.parse import Where
 
 INF = float("inf")
@@ -38,7 +39,8 @@ def foot_placement(x: Vars, p: FootPlacementParams) -> ConstraintRows:
 
 
 def validate(p: FootPlacementParams, ctx: Context, where: Where) -> None:
-    check_joints([p.contact], ctx.contacts, where.key("contact"), "contact")
+    if p.contact not in ctx.contacts:
+        raise where.key("contact").error(not_one_of_message(p.contact, "contact", ctx.contacts))
     for j, k in enumerate(p.knots):
         if not 1 <= k <= ctx.steps:
             raise where.key("knots").index(j).error(f"must be a knot 1..{ctx.steps}, got {k}")

@@ -17,6 +17,7 @@ from cto.contacts.base import (
     surface_pose,
 )
 from cto.spec.model import ContactSpec
+from cto.spec.parse import Where
 from cto.symbolic.kinematics import Kinematics
 
 
@@ -24,6 +25,11 @@ from cto.symbolic.kinematics import Kinematics
 class PlaneParams(SurfaceParams):
     point: tuple[float, float, float] = (0.0, 0.0, 0.0)
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
+
+    def validate(self, where: Where) -> None:
+        """The normal is normalised where it is used, so it needs a length."""
+        if not np.linalg.norm(self.normal) > 1e-9:
+            raise where.key("normal").error(f"must have a non-zero length (e.g. [0, 0, 1]), got {list(self.normal)}")
 
 
 def plane_frame(kin: Kinematics, contact: ContactSpec, params: PlaneParams) -> ContactFrame:

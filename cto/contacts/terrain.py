@@ -28,7 +28,7 @@ from cto.contacts.base import (
     surface_pose,
 )
 from cto.spec.model import ContactSpec
-from cto.spec.parse import check
+from cto.spec.parse import Where, check
 from cto.symbolic.kinematics import Kinematics
 
 
@@ -39,6 +39,13 @@ class Block:
     x: tuple[float, float]
     top: float
     bottom: float = -1.0
+
+    def validate(self, where: Where) -> None:
+        """A block must have a width and a height (a distance to an empty box is meaningless)."""
+        if not self.x[0] < self.x[1]:
+            raise where.key("x").error(f"expected [x_min, x_max] with x_min < x_max, got {list(self.x)}")
+        if not self.bottom < self.top:
+            raise where.key("top").error(f"must be > bottom ({self.bottom:g}), got {self.top:g}")
 
 
 @dataclass(frozen=True, kw_only=True)

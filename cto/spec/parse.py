@@ -153,7 +153,7 @@ def parse(tp: Any, data: Any, where: Where, meta: Mapping[str, Any] | None = Non
             raise where.error(f"expected a file path, got {_show(data)}")
         path = (where.base_dir / data).resolve()
         if not path.is_file():
-            raise where.error(f"file {data!r} not found (paths are relative to the problem file)")
+            raise where.error(f"file {data!r} not found (paths are relative to the folder of {where.source})")
         return path
     if origin is tuple:
         args = get_args(tp)
@@ -186,7 +186,11 @@ def parse(tp: Any, data: Any, where: Where, meta: Mapping[str, Any] | None = Non
 
 
 def parse_dataclass(cls: type[T], data: Any, where: Where, ignore: tuple[str, ...] = ()) -> T:
-    """Build dataclass ``cls`` from a mapping; unknown and missing keys are errors."""
+    """Build dataclass ``cls`` from a mapping; unknown and missing keys are errors.
+
+    A dataclass with a ``validate(where)`` method checks there what involves several fields
+    (a block's x_min < x_max), raising :class:`SpecError` at ``where`` or below it.
+    """
     if not isinstance(data, Mapping):
         raise where.error(f"expected a mapping, got {_show(data)}")
     hints = typing.get_type_hints(cls)
@@ -202,7 +206,11 @@ def parse_dataclass(cls: type[T], data: Any, where: Where, ignore: tuple[str, ..
             values[name] = parse(hints[name], data[name], where.key(name), f.metadata)
         elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
             raise where.key(name).error(f"missing key (expected {describe(hints[name])})")
-    return cls(**values)
+    obj = cls(**values)
+    validate = getattr(obj, "validate", None)
+    if callable(validate):
+        validate(where)
+    return obj
 
 
 def _check_number(value: float, where: Where, meta: Mapping[str, Any]) -> None:
