@@ -23,9 +23,12 @@ from cto.constraints import CONSTRAINTS
 from cto.constraints.symmetric import mirror_map
 from cto.costs import COSTS
 from cto.errors import SpecError
+from cto.gait import gait
 from cto.kinds import Context
+from cto.modes import Timeline
 from cto.nlp import Layout, Vars
 from cto.problem import load
+from cto.result import Result
 from cto.robot import Robot
 from cto.spec.parse import Where, parse_dataclass
 from cto.symbolic.com import make_com
@@ -347,3 +350,55 @@ def test_feet_are_the_bodies_that_carry_contacts() -> None:
     robot = Robot(Path(__file__).resolve().parent.parent / "robots" / "walker.urdf")
     contacts = [("toe_l", "toe_left"), ("heel_l", "heel_left"), ("toe_r", "toe_right"), ("heel_r", "heel_right")]
     assert feet_of(robot, contacts) == {"foot_left": ["toe_l", "heel_l"], "foot_right": ["toe_r", "heel_r"]}
+
+
+# --- gait(): the measures on a hand-made walk whose numbers are known ---
+
+L_TOE = ["stick", "stick", "stick", "open", "open", "open", "open", "stick", "slide+", "stick"]
+L_HEEL = ["open", "stick", "stick", "open", "open", "open", "open", "open", "open", "open"]
+R_TOE = ["open", "open", "stick", "stick", "stick", "open", "slide-", "stick", "stick", "stick"]
+
+
+def _walk() -> tuple[Result, Timeline]:
+    """Ten steps of 0.1 s, the base advancing 0.5 m; the left foot (toe and heel) is in stance
+    at steps 0-2 and 7-9, the right toe at 2-4 and 6-9, no foot at step 5."""
+    n, nc = len(L_TOE), 3
+    t = np.linspace(0.0, 1.0, n + 1)
+    gap = np.zeros((nc, n + 1))  # gap[:, k] is the end of step k - 1
+    gap[2, 0] = 0.5  # knot 0 ends no step: never a clearance
+    gap[0, 4:8] = [0.02, 0.05, 0.04, 0.01]  # left swing, steps 3-6: the lower contact counts
+    gap[1, 4:8] = [0.03, 0.04, 0.06, 0.02]
+    gap[1, [1, 8, 9, 10]] = 0.1  # the heel lifted while the toe stands: the foot is not swinging
+    gap[2, [1, 2, 6]] = [0.07, 0.03, 0.05]  # right swing, steps 0, 1, 5
+    zeros = np.zeros((nc, n))
+    result = Result(
+        problem="walk", status="solved", joint_names=["base_x"], actuator_names=[],
+        contact_names=["l_toe", "l_heel", "r_toe"], limit_names=[], t=t, q=0.5 * t[None, :],
+        v=np.full((1, n + 1), 0.5), u=np.zeros((0, n)), normal_force=zeros, tangent_force=zeros,
+        force_world=np.zeros((nc, 3, n)), contact_point=np.zeros((nc, 3, n + 1)), gap=gap,
+        slip=np.zeros((nc, n + 1)), limit_lower=np.zeros((0, n)), limit_upper=np.zeros((0, n)),
+        limit_bounds=np.zeros((0, 2)), costs={}, objective=0.0, stages=[],
+    )
+    modes = Timeline(t=t, contacts={"l_toe": L_TOE, "l_heel": L_HEEL, "r_toe": R_TOE}, limits={})
+    return result, modes
+
+
+def test_gait_measures_a_known_walk() -> None:
+    result, modes = _walk()
+    g = gait(result, modes, {"left": ["l_toe", "l_heel"], "right": ["r_toe"]}, base="base_x")
+    assert g.stride == pytest.approx(0.5) and g.duration == pytest.approx(1.0) and g.speed == pytest.approx(0.5)
+    assert g.stance == pytest.approx({"left": 0.6, "right": 0.7})
+    assert g.single_support == pytest.approx(0.5)  # steps 0, 1, 3, 4, 6
+    assert g.flight == pytest.approx(0.1)  # step 5
+    assert g.sliding_steps == 2  # steps 6 and 8
+    assert g.swing_clearance == pytest.approx({"left": 0.04, "right": 0.07})
+    assert g.distinct_modes == 8
+    assert g.alternates()
+
+
+def test_a_foot_that_never_lifts_does_not_alternate() -> None:
+    result, modes = _walk()
+    modes.contacts["r_toe"] = ["stick"] * len(R_TOE)
+    g = gait(result, modes, {"left": ["l_toe", "l_heel"], "right": ["r_toe"]}, base="base_x")
+    assert g.stance["right"] == 1.0 and g.swing_clearance["right"] == 0.0 and g.flight == 0.0
+    assert not g.alternates()
