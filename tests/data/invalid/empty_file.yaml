@@ -1,0 +1,1 @@
+# an empty file has no required key

@@ -1,0 +1,2 @@
+# a Latin-1 file
+name: brücke
