@@ -109,9 +109,10 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
     from cto.io import read_record  # result files are read only when this kind is used
 
     result = read_record(p.file).result
-    if result.joint_names != x.joint_names or result.N != x.steps or result.contact_names != x.contact_names:
+    same = (result.joint_names, result.actuator_names, result.contact_names, result.N)
+    if same != (x.joint_names, x.actuator_names, x.contact_names, x.steps):
         raise CtoError(
-            f"{p.file.name}: result does not match the problem (joints, contacts or number of steps differ)"
+            f"{p.file.name}: result does not match the problem (joints, actuators, contacts or number of steps differ)"
         )
     q = result.q.copy()
     for j, dq in p.shift.items():

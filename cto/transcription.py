@@ -23,6 +23,7 @@ import numpy as np
 from cto.contacts.base import ContactFrame
 from cto.contacts.conditions import NormalStep
 from cto.contacts.friction import Pair
+from cto.errors import CtoError, SpecError
 from cto.nlp import Layout, Nlp, Vars
 from cto.problem import Problem
 from cto.symbolic import Kinematics, integrate, rnea
@@ -278,16 +279,30 @@ def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray) -> np.
     from cto.guess import GuessInput
 
     kind, params = problem.guess
-    values = kind.build(
-        GuessInput(
-            joint_names=problem.robot.joint_names,
-            actuator_names=problem.actuator_names,
-            contact_names=problem.contact_names,
-            steps=problem.steps,
-            h=h_guess,
-            initial=problem.initial,
-            final=problem.final,
-        ),
-        params,
+    where = problem.file.where().key("initial_guess")
+    given = GuessInput(
+        joint_names=problem.robot.joint_names,
+        actuator_names=problem.actuator_names,
+        contact_names=problem.contact_names,
+        steps=problem.steps,
+        h=h_guess,
+        initial=problem.initial,
+        final=problem.final,
     )
-    return layout.pack({k: val for k, val in values.items() if k in layout.blocks})
+    try:
+        values = kind.build(given, params)
+    except SpecError:
+        raise
+    except CtoError as e:  # a result file that cannot be read or does not fit: say which problem
+        raise where.error(str(e)) from None
+    blocks = {k: val for k, val in values.items() if k in layout.blocks}
+    for name, value in blocks.items():
+        b = layout.blocks[name]
+        try:
+            np.broadcast_to(value, (b.rows, b.cols))
+        except ValueError:
+            raise where.error(
+                f"the guess's {name!r} has shape {np.shape(value)}, the problem's is ({b.rows}, {b.cols}) "
+                "(a result must come from the same joints, actuators, contacts and joint limits)"
+            ) from None
+    return layout.pack(blocks)
