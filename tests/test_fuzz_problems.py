@@ -1,0 +1,110 @@
+"""Property-based fuzzing of the loader: mutants of every shipped problem never crash `cto check`.
+
+Each example takes one problem of problems/, changes one thing (deletes or renames a key,
+replaces a value by a string, a negative, a huge number, NaN, null, a list or a mapping,
+duplicates a list entry, or deletes/duplicates/truncates a line of the text) and runs
+`cto check` in-process. Whatever the mutant, the exit code is 0, 1 or 2, no exception escapes
+the CLI and no traceback is printed; a refusal is one line. `check` builds the NLP of every
+mutant that compiles: that is where a result guess of another shape crashed (now in the corpus).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from cto.cli import app
+from cto.spec.load import read_data
+
+ROOT = Path(__file__).resolve().parent.parent
+SHIPPED = sorted(p for p in (ROOT / "problems").iterdir() if p.suffix in (".yaml", ".toml"))
+REPLACEMENTS = ["x", "", -1, -1e-3, 0, 1e300, 10**30, math.nan, math.inf, None, True, [], {}, [1, 2], {"kind": "x"}]
+KeyPath = tuple  # a key path into the data: keys and list indices
+
+
+def _absolute(data: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """The file paths of a problem made absolute, so a mutant loads from anywhere."""
+    data = copy.deepcopy(data)
+    data["robot"]["urdf"] = str((folder / data["robot"]["urdf"]).resolve())
+    guess = data.get("initial_guess") or {}
+    if "file" in guess:
+        guess["file"] = str((folder / guess["file"]).resolve())
+    return data
+
+
+BASES = {p.name: _absolute(read_data(p)[1], p.parent) for p in SHIPPED}
+
+
+def _places(node: Any, here: KeyPath = ()) -> list[KeyPath]:
+    """Every key path below ``node`` (not the root itself)."""
+    items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else []
+    out = []
+    for key, child in items:
+        out.append((*here, key))
+        out += _places(child, (*here, key))
+    return out
+
+
+def _mutate(data: dict[str, Any], place: KeyPath, how: str, value: Any) -> dict[str, Any]:
+    data = copy.deepcopy(data)
+    *parent_path, last = place
+    parent = data
+    for key in parent_path:
+        parent = parent[key]
+    if how == "delete":
+        del parent[last]
+    elif how == "rename" and isinstance(parent, dict):
+        parent[f"{last}_"] = parent.pop(last)
+    elif how == "duplicate" and isinstance(parent, list):
+        parent.insert(last, copy.deepcopy(parent[last]))
+    else:
+        parent[last] = value
+    return data
+
+
+def _text_mutant(text: str, how: str, line: int) -> str:
+    lines = text.splitlines(keepends=True)
+    i = line % max(len(lines), 1)
+    if how == "delete line":
+        return "".join(lines[:i] + lines[i + 1 :])
+    if how == "duplicate line":
+        return "".join(lines[: i + 1] + lines[i:])
+    return text[: len(text) * i // max(len(lines), 1)]  # truncated
+
+
+@st.composite
+def mutants(draw: st.DrawFn, name: str) -> str:
+    """The YAML text of one mutant of problem ``name``."""
+    base = BASES[name]
+    if draw(st.integers(0, 4)) == 0:
+        how = draw(st.sampled_from(["delete line", "duplicate line", "truncate"]))
+        return _text_mutant(yaml.safe_dump(base, sort_keys=False), how, draw(st.integers(0, 500)))
+    place = draw(st.sampled_from(_places(base)))
+    how = draw(st.sampled_from(["delete", "rename", "duplicate", "replace"]))
+    value = draw(st.sampled_from(REPLACEMENTS))
+    return yaml.safe_dump(_mutate(base, place, how, value), sort_keys=False)
+
+
+@pytest.mark.parametrize("name", list(BASES))
+@settings(max_examples=60, deadline=None, derandomize=True, database=None)  # the same 60 in CI every time
+@given(data=st.data())
+def test_a_mutant_never_crashes_check(name: str, data: st.DataObject) -> None:
+    text = data.draw(mutants(name))
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "mutant.yaml"
+        path.write_text(text, encoding="utf-8")
+        result = CliRunner().invoke(app, ["check", str(path)])
+    assert result.exit_code in (0, 1, 2), text
+    assert result.exception is None or isinstance(result.exception, SystemExit), (text, repr(result.exception))
+    assert "Traceback" not in result.output
+    if result.exit_code == 2:
+        assert len(result.stderr.splitlines()) == 1 and result.stderr.startswith("error: mutant.yaml"), result.stderr
