@@ -21,12 +21,13 @@ B = TypeVar("B")
 
 @dataclass(frozen=True)
 class Context:
-    """What a kind may check its names against."""
+    """What a kind may check its names (and its need of gravity) against."""
 
     robot: Robot
     actuators: list[str]
     contacts: list[str]
     steps: int
+    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)  # m/s²
 
 
 @dataclass(frozen=True)

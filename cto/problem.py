@@ -140,7 +140,8 @@ def compile_problem(pf: ProblemFile) -> Problem:
     except KeyError as e:
         raise dyn.key("integrator").error(e.args[0]) from None
 
-    ctx = Context(robot, [a.joint for a in actuators], [c.name for c in spec.contacts], spec.horizon.steps)
+    names = ([a.joint for a in actuators], [c.name for c in spec.contacts])
+    ctx = Context(robot, *names, spec.horizon.steps, spec.environment.gravity)
     limits = _limits(spec, robot, ctx, root.key("joint_limits"))
     for which in ("initial", "final"):
         _check_state(getattr(spec, which), robot, limits, root.key(which))

@@ -70,6 +70,8 @@ def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
 
 
 def validate(p: TransportParams, ctx: Context, where: Where) -> None:
+    if not np.linalg.norm(ctx.gravity) > 0.0:
+        raise where.error("cost_of_transport divides by m g d: it needs gravity (environment.gravity is zero)")
     if p.joints is not None:
         check_joints(p.joints, ctx.actuators, where.key("joints"), "actuated joint")
     if p.distance not in ctx.robot.joint_names:

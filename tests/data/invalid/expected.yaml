@@ -62,6 +62,7 @@ toml_unknown_integrator.toml: 'error: toml_unknown_integrator.toml: dynamics.int
 toml_unknown_joint.toml: 'error: toml_unknown_joint.toml: final.q.y: ''y'' is not a joint (known: x, z, theta)'
 toml_unknown_key.toml: 'error: toml_unknown_key.toml: contacts[0].surfce: unknown key (did you mean ''surface''? allowed: name, link, point, radius, surface, friction)'
 top_level_list.yaml: 'error: top_level_list.yaml: expected a mapping, got a list'
+transport_without_gravity.yaml: 'error: transport_without_gravity.yaml: costs[0]: cost_of_transport divides by m g d: it needs gravity (environment.gravity is zero)'
 unknown_actuated_joint.yaml: 'error: unknown_actuated_joint.yaml: robot.actuators[0].joint: ''xx'' is not a joint of brick (did you mean ''x''? joints: x, z, theta)'
 unknown_constraint_kind.yaml: 'error: unknown_constraint_kind.yaml: constraints[0].kind: unknown constraint kind ''waypont'' (did you mean ''waypoint''? known: com_height, com_velocity, foot_placement, force_cap, force_closure, joint_velocity, periodic, stride, symmetric, waypoint)'
 unknown_contact_condition.yaml: 'error: unknown_contact_condition.yaml: dynamics.contact_condition: unknown contact condition ''positon'' (did you mean ''position''? known: discrete_gradient, position, velocity)'
