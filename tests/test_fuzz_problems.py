@@ -1,6 +1,6 @@
 """Property-based fuzzing of the loader: mutants of every shipped problem never crash `cto check`.
 
-Each example takes one problem of problems/, changes one thing (deletes or renames a key,
+Each example takes one problem of problems/, changes one to three things (deletes or renames a key,
 replaces a value by a string, a negative, a huge number, NaN, null, a list or a mapping,
 duplicates a list entry, or deletes/duplicates/truncates a line of the text) and runs
 `cto check` in-process. Whatever the mutant, the exit code is 0, 1 or 2, no exception escapes
@@ -27,7 +27,8 @@ from cto.spec.load import read_data
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = sorted(p for p in (ROOT / "problems").iterdir() if p.suffix in (".yaml", ".toml"))
-REPLACEMENTS = ["x", "", -1, -1e-3, 0, 1e300, 10**30, math.nan, math.inf, None, True, [], {}, [1, 2], {"kind": "x"}]
+NUMBERS = [-1, -1e-3, 0, 1, 1e-300, 1e300, 10**30, math.nan, math.inf]
+REPLACEMENTS = ["x", "", *NUMBERS, None, True, [], {}, [1, 2], {"kind": "x"}]
 KeyPath = tuple  # a key path into the data: keys and list indices
 
 
@@ -88,10 +89,14 @@ def mutants(draw: st.DrawFn, name: str) -> str:
     if draw(st.integers(0, 4)) == 0:
         how = draw(st.sampled_from(["delete line", "duplicate line", "truncate"]))
         return _text_mutant(yaml.safe_dump(base, sort_keys=False), how, draw(st.integers(0, 500)))
-    place = draw(st.sampled_from(_places(base)))
-    how = draw(st.sampled_from(["delete", "rename", "duplicate", "replace"]))
-    value = draw(st.sampled_from(REPLACEMENTS))
-    return yaml.safe_dump(_mutate(base, place, how, value), sort_keys=False)
+    for _ in range(draw(st.integers(1, 3))):
+        places = _places(base)
+        if not places:
+            break
+        place = draw(st.sampled_from(places))
+        how = draw(st.sampled_from(["delete", "rename", "duplicate", "replace"]))
+        base = _mutate(base, place, how, draw(st.sampled_from(REPLACEMENTS)))
+    return yaml.safe_dump(base, sort_keys=False)
 
 
 @pytest.mark.parametrize("name", list(BASES))
