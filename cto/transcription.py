@@ -16,6 +16,8 @@ The complementarity relaxation bounds the product of the *scaled* factors by ε.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 import casadi as ca
 import numpy as np
@@ -26,7 +28,10 @@ from cto.contacts.friction import Pair
 from cto.errors import CtoError, SpecError
 from cto.nlp import Layout, Nlp, Vars
 from cto.problem import Problem
+from cto.spec.parse import Where
 from cto.symbolic import Kinematics, integrate, rnea
+
+T = TypeVar("T")
 
 
 def transcribe(problem: Problem) -> Nlp:
@@ -76,10 +81,14 @@ def transcribe(problem: Problem) -> Nlp:
         q, v, u, grid.h, cvars, normal_velocity, contact_position, robot.joint_names, problem.actuator_names, problem.contact_names,
         layout, robot, problem.gravity, contacts=problem.contacts,
     )
-    built = [c.kind.build(x_vars, c.params) for c in problem.costs]
+    root = problem.file.where()
+    built = [_at(root.key("costs").index(i), c.kind.build, x_vars, c.params) for i, c in enumerate(problem.costs)]
     cost_terms = [b.value for b in built]
     cost_rows = [b.rows for b in built if b.rows is not None]
-    constraint_rows = [kind.build(x_vars, params) for kind, params in problem.constraints]
+    constraint_rows = [
+        _at(root.key("constraints").index(i), kind.build, x_vars, params)
+        for i, (kind, params) in enumerate(problem.constraints)
+    ]
     phi0 = _gaps(problem)(q[:, 0])
 
     rows = [
@@ -275,6 +284,16 @@ def _boundary_bounds(problem: Problem, layout: Layout) -> None:
         layout.set_bounds(block, lower, upper)
 
 
+def _at(where: Where, build: Callable[..., T], *args: Any) -> T:
+    """``build(*args)``; what a kind refuses only once it sees the NLP is reported at its entry."""
+    try:
+        return build(*args)
+    except SpecError:
+        raise
+    except CtoError as e:
+        raise where.error(str(e)) from None
+
+
 def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray) -> np.ndarray:
     from cto.guess import GuessInput
 
@@ -289,12 +308,7 @@ def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray) -> np.
         initial=problem.initial,
         final=problem.final,
     )
-    try:
-        values = kind.build(given, params)
-    except SpecError:
-        raise
-    except CtoError as e:  # a result file that cannot be read or does not fit: say which problem
-        raise where.error(str(e)) from None
+    values = _at(where, kind.build, given, params)  # e.g. a result file that does not fit
     blocks = {k: val for k, val in values.items() if k in layout.blocks}
     for name, value in blocks.items():
         b = layout.blocks[name]

@@ -90,6 +90,8 @@ urdf_not_a_robot.yaml: 'error: urdf_not_a_robot.yaml: robot.urdf: not_a_robot.ur
 urdf_not_utf8.yaml: 'error: urdf_not_utf8.yaml: robot.urdf: latin1.urdf: not well-formed XML (not well-formed (invalid token): line 2, column 15)'
 urdf_truncated.yaml: 'error: urdf_truncated.yaml: robot.urdf: truncated.urdf: not well-formed XML (no element found: line 5, column 0)'
 waypoint_beyond_horizon.yaml: 'error: waypoint_beyond_horizon.yaml: constraints[0].knot: must be ≤ the number of steps (10), got 11'
+waypoint_time_between_knots.yaml: 'error: waypoint_time_between_knots.yaml: constraints[0]: waypoint at time 0.15 s: no knot there (nearest: knot 1 at 0.1 s)'
+waypoint_time_free_steps.yaml: 'error: waypoint_time_free_steps.yaml: constraints[0]: waypoint at time 0.5 s: the time steps are decision variables, give ''knot'' instead'
 weight_string.yaml: 'error: weight_string.yaml: costs[0].weight: expected a number, got ''heavy'''
 wrong_suffix.json: 'error: wrong_suffix.json: unknown file type ''.json'' (expected .yaml, .yml or .toml)'
 yaml_syntax.yaml: 'error: yaml_syntax.yaml: invalid YAML at line 9: expected '','' or '']'', but got '':'''
