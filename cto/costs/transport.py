@@ -9,11 +9,11 @@ them is 0, so p + n = |q̇ u| without a non-smooth absolute value. m is the robo
 g = |gravity|, d = x_N − x_0 of coordinate ``distance`` (m), a variable: the objective is
 singular at d = 0, so pair this cost with a ``stride`` constraint (d ≥ d_min > 0).
 
-The seed's contact condition holds at the end of each step (φ(q_k) λ_k = 0). When a link turns
-fast within one step, the contact point's end-of-step velocity need not be tangent to the
-ground, and the normal force can then do positive work: a gait can gain energy from the floor
-for free (the energy audit reports it as contact-normal work). ``contact_work: true`` makes
-that energy cost the same as actuator work.
+Under the seed's position-level contact condition (``dynamics.contact_condition: position``)
+the normal force can do positive work when a loaded link turns within a step, so a gait can gain
+energy from the floor for free (the energy audit reports it). ``contact_work: true`` makes that
+energy cost the same as actuator work, through the normal force's power λ j̄·w of the condition
+in use; under ``discrete_gradient`` it is never positive at a solution.
 """
 
 from __future__ import annotations
