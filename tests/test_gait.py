@@ -313,6 +313,23 @@ def test_cto_check_walker() -> None:
     assert "ok" in result.output
 
 
+def test_two_cost_of_transport_terms_have_their_own_work_variables(tmp_path: Path) -> None:
+    """A named entry's work slacks are its own, so two terms of one kind never clash."""
+    from cto.transcription import transcribe
+
+    data = yaml.safe_load(WALKER_PROBLEM.read_text())
+    data["robot"]["urdf"] = str(WALKER_PROBLEM.parent.parent / "robots" / "walker.urdf")
+    data["costs"] = [
+        {"kind": "cost_of_transport", "distance": "base_x"},
+        {"kind": "cost_of_transport", "distance": "base_x", "name": "knees", "joints": ["knee_left", "knee_right"]},
+    ]
+    path = tmp_path / "two.yaml"
+    path.write_text(yaml.safe_dump(data))
+    blocks = transcribe(load(path)).layout.blocks
+    assert blocks["work_pos"].rows == len(ACTUATED) and blocks["knees.work_pos"].rows == 2
+    assert blocks["knees.work_neg"].cols == 30
+
+
 def test_walker_nlp_has_the_work_split() -> None:
     """The transcription appends the cost's split rows to g; at the stand guess (u = 0) they hold
     with p = n = 0, and the cost is 0."""

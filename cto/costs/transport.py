@@ -4,7 +4,7 @@
 
 over the counted actuated joints i and intervals k = 1..N (q̇ at knot k = v[:, k], the input
 of interval k = u[:, k−1]). p and n (W) are new decision variables (blocks ``work_pos``,
-``work_neg``, (n_joints, N), scaled by each joint's effort limit × 1 rad/s): at a minimum one of
+``work_neg``, prefixed ``NAME.`` for an entry with a ``name``; (n_joints, N), scaled by each joint's effort limit × 1 rad/s): at a minimum one of
 them is 0, so p + n = |q̇ u| without a non-smooth absolute value. m is the robot's total mass,
 g = |gravity|, d = x_N − x_0 of coordinate ``distance`` (m), a variable: the objective is
 singular at d = 0, so pair this cost with a ``stride`` constraint (d ≥ d_min > 0).
@@ -51,8 +51,9 @@ def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
     joints = [x.joint(x.actuator_names[c]) for c in cols]
     power = x.v[joints, 1:] * x.u[cols, :]  # (n_joints, N), W
     scale = x.layout.blocks["u"].scale[cols]  # N m, times 1 rad/s
-    pos = x.layout.add("work_pos", len(cols), x.N, lower=0.0, scale=scale)
-    neg = x.layout.add("work_neg", len(cols), x.N, lower=0.0, scale=scale)
+    scope = f"{p.name}." if p.name else ""  # a named entry's variables are its own: two terms never clash
+    pos = x.layout.add(f"{scope}work_pos", len(cols), x.N, lower=0.0, scale=scale)
+    neg = x.layout.add(f"{scope}work_neg", len(cols), x.N, lower=0.0, scale=scale)
     split = ca.vec((pos - neg - power) / ca.DM(np.repeat(scale, x.N, axis=1)))
     d = x.q[x.joint(p.distance), -1] - x.q[x.joint(p.distance), 0]
     work = ca.sum2(x.h * ca.sum1(pos + neg))  # J
@@ -60,8 +61,8 @@ def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
     if p.contact_work:
         f_scale = x.layout.blocks["normal"].scale
         push = x.contact["normal"] * x.normal_velocity  # (nc, N) W
-        gain = x.layout.add("contact_work_pos", push.shape[0], x.N, lower=0.0, scale=f_scale)
-        loss = x.layout.add("contact_work_neg", push.shape[0], x.N, lower=0.0, scale=f_scale)
+        gain = x.layout.add(f"{scope}contact_work_pos", push.shape[0], x.N, lower=0.0, scale=f_scale)
+        loss = x.layout.add(f"{scope}contact_work_neg", push.shape[0], x.N, lower=0.0, scale=f_scale)
         rows.append(ca.vec((gain - loss - push) / ca.DM(np.repeat(f_scale, x.N, axis=1))))
         work += ca.sum2(x.h * ca.sum1(gain))
     value = p.weight * work / (x.robot.total_mass * gravity * d)
