@@ -41,8 +41,7 @@ import numpy as np
 from cto.energy import EnergyAudit
 from cto.problem import Problem
 from cto.result import Result
-from cto.sim.replay import FORCE_FRACTION, replay
-from cto.sim.step import Simulator
+from cto.sim.replay import one_step
 
 LEAK_OF_REFERENCE = 1e-4  # of m |g| · 1 m
 LEAK_OF_ACTUATOR_WORK = 0.01
@@ -89,32 +88,16 @@ def energy_tolerance(mass: float, gravity: np.ndarray, audit: EnergyAudit) -> fl
 
 def replay_ratios(problem: Problem, result: Result) -> tuple[float, float]:
     """The largest ratio_q and ratio_v of the module docstring (∞ where a step's LCP failed)."""
-    rp = replay(problem, result)
-    sim = Simulator(problem)
-    effort = np.array([a.effort for a in problem.actuators])
-    worst_q = worst_v = 0.0
+    one = one_step(problem, result)
     loaded = np.vstack([result.normal_force, result.limit_lower, result.limit_upper]) > 1e-6 * _weight(problem)
     change = np.any(loaded[:, 1:] != loaded[:, :-1], axis=0)  # (N−1,): between intervals k and k+1
     near_event = np.zeros(result.N, dtype=bool)
     near_event[1:] |= change
     near_event[:-1] |= change
-    for k in np.flatnonzero(~near_event):
-        q, h = result.q[:, k], float(result.h[k])
-        M = sim.mass_matrix(q)
-        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
-        scale = _norm(M, result.v[:, k + 1] - result.v[:, k]) + h * np.sqrt(force @ np.linalg.solve(M, force))
-        scale = max(scale, 1e-300)
-        dq, dv = rp.one_step_q[:, k] - result.q[:, k + 1], rp.one_step_v[:, k] - result.v[:, k + 1]
-        if not (np.all(np.isfinite(dq)) and np.all(np.isfinite(dv))):
-            return np.inf, np.inf
-        worst_q = max(worst_q, _norm(M, dq) / (h * scale))
-        worst_v = max(worst_v, _norm(M, dv) / scale)
-    return worst_q, worst_v
-
-
-def _norm(M: np.ndarray, x: np.ndarray) -> float:
-    """‖x‖_M = √(xᵀ M x), the kinetic-energy norm."""
-    return float(np.sqrt(x @ M @ x))
+    scale = one.change + one.reference
+    ratio_q = (one.position_error / (result.h * scale))[~near_event]
+    ratio_v = (one.velocity_error / scale)[~near_event]
+    return float(np.max(ratio_q, initial=0.0)), float(np.max(ratio_v, initial=0.0))
 
 
 def _weight(problem: Problem) -> float:

@@ -41,7 +41,7 @@ from cto.modes import timeline
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.result import Result, StageStats
-from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, problem_of, replay, replay_check
+from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, problem_of, replay
 from cto.sim.step import Simulator
 
 runner = CliRunner()
@@ -194,13 +194,13 @@ def test_position_check_flags_a_jump_of_more_than_its_reference(brick: tuple[Pro
 
 def test_replay_check_sums_up_the_verdict(brick: tuple[Problem, RunRecord], brick_replay: Replay) -> None:
     problem, record = brick
-    check = replay_check(problem, record.result)
+    check = replay(problem, record.result).check()
     assert check == brick_replay.check() and check.consistent
     assert check.max_position_ratio == pytest.approx(np.max(brick_replay.position_ratio))
     assert check.max_velocity_ratio == pytest.approx(np.max(brick_replay.velocity_ratio))
     assert check.rollout_steps == 20 and check.rollout_position < ROLLOUT_TOLERANCE
     assert check.rollout_velocity < ROLLOUT_TOLERANCE
-    jumped = replay_check(problem, with_offset(record, 4.8, slice(11, None)).result)
+    jumped = replay(problem, with_offset(record, 4.8, slice(11, None)).result).check()
     assert isinstance(jumped, ReplayCheck) and jumped.flagged == (11,) and not jumped.consistent
     assert jumped.max_position_ratio > 1000 and jumped.max_velocity_ratio < 1e-6
     with pytest.raises(dataclasses.FrozenInstanceError):

@@ -153,52 +153,66 @@ class Replay:
 def replay(problem: Problem, result: Result) -> Replay:
     """One-step checks and the open-loop rollout of ``result``'s inputs (see the module docstring)."""
     sim = Simulator(problem)
-    one_q, one_v, position_ratio, velocity_ratio = _one_step(sim, problem, result)
+    one = one_step(problem, result, sim)
     roll_q, roll_v = _rollout(sim, result)
     return Replay(
         t=result.t,
         joint_names=list(result.joint_names),
-        one_step_q=one_q,
-        one_step_v=one_v,
+        one_step_q=one.q,
+        one_step_v=one.v,
         rollout_q=roll_q,
         rollout_v=roll_v,
-        one_step_position=_deviation(one_q, result.q[:, 1:], missing=np.inf),
-        one_step_velocity=_deviation(one_v, result.v[:, 1:], missing=np.inf),
-        position_ratio=position_ratio,
-        velocity_ratio=velocity_ratio,
+        one_step_position=_deviation(one.q, result.q[:, 1:], missing=np.inf),
+        one_step_velocity=_deviation(one.v, result.v[:, 1:], missing=np.inf),
+        position_ratio=one.position_error / (result.h * one.reference),
+        velocity_ratio=one.velocity_error / one.reference,
         rollout_position=_deviation(roll_q, result.q, missing=np.nan),
         rollout_velocity=_deviation(roll_v, result.v, missing=np.nan),
     )
 
 
-def replay_check(problem: Problem, result: Result) -> ReplayCheck:
-    """The replay's verdict alone: 0.06 s for the 30-step walker on an idle core (0.12 s on a
-    loaded one), most of it in Lemke's pivoting."""
-    return replay(problem, result).check()
+@dataclass(frozen=True)
+class OneStep:
+    """One simulator step from every planned knot k with the plan's u and h (column k; the
+    step ends at knot k+1). q, v (nq, N): the state reached, NaN where the LCP failed. In the
+    kinetic-energy norm of M(q_k), (N,): position_error ‖q_sim − q_{k+1}‖_M and velocity_error
+    ‖v_sim − v_{k+1}‖_M (∞ where the LCP failed), change ‖v_{k+1} − v_k‖_M (the plan's own
+    velocity change) and reference ‖h M⁻¹ F_ref‖_M (> 0)."""
+
+    q: np.ndarray
+    v: np.ndarray
+    position_error: np.ndarray
+    velocity_error: np.ndarray
+    change: np.ndarray
+    reference: np.ndarray
 
 
-def _one_step(
-    sim: Simulator, problem: Problem, result: Result
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """q, v (nq, N) reached from each planned knot (NaN where the LCP failed) and the position
-    and velocity ratios (N,) (∞ where it failed)."""
+def one_step(problem: Problem, result: Result, sim: Simulator | None = None) -> OneStep:
+    """The one-step replay of every interval of ``result`` (see :class:`OneStep`)."""
+    sim = Simulator(problem) if sim is None else sim
     N, nq = result.N, result.q.shape[0]
     effort = np.array([a.effort for a in problem.actuators])
     one_q, one_v = np.full((nq, N), np.nan), np.full((nq, N), np.nan)
-    position_ratio, velocity_ratio = np.full(N, np.inf), np.full(N, np.inf)
+    position_error, velocity_error = np.full(N, np.inf), np.full(N, np.inf)
+    change, reference = np.zeros(N), np.zeros(N)
     for k in range(N):
         q, h = result.q[:, k], float(result.h[k])
+        M = sim.mass_matrix(q)
+        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
+        reference[k] = max(h * np.sqrt(force @ np.linalg.solve(M, force)), 1e-300)
+        change[k] = _norm(M, result.v[:, k + 1] - result.v[:, k])
         step = sim.step(q, result.v[:, k], result.u[:, k], h)
         if not step.ok:
             continue
         one_q[:, k], one_v[:, k] = step.q, step.v
-        M = sim.mass_matrix(q)
-        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
-        reference = max(h * np.sqrt(force @ np.linalg.solve(M, force)), 1e-300)  # ‖h M⁻¹ F_ref‖_M
-        dq, dv = step.q - result.q[:, k + 1], step.v - result.v[:, k + 1]
-        position_ratio[k] = np.sqrt(dq @ M @ dq) / (h * reference)
-        velocity_ratio[k] = np.sqrt(dv @ M @ dv) / reference
-    return one_q, one_v, position_ratio, velocity_ratio
+        position_error[k] = _norm(M, step.q - result.q[:, k + 1])
+        velocity_error[k] = _norm(M, step.v - result.v[:, k + 1])
+    return OneStep(one_q, one_v, position_error, velocity_error, change, reference)
+
+
+def _norm(M: np.ndarray, x: np.ndarray) -> float:
+    """‖x‖_M = √(xᵀ M x), the kinetic-energy norm."""
+    return float(np.sqrt(x @ M @ x))
 
 
 def _rollout(sim: Simulator, result: Result) -> tuple[np.ndarray, np.ndarray]:
