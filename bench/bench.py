@@ -41,7 +41,7 @@ def bench(path: Path, repeat: int) -> dict[str, str]:
     s = nlp.sizes
     return {
         "problem": path.name,
-        "contact condition": problem.file.spec.dynamics.contact_condition,
+        "contact condition": problem.condition.name,
         "integrator": problem.integrator.name,
         "variables": str(s["variables"]),
         "constraints": str(s["constraints"]),

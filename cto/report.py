@@ -43,7 +43,7 @@ def problem_summary(problem: Problem, nlp: Nlp) -> Table:
     t.add_row("joint limits", ", ".join(f"{lim.joint} [{lim.lower:g}, {lim.upper:g}]" for lim in problem.limits) or "-")
     t.add_row("horizon", f"{problem.steps} steps, time step: {problem.time_step[0].params.__name__.removesuffix('Params')}")
     t.add_row("costs", ", ".join(c.name for c in problem.costs) or "-")
-    t.add_row("dynamics", f"integrator {problem.integrator.name} (order {problem.integrator.order}), contact condition {problem.file.spec.dynamics.contact_condition}")
+    t.add_row("dynamics", f"integrator {problem.integrator.name} (order {problem.integrator.order}), contact condition {problem.condition.name}")
     t.add_row("complementarity", f"{problem.form.name}, {problem.form.parameter} schedule {list(problem.schedule)}")
     s = nlp.sizes
     t.add_row(

@@ -63,6 +63,7 @@ def _dot(a: Any, b: Any) -> Any:
 class Condition(Protocol):
     """A normal contact condition: the gap G and the direction j̄ of one NormalStep."""
 
+    name: str
     needs_midpoint: bool
 
     def gap(self, s: NormalStep) -> Any: ...
@@ -72,6 +73,7 @@ class Condition(Protocol):
 
 @dataclass(frozen=True)
 class Position:
+    name: str = "position"
     needs_midpoint: bool = False
 
     def gap(self, s: NormalStep) -> Any:
@@ -83,6 +85,7 @@ class Position:
 
 @dataclass(frozen=True)
 class Velocity:
+    name: str = "velocity"
     needs_midpoint: bool = False
 
     def gap(self, s: NormalStep) -> Any:
@@ -94,6 +97,7 @@ class Velocity:
 
 @dataclass(frozen=True)
 class DiscreteGradient:
+    name: str = "discrete_gradient"
     needs_midpoint: bool = True
 
     def gap(self, s: NormalStep) -> Any:
