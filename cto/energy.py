@@ -82,7 +82,6 @@ def energy_steps(problem: Problem, result: Result) -> EnergySteps:
     m = PinocchioModel(problem)
     robot = problem.robot
     B = robot.actuation_matrix(problem.actuator_names)
-    limit_rows = [robot.joint_index[lim.joint] for lim in problem.limits]
     N, nc, nu = result.N, len(problem.contacts), len(problem.actuators)
     actuator = np.zeros((nu, N))
     normal, allowance, friction = np.zeros((nc, N)), np.zeros((nc, N)), np.zeros((nc, N))
@@ -100,9 +99,7 @@ def energy_steps(problem: Problem, result: Result) -> EnergySteps:
         normal[:, k - 1] = iv.normal @ iv.delta
         allowance[:, k - 1] = np.maximum(result.normal_force[:, k - 1] * iv.gap, 0.0)
         friction[:, k - 1] = iv.tangential @ iv.delta
-        tau_lim = np.zeros(robot.nv)
-        np.add.at(tau_lim, limit_rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
-        limits[k - 1] = tau_lim @ iv.delta
+        limits[k - 1] = iv.limits @ iv.delta
         m.at(iv.q_eval)
         dv = v - result.v[:, k - 1]
         dissipation[k - 1] = dv @ _mass(m) @ (iv.w - 0.5 * (v + result.v[:, k - 1]))

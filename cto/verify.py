@@ -74,7 +74,8 @@ class Interval:
 
     w, delta: the step velocity and displacement Δ = h w (nv,). q_eval, v_eval: where eq. (7)'s
     inverse dynamics are evaluated (nv,). normal, tangential: (nc, nv) generalized force of each
-    contact's normal force (λ_n j̄) and friction (J_relᵀ f_t). gap: (nc,) the condition's G.
+    contact's normal force (λ_n j̄) and friction (J_relᵀ f_t); limits (nv,) that of the joint
+    stops (lower minus upper). gap: (nc,) the condition's G.
     phi, psi: (nc,) φ(q_k) (m) and the slip t·J_rel w (m/s).
     """
 
@@ -84,6 +85,7 @@ class Interval:
     v_eval: np.ndarray
     normal: np.ndarray
     tangential: np.ndarray
+    limits: np.ndarray
     gap: np.ndarray
     phi: np.ndarray
     psi: np.ndarray
@@ -116,7 +118,10 @@ def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
         tangential[i] = J.T @ (f - lam * n)
         gap[i] = problem.condition.gap(step)
         psi[i] = np.cross([0.0, 1.0, 0.0], n) @ (J @ w)
-    return Interval(w, delta, q_eval, v_eval, normal, tangential, gap, phi, psi)
+    limits = np.zeros(nv)
+    rows = [problem.robot.joint_index[lim.joint] for lim in problem.limits]
+    np.add.at(limits, rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
+    return Interval(w, delta, q_eval, v_eval, normal, tangential, limits, gap, phi, psi)
 
 
 def verify(problem: Problem, result: Result, bounds_violation: float) -> Residuals:
@@ -125,7 +130,6 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     robot = problem.robot
     N, nc = result.N, len(problem.contacts)
     B = robot.actuation_matrix(problem.actuator_names)
-    limit_rows = [robot.joint_index[lim.joint] for lim in problem.limits]
     h = result.h
     gap = np.zeros((nc, N))
     psi = np.zeros((nc, N))
@@ -133,13 +137,11 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     for k in range(1, N + 1):
         iv = interval(m, result, k)
         gap[:, k - 1], psi[:, k - 1] = iv.gap, iv.psi
-        tau_lim = np.zeros(robot.nv)
-        np.add.at(tau_lim, limit_rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
         m.at(iv.q_eval)
         a = (result.v[:, k] - result.v[:, k - 1]) / h[k - 1]
         tau = pin.rnea(m.model, m.data, m.qp, iv.v_eval, a)
         tau_c = np.sum(iv.normal + iv.tangential, axis=0)
-        momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - tau_lim)
+        momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - iv.limits)
         position = result.q[:, k] - result.q[:, k - 1] - iv.delta
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
     m.at(result.q[:, 0])
