@@ -6,13 +6,23 @@ words ("The valid range for this real option is 0 < tol ..."), so it is parsed h
 keeping a copy that would drift from the Ipopt that CasADi loads. ``cto check`` thereby rejects
 what ``ca.nlpsol`` would reject at solve time (an unknown name, a value of the wrong type, a
 value out of range or not among the allowed strings).
+
+A ``linear_solver`` Ipopt lists may still be missing: the HSL solvers (ma27 … ma97) and
+Pardiso are libraries loaded at run time, which the CasADi wheel does not ship, and Ipopt only
+finds out when a solve starts. A named linear solver is therefore tried on a one-variable NLP,
+in a child process (a failed HSL load can leave Ipopt unusable in the process that tried it:
+ma97 then crashes the next solve), ~0.2 s, once per process; a problem that names none costs
+nothing.
 """
 
 from __future__ import annotations
 
 import functools
+import json
 import math
 import re
+import subprocess
+import sys
 import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -126,6 +136,8 @@ def check_ipopt_options(given: Mapping[str, Any], where: Where) -> None:
         problem = _value_problem(option, value)
         if problem:
             raise at.error(problem)
+    if isinstance(given.get("linear_solver"), str):
+        _check_linear_solver(given["linear_solver"], given, known, where.key("linear_solver"))
 
 
 def _value_problem(option: IpoptOption, value: Any) -> str:
@@ -152,3 +164,79 @@ def _value_problem(option: IpoptOption, value: Any) -> str:
 
 def _listing(values: tuple[str, ...]) -> str:
     return ", ".join(repr(v) for v in values)
+
+
+# The options that tell Ipopt where a linear solver's library is.
+LIBRARY_OPTIONS = ("hsllib", "pardisolib")
+# A one-variable NLP solved with the given Ipopt options; exit 0 if it solved, and Ipopt's
+# reason (print_level 1 prints its exception) on stdout.
+_TRY = """
+import json, sys
+import casadi as ca
+x = ca.SX.sym("x")
+options = {"print_level": 1, "sb": "yes", **json.loads(sys.argv[1])}
+solver = ca.nlpsol("cto_probe", "ipopt", {"x": x, "f": x * x}, {"print_time": False, "error_on_fail": False, "ipopt": options})
+solver(x0=1.0)
+sys.exit(0 if solver.stats()["return_status"] == "Solve_Succeeded" else 3)
+"""
+_REASON = re.compile(r"Exception message: (.+)")
+_TRY_SECONDS = 60.0
+
+
+def _check_linear_solver(name: str, given: Mapping[str, Any], known: dict[str, IpoptOption], at: Where) -> None:
+    """Refuse a linear solver this Ipopt cannot load, naming the ones it can."""
+    libraries = tuple((k, str(given[k])) for k in LIBRARY_OPTIONS if k in given)
+    [reason] = linear_solver_problems((name.lower(),), libraries)
+    if reason is None:
+        return
+    others = tuple(v for v in known["linear_solver"].values if v not in (name.lower(), "custom"))
+    available = [v for v, r in zip(others, linear_solver_problems(others, libraries)) if r is None]
+    if not available:
+        return  # nothing loads, not even MUMPS: the probe, not the solver, is broken; the solve decides
+    raise at.error(
+        f"{name!r} cannot be loaded by this Ipopt ({reason}); available here: {_listing(tuple(available))} "
+        f"(an HSL or Pardiso library elsewhere is named with {' or '.join(LIBRARY_OPTIONS)})"
+    )
+
+
+def linear_solver_problems(names: tuple[str, ...], libraries: tuple[tuple[str, str], ...] = ()) -> list[str | None]:
+    """For each linear solver: why Ipopt cannot use it here, or None if it can (each tried in
+    its own child process, all at once; the answers are kept for the process)."""
+    missing = [n for n in names if (n, libraries) not in _tried]
+    children = {n: _start_try({"linear_solver": n, **dict(libraries)}) for n in missing}
+    for n, child in children.items():
+        _tried[n, libraries] = _finish_try(child)
+    return [_tried[n, libraries] for n in names]
+
+
+_tried: dict[tuple[str, tuple[tuple[str, str], ...]], str | None] = {}
+
+
+def _start_try(options: dict[str, str]) -> subprocess.Popen | None:
+    try:
+        return subprocess.Popen(
+            [sys.executable, "-c", _TRY, json.dumps(options)],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL,
+            text=True,
+        )
+    except OSError:
+        return None
+
+
+def _finish_try(child: subprocess.Popen | None) -> str | None:
+    if child is None:
+        return None  # no child process here: the solve decides
+    try:
+        said, _ = child.communicate(timeout=_TRY_SECONDS)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        child.communicate()
+        return None
+    if child.returncode == 0:
+        return None
+    reason = _REASON.search(said)
+    if reason is not None:
+        return reason.group(1).strip()
+    return "Ipopt refused it" if child.returncode == 3 else f"the trial solve ended with exit status {child.returncode}"

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import re
+import subprocess
+import sys
+from pathlib import Path
+
 import casadi as ca
 import pytest
 
@@ -68,3 +73,41 @@ def test_what_ipopt_refuses_check_refuses(options: dict) -> None:
 def test_what_ipopt_takes_check_takes(options: dict) -> None:
     assert not _ipopt_refuses(options)
     check_ipopt_options(options, AT)
+
+
+LINEAR_SOLVERS = [v for v in (ipopt_options() or {})["linear_solver"].values if v != "custom"]
+
+
+def _refused_in_a_child(options: dict) -> bool:
+    """``_ipopt_refuses`` in a fresh process, where a crash counts as a refusal: a failed HSL
+    load can leave Ipopt broken in the process that tried it (after ma97 the next solver crashes)."""
+    code = f"import sys; from test_ipopt_options import _ipopt_refuses; sys.exit(3 if _ipopt_refuses({options!r}) else 0)"
+    run = subprocess.run([sys.executable, "-c", code], cwd=Path(__file__).parent, check=False, capture_output=True)
+    assert run.returncode in (0, 3) or run.returncode < 0, run.stderr  # a signal, not a Python error
+    return run.returncode != 0
+
+
+@pytest.mark.parametrize("name", LINEAR_SOLVERS)
+def test_a_linear_solver_is_refused_exactly_when_ipopt_cannot_load_it(name: str) -> None:
+    given = {"linear_solver": name}
+    if not _refused_in_a_child(given):
+        check_ipopt_options(given, AT)
+        return
+    with pytest.raises(SpecError) as e:
+        check_ipopt_options(given, AT)
+    assert e.value.key_path == "solver.ipopt.linear_solver" and e.value.message.startswith(f"{name!r} cannot be loaded")
+    available = re.findall(r"'(\w+)'", e.value.message.split("available here: ")[1].split(" (")[0])
+    assert "mumps" in available and name not in available
+    for other in available:
+        check_ipopt_options({"linear_solver": other}, AT)
+
+
+def test_the_linear_solver_is_tried_once_and_only_when_named(monkeypatch: pytest.MonkeyPatch) -> None:
+    check_ipopt_options({"linear_solver": "mumps"}, AT)
+
+    def no_child(*args: object, **kwargs: object) -> None:
+        raise AssertionError("a child process was started")
+
+    monkeypatch.setattr(subprocess, "Popen", no_child)
+    check_ipopt_options({"linear_solver": "MUMPS"}, AT)  # answered before
+    check_ipopt_options({"tol": 1e-6, "mu_strategy": "monotone"}, AT)  # no linear solver named: nothing tried

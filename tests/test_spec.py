@@ -180,7 +180,7 @@ def test_a_duplicate_key_in_toml_is_an_error(tmp_path: Path) -> None:
     path = tmp_path / "p.toml"
     path.write_text('name = "a"\nname = "b"\n')
     code, output = check(path)
-    assert code == 2 and output.startswith("error: p.toml: invalid TOML:")
+    assert (code, output) == (2, "error: p.toml: name: duplicate key (first given at line 1)\n")
 
 
 def test_not_one_of_message_suggests_the_closest_name() -> None:

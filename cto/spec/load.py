@@ -13,6 +13,7 @@ import yaml
 from cto.errors import SpecError
 from cto.spec.model import ProblemSpec
 from cto.spec.parse import Where, parse_dataclass
+from cto.spec.toml_keys import find_duplicate
 from cto.spec.yaml12 import DuplicateKey, load_yaml
 
 SUFFIXES = {".yaml": "yaml", ".yml": "yaml", ".toml": "toml"}
@@ -35,7 +36,8 @@ class ProblemFile:
 
 
 def read_data(path: Path) -> tuple[str, Any]:
-    """The text and the plain data of a YAML (1.2) or TOML file; a key given twice is an error."""
+    """The text and the plain data of a YAML (1.2) or TOML file; a key given twice is an error
+    naming its key path (in TOML too, where :mod:`cto.spec.toml_keys` recovers it)."""
     name = path.name
     syntax = SUFFIXES.get(path.suffix.lower())
     if syntax is None:
@@ -49,14 +51,24 @@ def read_data(path: Path) -> tuple[str, Any]:
     try:
         data = load_yaml(text) if syntax == "yaml" else tomllib.loads(text)
     except DuplicateKey as e:
-        raise SpecError(name, e.key_path, f"duplicate key (first given at line {e.line})") from None
+        raise _duplicate(Where(name, e.key_path), e.line) from None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f" at line {mark.line + 1}" if mark is not None else ""
         raise SpecError(name, "", f"invalid YAML{line}: {getattr(e, 'problem', e)}") from None
     except tomllib.TOMLDecodeError as e:
-        raise SpecError(name, "", f"invalid TOML: {e}") from None
+        duplicate = find_duplicate(text, str(e))
+        if duplicate is None:
+            raise SpecError(name, "", f"invalid TOML: {e}") from None
+        where = Where(name)
+        for part in duplicate.path:
+            where = where.index(part) if isinstance(part, int) else where.key(part)
+        raise _duplicate(where, duplicate.line) from None
     return text, data
+
+
+def _duplicate(where: Where, first: int) -> SpecError:
+    return where.error(f"duplicate key (first given at line {first})")
 
 
 def load_problem(path: str | Path, data: Any | None = None) -> ProblemFile:
