@@ -7,32 +7,21 @@ import numpy as np
 import pinocchio as pin
 
 from cto.robot import Robot
-from cto.symbolic.spatial import Pose, axis_rotation, compose, motion_to_child
+from cto.symbolic.joints import JOINT_KINDS
+from cto.symbolic.spatial import Pose, compose, motion_to_child
 
 
 def se3(M: pin.SE3) -> Pose:
     return ca.SX(ca.DM(M.rotation)), ca.SX(ca.DM(M.translation))
 
 
-def joint_motion(kind: str, axis: np.ndarray, qi: ca.SX) -> Pose:
-    """Pose of a joint's moving frame in its fixed frame, for coordinate ``qi``."""
-    if kind == "revolute":
-        return axis_rotation(axis, qi), ca.SX.zeros(3)
-    return ca.SX.eye(3), ca.SX(ca.DM(axis)) * qi
-
-
-def joint_subspace(kind: str, axis: np.ndarray) -> tuple[ca.DM, ca.DM]:
-    """The motion subspace S = (linear, angular) of a one-DOF joint, in its own frame."""
-    a = ca.DM(axis)
-    return (ca.DM.zeros(3), a) if kind == "revolute" else (a, ca.DM.zeros(3))
-
-
 class Kinematics:
-    """Poses and twists of every joint frame for symbolic (q, v).
+    """Poses and twists of every joint frame for symbolic q (nq,) and v (nv,).
 
     ``local[i]`` is parent_M_joint; ``world[i]`` is world_M_joint; ``twist[i]`` is the joint
-    frame's spatial velocity expressed in that frame. Built once per knot function, so RNEA
-    and every contact share the same sub-expressions.
+    frame's spatial velocity expressed in that frame; ``subspace[i]`` is joint i's motion
+    subspace S = (linear (3, nv_i), angular (3, nv_i)) in its frame. Built once per knot
+    function, so RNEA and every contact share the same sub-expressions.
     """
 
     def __init__(self, robot: Robot, q: ca.SX, v: ca.SX) -> None:
@@ -40,10 +29,13 @@ class Kinematics:
         self.local: list[Pose] = []
         self.world: list[Pose] = []
         self.twist: list[tuple[ca.SX, ca.SX]] = []
-        for i, j in enumerate(robot.joints):
-            M = compose(se3(j.placement), joint_motion(j.kind, j.axis, q[i]))
+        self.subspace: list[tuple[ca.DM, ca.DM]] = []
+        for j in robot.joints:
+            kind = JOINT_KINDS[j.kind]
+            M = compose(se3(j.placement), kind.motion(j, q[j.q_slice]))
             self.local.append(M)
-            S_lin, S_ang = joint_subspace(j.kind, j.axis)
+            S_lin, S_ang = kind.subspace(j)
+            self.subspace.append((S_lin, S_ang))
             if j.parent < 0:
                 self.world.append(M)
                 v_p, w_p = ca.SX.zeros(3), ca.SX.zeros(3)
@@ -51,7 +43,8 @@ class Kinematics:
                 self.world.append(compose(self.world[j.parent], M))
                 v_p, w_p = self.twist[j.parent]
             v_i, w_i = motion_to_child(M, v_p, w_p)
-            self.twist.append((v_i + S_lin * v[i], w_i + S_ang * v[i]))
+            v_j = v[j.v_slice]
+            self.twist.append((v_i + S_lin @ v_j, w_i + S_ang @ v_j))
 
     def link_pose(self, link: str) -> Pose:
         L = self.robot.links[self.robot.link_index[link]]
