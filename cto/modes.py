@@ -7,16 +7,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cto.friction import CONTACT_MODES, slide_modes
 from cto.result import Result
 
-CONTACT_MODES = ("open", "stick", "slide+", "slide-")
+__all__ = ["CONTACT_MODES", "LIMIT_MODES", "Segment", "Timeline", "Tolerances", "merge", "timeline"]
 LIMIT_MODES = ("free", "lower", "upper")
 
 
 @dataclass(frozen=True)
 class Tolerances:
     """A contact is closed when φ ≤ gap (m) and its normal force exceeds ``force`` (N): touching
-    without force is open. A closed contact slides when |ψ| > slip (m/s). A joint is at a stop
+    without force is open. A closed contact slides when its slip speed exceeds ``slip`` (m/s)
+    (planar: slide+ or slide- by the sign of t·v). A joint is at a stop
     when within ``limit`` (rad or m) of it."""
 
     gap: float = 1e-5
@@ -76,9 +78,9 @@ def timeline(result: Result, tol: Tolerances = Tolerances()) -> Timeline:
     """Classify every step of ``result`` (knot k = 1..N, where interval k's forces act)."""
     contacts = {}
     for i, name in enumerate(result.contact_names):
-        gap, slip = result.gap[i, 1:], result.slip[i, 1:]
+        gap, slip = result.gap[i, 1:], result.slip[i, :, 1:]
         is_open = (gap > tol.gap) | (result.normal_force[i] <= tol.force)
-        states = np.where(is_open, "open", np.where(slip > tol.slip, "slide+", np.where(slip < -tol.slip, "slide-", "stick")))
+        states = np.where(is_open, "open", slide_modes(slip, tol.slip))
         contacts[name] = [str(s) for s in states]
     limits = {}
     for i, name in enumerate(result.limit_names):
@@ -88,3 +90,4 @@ def timeline(result: Result, tol: Tolerances = Tolerances()) -> Timeline:
         states = np.where(q - lo <= tol.limit, "lower", np.where(hi - q <= tol.limit, "upper", "free"))
         limits[name] = [str(s) for s in states]
     return Timeline(t=result.t, contacts=contacts, limits=limits)
+

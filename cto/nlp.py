@@ -18,6 +18,7 @@ from cto.complementarity import Form
 from cto.robot import Robot
 
 if TYPE_CHECKING:
+    from cto.friction import Cone
     from cto.problem import Contact
 
 
@@ -117,7 +118,8 @@ class Vars:
     """The symbolic trajectory that costs and constraints are written against.
 
     q, v: (n, N+1); u: (nu, N); h: (1, N) time steps (constants or variables);
-    contact: per-contact variables by model name (nc, N); knot k's forces act over interval k.
+    contact: per-contact variables by model name (nc rows; nc d for the edge forces ``friction``,
+    edge j of contact i in row j nc + i; by N); knot k's forces act over interval k.
     robot and gravity (3,) (m/s²) are there for kinds that need masses or kinematics (CoM,
     cost of transport); contacts (the problem's, in contact_names order: link, point, friction,
     surface and geometry) for kinds that need contact geometry (force closure).
@@ -137,6 +139,7 @@ class Vars:
     robot: Robot
     gravity: np.ndarray
     contacts: tuple[Contact, ...] = ()
+    friction: Cone | None = None  # the problem's friction model (variable rows, edges, basis)
 
     @property
     def N(self) -> int:

@@ -26,7 +26,7 @@ from matplotlib.patches import Patch
 from cto.errors import CtoError
 from cto.io import RunRecord
 from cto.modes import CONTACT_MODES, LIMIT_MODES, Timeline
-from cto.result import Result
+from cto.result import Result, along_tangent
 
 DPI = 120
 WIDTH = 10.0  # in
@@ -35,6 +35,7 @@ MODE_COLORS = {
     "stick": "#2ca02c",
     "slide+": "#ff7f0e",
     "slide-": "#a23bb5",
+    "slide": "#ff7f0e",
     "free": "#cfdbe6",
     "lower": "#17becf",
     "upper": "#d62728",
@@ -241,13 +242,14 @@ def forces_figure(r: Result, tl: Timeline) -> Figure:
     """Normal and tangential force of every contact as steps over the intervals, and its gap φ."""
     fig = _figure(7.0)
     axes = fig.subplots(3, 1, sharex=True)
+    tangential = along_tangent(r.tangent_force)
     for i, name in enumerate(r.contact_names):
         style = {"color": f"C{i % 10}", "linestyle": LINESTYLES[i % len(LINESTYLES)], "linewidth": 1.5, "label": name}
         steps = {"baseline": None, "zorder": 2, **style}
         axes[0].stairs(r.normal_force[i], r.t, **steps)
-        axes[1].stairs(r.tangent_force[i], r.t, **steps)
+        axes[1].stairs(tangential[i], r.t, **steps)
         axes[2].plot(r.t, r.gap[i], **MARKERS, **style)
-    for ax, label in zip(axes, ["normal force λₙ (N)", "tangential force λₜ (N)", "gap φ (m)"]):
+    for ax, label in zip(axes, ["normal force λₙ (N)", "tangential force λₜ (N)" if r.tangent_force.shape[1] == 1 else "tangential force |f_t| (N)", "gap φ (m)"]):
         ax.set_ylabel(label)
         _decorate(ax, tl)
     axes[2].axhline(0.0, color="0.3", linewidth=0.8)

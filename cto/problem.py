@@ -16,9 +16,9 @@ from cto.complementarity import FORMS, Form
 from cto.constraints.base import CONSTRAINTS, ConstraintBuild  # the package import registers every kind
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams
 from cto.contacts.conditions import CONDITIONS, Condition
-from cto.contacts.friction import FRICTION_MODELS, FrictionModel
 from cto.costs.base import COSTS, CostBuild  # likewise
 from cto.errors import RobotError
+from cto.friction import Cone, model_of
 from cto.guess import GUESSES, GuessBuild, InterpolateParams
 from cto.integrators import INTEGRATORS, Integrator
 from cto.ipopt_options import check_ipopt_options
@@ -26,7 +26,7 @@ from cto.kinds import Context, Kind, check_joints, parse_kind
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot
 from cto.spec import ProblemFile, Where, load_problem, parse_dataclass
-from cto.spec.model import Actuator, ContactSpec, StateSpec
+from cto.spec.model import Actuator, ContactSpec, FrictionSpec, StateSpec
 from cto.timesteps import TIME_STEPS, TimeStepBuild
 
 
@@ -61,7 +61,7 @@ class Problem:
     gravity: np.ndarray
     actuators: tuple[Actuator, ...]
     contacts: tuple[Contact, ...]
-    friction: FrictionModel
+    friction: Cone
     condition: Condition
     integrator: Integrator
     max_sliding_speed: float
@@ -125,10 +125,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
             raise cw.index(i).key("surface").error(f"surface {c.surface!r} is carried by the contact's own link {c.link!r}")
         contacts.append(Contact(c, params, geometry, robot.chain_mask([c.link, params.link])))
 
-    try:
-        friction = FRICTION_MODELS.get(spec.friction.model)
-    except KeyError as e:
-        raise root.key("friction").key("model").error(e.args[0]) from None
+    friction = _friction_model(spec.friction, root.key("friction"))
 
     dyn = root.key("dynamics")
     try:
@@ -188,6 +185,18 @@ def compile_problem(pf: ProblemFile) -> Problem:
         guess=guess,
         ipopt=dict(spec.solver.ipopt),
     )
+
+
+def _friction_model(spec: FrictionSpec, where: Where) -> Cone:
+    try:
+        model = model_of(spec.model, spec.directions)
+    except KeyError as e:
+        raise where.key("model").error(e.args[0]) from None
+    if spec.directions is not None and model.planar:
+        raise where.key("directions").error(
+            "the planar model has its two edges ±t in the x–z plane; directions applies to model: polyhedral"
+        )
+    return model
 
 
 def _unique(names: list[str], where: Where, what: str, hint: str = "") -> None:

@@ -29,6 +29,7 @@ MODE_STYLE = {
     "stick": "green",
     "slide+": "yellow",
     "slide-": "magenta",
+    "slide": "yellow",
     "free": "white",
     "lower": "cyan",
     "upper": "red",

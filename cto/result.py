@@ -61,11 +61,11 @@ class Result:
     v: np.ndarray  # (nv, N+1)
     u: np.ndarray  # (nu, N)
     normal_force: np.ndarray  # (nc, N) N
-    tangent_force: np.ndarray  # (nc, N) N, along the contact tangent (λ⁺ − λ⁻ in the plane)
+    tangent_force: np.ndarray  # (nc, m, N) N, f_t in the friction model's tangent basis (planar: λ⁺ − λ⁻ along t)
     force_world: np.ndarray  # (nc, 3, N) N, the force on the contact's link, world frame
     contact_point: np.ndarray  # (nc, 3, N+1) m, world position of the touching point
     gap: np.ndarray  # (nc, N+1) m, signed distance φ
-    slip: np.ndarray  # (nc, N+1) m/s, relative tangential velocity ψ
+    slip: np.ndarray  # (nc, m, N+1) m/s, relative tangential velocity in the tangent basis
     limit_lower: np.ndarray  # (nl, N) N or N m, force of the lower stop
     limit_upper: np.ndarray  # (nl, N), force of the upper stop
     limit_bounds: np.ndarray  # (nl, 2)
@@ -80,6 +80,16 @@ class Result:
     energy: dict[str, float] = field(default_factory=dict)  # cto.energy.EnergyAudit, J
     physical: list[dict[str, Any]] = field(default_factory=list)  # cto.physical.Check.as_dict() each
     gait: dict[str, Any] = field(default_factory=dict)  # cto.gait.GaitSummary of a locomotion problem
+    # (nc, 3, N+1) m/s, the relative tangential velocity in world coordinates; empty in files
+    # written before it was stored
+    slip_velocity: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def __post_init__(self) -> None:
+        # a planar result may give slip and tangential force without their basis axis (nc, K)
+        for name in ("slip", "tangent_force"):
+            a = np.asarray(getattr(self, name))
+            if a.ndim == 2:
+                setattr(self, name, a[:, None, :])
 
     @property
     def N(self) -> int:
@@ -110,11 +120,29 @@ class Result:
         arrays = {k for k, f in cls.__dataclass_fields__.items() if f.type == "np.ndarray"}
         values = dict(data)
         for k in arrays:
-            values[k] = _decode(values[k])
+            if k in values:
+                values[k] = _decode(values[k])
         values["stages"] = [StageStats(**s) for s in values["stages"]]
         values["residuals"] = Residuals(**values["residuals"]) if values.get("residuals") else None
         values["extras"] = {k: _decode(v) for k, v in values.get("extras", {}).items()}
+        _upgrade(values)
         return cls(**values)
+
+
+def along_tangent(a: np.ndarray) -> np.ndarray:
+    """(nc, m, K) tangent coordinates → (nc, K): the coordinate along t where m = 1 (planar,
+    signed), else the magnitude."""
+    return a[:, 0, :] if a.shape[1] == 1 else np.linalg.norm(a, axis=1)
+
+
+def _upgrade(values: dict[str, Any]) -> None:
+    """Files written before the friction models shared one form (planar only) named the edge
+    forces ``tangent_pos``/``tangent_neg`` (their slip and tangential force, without a basis
+    axis, are upgraded by ``__post_init__``)."""
+    extras = values.get("extras", {})
+    if "tangent_pos" in extras and "friction" not in extras:
+        pos, neg = extras.pop("tangent_pos"), extras.pop("tangent_neg")
+        extras["friction"] = np.vstack([pos, neg])
 
 
 def _encode(a: np.ndarray) -> dict[str, Any]:

@@ -37,7 +37,7 @@ class SizeEstimate:
 def estimate(problem: Problem) -> SizeEstimate:
     """The size of ``problem``'s NLP from its dimensions alone (nothing is built)."""
     n, robot = problem.steps, problem.robot
-    friction = len(problem.friction.variables)
+    friction = sum(var.rows for var in problem.friction.variables)  # per contact
     per_interval = len(problem.actuator_names) + len(problem.contacts) * 2 * friction + 4 * len(problem.limits)
     return SizeEstimate((n + 1) * (robot.nq + robot.nv) + n * per_interval, n)
 

@@ -253,18 +253,19 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
     vals = nlp.layout.unpack(x)
     N = problem.steps
     h = np.array(nlp.time_steps(x)).ravel()
-    nc = len(problem.contacts)
+    nc, m = len(problem.contacts), problem.friction.dimension
     names = [var.name for var in problem.friction.variables]
-    knots = [np.hstack([np.zeros((nc, 1)), vals[name]]) for name in names]
+    knots = [np.hstack([np.zeros((vals[name].shape[0], 1)), vals[name]]) for name in names]
     # slip at knot k is that of the step ending there (the integrator's step velocity, as the
     # friction pairs see it); knot 0 has no step and uses v_0
     v = vals["v"]
     w = np.hstack([v[:, :1], problem.integrator.step_velocity(v[:, :-1], v[:, 1:])])
-    gap, slip, tangential, force, point = (np.array(o) for o in nlp.outputs.map(N + 1)(vals["q"], w, *knots))
+    outputs = (np.array(o) for o in nlp.outputs.map(N + 1)(vals["q"], w, *knots))
     # mapped outputs are concatenated knot after knot: column k * nc + i is contact i at knot k
     per_knot = lambda a, rows: a.reshape(rows, N + 1, nc).transpose(2, 0, 1)
-    force, point = per_knot(force, 3)[:, :, 1:], per_knot(point, 3)
-    gap, slip, tangential = (per_knot(a, 1)[:, 0, :] for a in (gap, slip, tangential))
+    gap, slip, slip_velocity, tangential, force, point = (
+        per_knot(a, rows) for a, rows in zip(outputs, (1, m, 3, m, 3, 3))
+    )
     costs = dict(zip(nlp.cost_names, np.array(nlp.cost_terms(x)).ravel().tolist()))
     return Result(
         problem=problem.name,
@@ -278,11 +279,12 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
         v=vals["v"],
         u=vals["u"],
         normal_force=vals["normal"],
-        tangent_force=tangential[:, 1:],
-        force_world=force,
+        tangent_force=tangential[:, :, 1:],
+        force_world=force[:, :, 1:],
         contact_point=point,
-        gap=gap,
+        gap=gap[:, 0, :],
         slip=slip,
+        slip_velocity=slip_velocity,
         limit_lower=vals["limit_lower"],
         limit_upper=vals["limit_upper"],
         limit_bounds=np.array([[lim.lower, lim.upper] for lim in problem.limits]).reshape(-1, 2),

@@ -24,8 +24,8 @@ import numpy as np
 
 from cto.contacts.base import ContactFrame
 from cto.contacts.conditions import NormalStep
-from cto.contacts.friction import Pair
 from cto.errors import CtoError, SpecError
+from cto.friction import Pair
 from cto.nlp import Layout, Nlp, Vars
 from cto.problem import Problem
 from cto.spec.parse import Where
@@ -53,7 +53,7 @@ def transcribe(problem: Problem) -> Nlp:
     cvars = {
         var.name: layout.add(
             var.name,
-            nc,
+            nc * var.rows,
             N,
             lower=var.lower,
             upper=problem.max_sliding_speed if var.upper is None else var.upper,
@@ -79,7 +79,7 @@ def transcribe(problem: Problem) -> Nlp:
 
     x_vars = Vars(
         q, v, u, grid.h, cvars, normal_velocity, contact_position, robot.joint_names, problem.actuator_names, problem.contact_names,
-        layout, robot, problem.gravity, contacts=problem.contacts,
+        layout, robot, problem.gravity, contacts=problem.contacts, friction=model,
     )
     root = problem.file.where()
     built = [_at(root.key("costs").index(i), c.kind.build, x_vars, c.params) for i, c in enumerate(problem.costs)]
@@ -149,12 +149,12 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     """The residuals, complementarity G and H of one interval, and each contact's normal rate
     j̄·w (m/s; the normal force's power is λ j̄·w) and touching point (3 per contact, m) at the
     interval's end, as a CasADi Function."""
-    robot = problem.robot
-    n, nu, nc, nl = robot.nv, len(problem.actuators), len(problem.contacts), len(problem.limits)
+    robot, model = problem.robot, problem.friction
+    n, nu, nl = robot.nv, len(problem.actuators), len(problem.limits)
     qp, vp, qk, vk = (ca.SX.sym(s, n) for s in ("q_prev", "v_prev", "q", "v"))
     uk = ca.SX.sym("u", nu)
     hk = ca.SX.sym("h")
-    cv = {var.name: ca.SX.sym(var.name, nc) for var in problem.friction.variables}
+    cv = _contact_symbols(problem)
     lo, hi = ca.SX.sym("limit_lower", nl), ca.SX.sym("limit_upper", nl)
 
     # Contacts are evaluated at the end of the step, moving with the integrator's step
@@ -174,9 +174,9 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     pairs: list[Pair] = []
     for i, c in enumerate(problem.contacts):
         frame = c.geometry.frame(kin, c.spec, c.surface)
-        x_i = {name: sym[i] for name, sym in cv.items()}
+        x_i = _of_contact(problem, cv, i)
         lam = x_i["normal"]
-        tangential_W = problem.friction.force(frame, x_i) - lam * frame.normal
+        tangential_W = model.force(frame.normal, frame.tangent_hint, x_i) - lam * frame.normal
         step = NormalStep(
             phi_prev=c.geometry.frame(kin_prev, c.spec, c.surface).phi,
             phi=frame.phi,
@@ -189,7 +189,8 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         tau_contact += ca.gradient(ca.dot(frame.rel_velocity, tangential_W), w) + lam * direction
         normal_velocity.append(ca.dot(direction, w))
         position.append(frame.point)
-        pairs += problem.friction.pairs(frame, x_i, c.spec.friction, condition.gap(step))
+        slip = model.slip(frame.normal, frame.tangent_hint, frame.rel_velocity)
+        pairs += model.pairs(slip, x_i, c.spec.friction, condition.gap(step))
     tau_limits = ca.SX.zeros(n)
     for i, lim in enumerate(problem.limits):
         j = robot.joint_index[lim.joint]
@@ -244,30 +245,50 @@ def _gaps(problem: Problem) -> ca.Function:
     return ca.Function("gaps", [q], [ca.vertcat(*phis) if phis else ca.SX(0, 1)])
 
 
-def _outputs_function(problem: Problem) -> ca.Function:
-    """Per knot: gap φ, slip ψ, tangential force (nc each), force on each contact's link and
-    the touching point (3, nc each), all in world coordinates."""
-    robot = problem.robot
+def _contact_symbols(problem: Problem) -> dict[str, ca.SX]:
+    """One symbol column per friction-model variable: entry j of contact i in row j nc + i."""
     nc = len(problem.contacts)
+    return {var.name: ca.SX.sym(var.name, nc * var.rows) for var in problem.friction.variables}
+
+
+def _of_contact(problem: Problem, symbols: dict[str, ca.SX], i: int) -> dict[str, ca.SX]:
+    """Contact i's entries of :func:`_contact_symbols` (a scalar where a variable has one row)."""
+    nc = len(problem.contacts)
+    out = {}
+    for var in problem.friction.variables:
+        rows = symbols[var.name][i :: nc]
+        out[var.name] = rows[0] if var.rows == 1 else rows
+    return out
+
+
+def _outputs_function(problem: Problem) -> ca.Function:
+    """Per knot and contact: gap φ (1), slip coordinates s and tangential force coordinates
+    f_t (m each, the friction model's basis), the tangential relative velocity (3), the force on
+    the link and the touching point (3 each), all world coordinates."""
+    robot, model = problem.robot, problem.friction
+    m = model.dimension
     q, v = ca.SX.sym("q", robot.nq), ca.SX.sym("v", robot.nv)
-    cv = {var.name: ca.SX.sym(var.name, nc) for var in problem.friction.variables}
+    cv = _contact_symbols(problem)
     kin = Kinematics(robot, q, v)
-    phi, slip, tangential, force, point = [], [], [], [], []
+    phi, slip, slip_velocity, tangential, force, point = [], [], [], [], [], []
     for i, c in enumerate(problem.contacts):
         frame = c.geometry.frame(kin, c.spec, c.surface)
-        x_i = {name: sym[i] for name, sym in cv.items()}
+        x_i = _of_contact(problem, cv, i)
+        s = model.slip(frame.normal, frame.tangent_hint, frame.rel_velocity)
         phi.append(frame.phi)
-        slip.append(problem.friction.slip(frame))
-        tangential.append(problem.friction.tangential(frame, x_i))
-        force.append(problem.friction.force(frame, x_i))
+        slip.append(ca.vertcat(*s))
+        slip_velocity.append(frame.rel_velocity - ca.dot(frame.rel_velocity, frame.normal) * frame.normal)
+        tangential.append(ca.vertcat(*model.tangential(x_i["friction"])))
+        force.append(model.force(frame.normal, frame.tangent_hint, x_i))
         point.append(frame.point)
     cat = lambda xs, rows: ca.horzcat(*xs) if xs else ca.SX(rows, 0)
+    names = ["gap", "slip", "slip_velocity", "tangential", "force", "point"]
     return ca.Function(
         "outputs",
         [q, v, *cv.values()],
-        [cat(phi, 1), cat(slip, 1), cat(tangential, 1), cat(force, 3), cat(point, 3)],
+        [cat(phi, 1), cat(slip, m), cat(slip_velocity, 3), cat(tangential, m), cat(force, 3), cat(point, 3)],
         ["q", "v", *cv.keys()],
-        ["gap", "slip", "tangential", "force", "point"],
+        names,
     )
 
 

@@ -57,15 +57,34 @@ class PinocchioModel:
         o = self.data.oMi[joint].translation
         return J[:3] - _skew(p_W - o) @ J[3:]
 
-    def contact(self, i: int) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
-        """(φ, n, J_rel, touching point) of contact i at the current configuration."""
+    def contact(self, i: int) -> ContactState:
+        """Contact i at the current configuration."""
         c = self.problem.contacts[i]
         R, p = self.link_pose(c.spec.link)
         center = p + R @ np.asarray(c.spec.point)
-        phi, n, closest = c.geometry.distance(c.surface, center, self.link_pose(c.surface.link))
+        surface = self.link_pose(c.surface.link)
+        phi, n, closest = c.geometry.distance(c.surface, center, surface)
         touch = center - c.spec.radius * n
         J = self.point_jacobian(c.spec.link, touch) - self.point_jacobian(c.surface.link, closest)
-        return phi - c.spec.radius, n, J, touch
+        return ContactState(phi - c.spec.radius, n, J, touch, surface[0] @ c.surface.tangent_hint())
+
+
+@dataclass(frozen=True)
+class ContactState:
+    """One contact at one configuration, numeric. phi: signed distance (m); normal (3,);
+    J: (3, nv) Jacobian of the relative velocity of the touching point; point (3,) m, world;
+    tangent_hint (3,): the surface's, in world coordinates."""
+
+    phi: float
+    normal: np.ndarray
+    J: np.ndarray
+    point: np.ndarray
+    tangent_hint: np.ndarray
+
+    @property
+    def jn(self) -> np.ndarray:
+        """J_n = nᵀ J (nv,)."""
+        return self.normal @ self.J
 
 
 @dataclass(frozen=True)
@@ -75,8 +94,8 @@ class Interval:
     w, delta: the step velocity and displacement Δ = h w (nv,). q_eval, v_eval: where eq. (7)'s
     inverse dynamics are evaluated (nv,). normal, tangential: (nc, nv) generalized force of each
     contact's normal force (λ_n j̄) and friction (J_relᵀ f_t); limits (nv,) that of the joint
-    stops (lower minus upper). gap: (nc,) the condition's G.
-    phi, psi: (nc,) φ(q_k) (m) and the slip t·J_rel w (m/s).
+    stops (lower minus upper). gap: (nc,) the condition's G. phi: (nc,) φ(q_k) (m).
+    slip: (nc, m) the slip coordinates t_a·J_rel w (m/s) in the friction model's basis.
     """
 
     w: np.ndarray
@@ -88,7 +107,7 @@ class Interval:
     limits: np.ndarray
     gap: np.ndarray
     phi: np.ndarray
-    psi: np.ndarray
+    slip: np.ndarray
 
 
 def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
@@ -101,27 +120,39 @@ def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
     delta = h * w
     q_eval, v_eval = problem.integrator.evaluation(q_prev, v_prev, q, v, h, np.add)
     m.at(q_prev)
-    phi_prev = np.array([m.contact(i)[0] for i in range(nc)])
+    phi_prev = np.array([m.contact(i).phi for i in range(nc)])
     jn_mid = [None] * nc
     if problem.condition.needs_midpoint:
         m.at(q_prev + 0.5 * delta)
-        jn_mid = [n @ J for _, n, J, _ in (m.contact(i) for i in range(nc))]
+        jn_mid = [m.contact(i).jn for i in range(nc)]
     m.at(q)
+    model = problem.friction
     normal, tangential = np.zeros((nc, nv)), np.zeros((nc, nv))
-    gap, phi, psi = np.zeros(nc), np.zeros(nc), np.zeros(nc)
+    gap, phi, slip = np.zeros(nc), np.zeros(nc), np.zeros((nc, model.dimension))
     for i, c in enumerate(problem.contacts):
-        phi[i], n, J, _ = m.contact(i)
+        s = m.contact(i)
+        phi[i] = s.phi
         f = result.force_world[i, :, k - 1]
-        lam = float(f @ n)
-        step = NormalStep(phi_prev=phi_prev[i], phi=phi[i], jn=n @ J, jn_mid=jn_mid[i], delta=delta, mask=c.chain)
+        lam = float(f @ s.normal)
+        step = NormalStep(phi_prev=phi_prev[i], phi=s.phi, jn=s.jn, jn_mid=jn_mid[i], delta=delta, mask=c.chain)
         normal[i] = lam * problem.condition.direction(step)
-        tangential[i] = J.T @ (f - lam * n)
+        tangential[i] = s.J.T @ (f - lam * s.normal)
         gap[i] = problem.condition.gap(step)
-        psi[i] = np.cross([0.0, 1.0, 0.0], n) @ (J @ w)
+        slip[i] = model.slip(s.normal, s.tangent_hint, s.J @ w)
     limits = np.zeros(nv)
     rows = [problem.robot.joint_index[lim.joint] for lim in problem.limits]
     np.add.at(limits, rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
-    return Interval(w, delta, q_eval, v_eval, normal, tangential, limits, gap, phi, psi)
+    return Interval(w, delta, q_eval, v_eval, normal, tangential, limits, gap, phi, slip)
+
+
+def contact_variables(problem: Problem, result: Result, i: int) -> dict[str, np.ndarray]:
+    """Contact i's friction-model variables over the intervals: (N,) or (rows, N) each."""
+    nc = len(problem.contacts)
+    out = {}
+    for var in problem.friction.variables:
+        rows = result.extras[var.name][i::nc]  # entry j of contact i is row j nc + i
+        out[var.name] = rows[0] if var.rows == 1 else rows
+    return out
 
 
 def verify(problem: Problem, result: Result, bounds_violation: float) -> Residuals:
@@ -132,11 +163,11 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     B = robot.actuation_matrix(problem.actuator_names)
     h = result.h
     gap = np.zeros((nc, N))
-    psi = np.zeros((nc, N))
+    slip = np.zeros((nc, problem.friction.dimension, N))
     worst_dyn = 0.0
     for k in range(1, N + 1):
         iv = interval(m, result, k)
-        gap[:, k - 1], psi[:, k - 1] = iv.gap, iv.psi
+        gap[:, k - 1], slip[:, :, k - 1] = iv.gap, iv.slip
         m.at(iv.q_eval)
         a = (result.v[:, k] - result.v[:, k - 1]) / h[k - 1]
         tau = pin.rnea(m.model, m.data, m.qp, iv.v_eval, a)
@@ -145,12 +176,11 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
         position = result.q[:, k] - result.q[:, k - 1] - iv.delta
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
     m.at(result.q[:, 0])
-    phi0 = np.array([m.contact(i)[0] for i in range(nc)])
+    phi0 = np.array([m.contact(i).phi for i in range(nc)])
 
     pairs: list[tuple[np.ndarray, np.ndarray]] = []
     for i, c in enumerate(problem.contacts):
-        x = {name: result.extras[name][i] for name in (v.name for v in problem.friction.variables)}
-        pairs += problem.friction.numeric_pairs(gap[i], psi[i], c.spec.friction, x)
+        pairs += problem.friction.numeric_pairs(slip[i], contact_variables(problem, result, i), c.spec.friction, gap[i])
     for i, lim in enumerate(problem.limits):
         qj = result.q[robot.joint_index[lim.joint], 1:]
         pairs += [(qj - lim.lower, result.limit_lower[i]), (lim.upper - qj, result.limit_upper[i])]

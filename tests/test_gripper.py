@@ -72,12 +72,13 @@ def test_grasp_state_touches_the_ball_30_degrees_below_its_equator(lift_problem:
     m = PinocchioModel(lift_problem)
     m.at(grasp_q(lift_problem))
     names = lift_problem.contact_names
-    gaps = {name: m.contact(i)[0] for i, name in enumerate(names)}
+    gaps = {name: m.contact(i).phi for i, name in enumerate(names)}
     for name in ("left_tip_ball", "right_tip_ball", "palm_ball", "ball_ground"):
         assert abs(gaps[name]) < 1e-9, name
     assert min(gaps[n] for n in ("left_tip_ground", "right_tip_ground", "palm_ground")) > 0.02
     for name, side in (("left_tip_ball", -1.0), ("right_tip_ball", 1.0)):
-        _, n, _, p = m.contact(names.index(name))
+        s = m.contact(names.index(name))
+        n, p = s.normal, s.point
         below = np.degrees(np.arctan2(0.05 - p[2], side * p[0]))
         assert below == pytest.approx(30.45, abs=0.01)
         np.testing.assert_allclose(n, (p - [0.0, 0.0, 0.05]) / 0.05, atol=1e-9)  # outward normal of the ball
@@ -123,10 +124,10 @@ class Grasp:
         q = layout.add("q", robot.nq, 2)
         v = layout.add("v", robot.nv, 2)
         u = layout.add("u", len(problem.actuators), 1)
-        cv = {var.name: layout.add(var.name, nc, 1) for var in problem.friction.variables}
+        cv = {var.name: layout.add(var.name, nc * var.rows, 1) for var in problem.friction.variables}
         self.vars = Vars(q, v, u, ca.SX(ca.DM([[0.05]])), cv, ca.SX(nc, 1), ca.SX(3 * nc, 1), robot.joint_names,
                          problem.actuator_names, problem.contact_names, layout, robot, problem.gravity,
-                         contacts=problem.contacts)
+                         contacts=problem.contacts, friction=problem.friction)
         params = {"object": "ball", "contacts": contacts, "window": [1, 1], "disturbance": disturbance, "torque_arm": 0.05}
         self.rows = build_kind(CONSTRAINTS, "force_closure", params, self.vars, steps=1)
         self.problem = problem
@@ -138,8 +139,8 @@ class Grasp:
         normal = np.zeros((len(self.problem.contacts), 1))
         for name, value in loads.items():
             normal[self.problem.contact_names.index(name)] = value
-        fixed = {"q": np.column_stack([q, q]), "v": 0.0, "u": 0.0, "normal": normal, "tangent_pos": 0.0,
-                 "tangent_neg": 0.0, "slip_speed": 0.0}
+        fixed = {"q": np.column_stack([q, q]), "v": 0.0, "u": 0.0, "normal": normal, "friction": 0.0,
+                 "slip_speed": 0.0}
         lbx, ubx = layout.pack(fixed, layout.lower()), layout.pack(fixed, layout.upper())
         eq = rows.lbg == rows.ubg
         w = layout.symbols
@@ -253,11 +254,11 @@ def random_trajectory(problem: Problem, steps: int = 4) -> tuple[Vars, dict[str,
     h = layout.add("h", 1, steps, lower=0.01, upper=0.1, scale=0.05)
     q, v = layout.add("q", robot.nq, steps + 1), layout.add("v", robot.nv, steps + 1)
     u = layout.add("u", len(problem.actuators), steps)
-    cv = {var.name: layout.add(var.name, nc, steps, scale=4.9) for var in problem.friction.variables}
+    cv = {var.name: layout.add(var.name, nc * var.rows, steps, scale=4.9) for var in problem.friction.variables}
     x = Vars(q, v, u, h, cv, ca.SX(nc, steps), ca.SX(3 * nc, steps), robot.joint_names, problem.actuator_names,
-             problem.contact_names, layout, robot, problem.gravity, contacts=problem.contacts)
+             problem.contact_names, layout, robot, problem.gravity, contacts=problem.contacts, friction=problem.friction)
     rng = np.random.default_rng(4)
-    values = {"h": rng.uniform(0.01, 0.1, (1, steps)), **{name: rng.uniform(0, 5, (nc, steps)) for name in cv}}
+    values = {"h": rng.uniform(0.01, 0.1, (1, steps)), **{name: rng.uniform(0, 5, (sym.shape[0], steps)) for name, sym in cv.items()}}
     return x, values
 
 
@@ -273,7 +274,8 @@ def test_contact_force_cost_by_hand(component: str, lift_problem: Problem) -> No
     rows = [lift_problem.contact_names.index(c) for c in ("palm_ball", "left_tip_ball")]
     squared = values["normal"][rows] ** 2
     if component == "total":
-        squared = squared + (values["tangent_pos"][rows] - values["tangent_neg"][rows]) ** 2
+        lam_pos, lam_neg = np.split(values["friction"], 2)  # λ⁺, λ⁻ of contact i in rows i, nc + i
+        squared = squared + (lam_pos - lam_neg)[rows] ** 2
     expected = 0.3 * np.sum(values["h"] * squared.sum(axis=0))
     assert evaluate(x, term.value, values)[0] == pytest.approx(expected, rel=1e-12)
     assert term.rows is None

@@ -244,10 +244,10 @@ def test_knot_values(written: Path, record: RunRecord) -> None:
     assert state[3]["v"] == dict(zip(JOINTS, r.v[:, 3], strict=True))
     right = [m for _, m in topics["/contacts/right"]]
     assert right[0]["normal_force"] == 0.0 and right[0]["force"] == {"x": 0.0, "y": 0.0, "z": 0.0}
-    assert right[2]["normal_force"] == r.normal_force[1, 1] and right[2]["tangent_force"] == r.tangent_force[1, 1]
+    assert right[2]["normal_force"] == r.normal_force[1, 1] and right[2]["tangent_force"] == r.tangent_force[1, 0, 1]
     assert right[2]["force"] == dict(zip("xyz", r.force_world[1, :, 1], strict=True))
     assert right[2]["point"] == dict(zip("xyz", r.contact_point[1, :, 2], strict=True))
-    assert (right[2]["gap"], right[2]["slip"]) == (r.gap[1, 2], r.slip[1, 2])
+    assert (right[2]["gap"], right[2]["slip"]) == (r.gap[1, 2], r.slip[1, 0, 2])
     modes = record.timeline.contacts["right"]
     assert [m["mode"] for m in right] == [modes[0], *modes]
     assert [m["mode"] for _, m in topics["/modes/contacts/right"]] == [modes[0], *modes]

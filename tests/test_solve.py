@@ -54,7 +54,7 @@ def test_brick_slides_only_when_the_push_beats_friction(brick: Plan) -> None:
     """While sliding, the net horizontal force is u − μ m g (friction on the edge of the cone)."""
     r = brick.result
     sliding = np.array([m == "slide+" for m in brick.timeline.contacts["bottom_left"]])
-    friction = r.tangent_force[0] + r.tangent_force[1]
+    friction = r.tangent_force[0, 0] + r.tangent_force[1, 0]
     np.testing.assert_allclose(friction[sliding], -0.5 * 1.0 * 9.81, rtol=1e-6)
     normal = r.normal_force[0] + r.normal_force[1]
     np.testing.assert_allclose(normal, 9.81, rtol=1e-6)

@@ -28,17 +28,26 @@ def residuals(brick: Plan, result: Result) -> Residuals:
     return verify(brick.problem, result, bounds_violation=0.0)
 
 
+EDGE = {"tangent_pos": 0, "tangent_neg": 1}  # the planar model's edge forces λ⁺, λ⁻: rows i, nc + i
+
+
 def with_forces(result: Result, step: int, **changes: dict[str, float]) -> Result:
     """A copy of ``result`` with the friction model's variables of ``step`` changed by
-    ``changes[variable][contact]`` (N), and the contact forces made to agree with them."""
+    ``changes[variable][contact]`` (N; ``normal``, or an edge force of :data:`EDGE`), and the
+    contact forces made to agree with them."""
     r = copy.deepcopy(result)
+    x = r.extras
     for name, by_contact in changes.items():
         for contact, delta in by_contact.items():
-            r.extras[name][r.contact_names.index(contact), step] += delta
-    x = r.extras
+            i = r.contact_names.index(contact)
+            if name == "normal":
+                x["normal"][i, step] += delta
+            else:
+                x["friction"][EDGE[name] * len(r.contact_names) + i, step] += delta
     r.normal_force[:, step] = x["normal"][:, step]
-    r.tangent_force[:, step] = x["tangent_pos"][:, step] - x["tangent_neg"][:, step]
-    r.force_world[:, :, step] = np.outer(r.normal_force[:, step], NORMAL) + np.outer(r.tangent_force[:, step], TANGENT)
+    lam_pos, lam_neg = np.split(x["friction"][:, step], 2)
+    r.tangent_force[:, 0, step] = lam_pos - lam_neg
+    r.force_world[:, :, step] = np.outer(r.normal_force[:, step], NORMAL) + np.outer(r.tangent_force[:, 0, step], TANGENT)
     return r
 
 
@@ -62,11 +71,12 @@ def test_a_wrong_normal_force(brick: Plan) -> None:
 def test_a_broken_friction_cone(brick: Plan) -> None:
     # the right corner's friction moved to the left one: the same force and moment on the brick
     # (both act at the bottom face), but the left corner pulls beyond μ λ_n
-    moved = brick.result.extras["tangent_neg"][1, STEP]
+    nc = len(brick.result.contact_names)
+    moved = brick.result.extras["friction"][nc + 1, STEP]  # λ⁻ of bottom_right
     r = with_forces(brick.result, STEP, tangent_neg={"bottom_left": moved, "bottom_right": -moved})
     got = residuals(brick, r)
     mu, x = 0.5, r.extras
-    excess = x["tangent_neg"][0, STEP] - mu * x["normal"][0, STEP]
+    excess = x["friction"][nc + 0, STEP] - mu * x["normal"][0, STEP]
     assert excess > 1.0
     assert got.min_gap == pytest.approx(-excess)  # the cone's slack μ λ_n − λ⁺ − λ⁻ is negative
     assert got.dynamics <= TOLERANCE

@@ -28,6 +28,12 @@ class SurfaceParams:
     name: str = field(metadata=check(non_empty=True))
     link: str | None = None
 
+    def tangent_hint(self) -> np.ndarray:
+        """A direction (3,) in the surface's frame that is never normal to it: the polyhedral
+        cone's first tangent is its projection on the tangent plane. Geometries drawn in the
+        x–z plane have every normal ⊥ ŷ; a plane overrides this."""
+        return np.array([0.0, 1.0, 0.0])
+
 
 @dataclass(frozen=True)
 class ContactFrame:
@@ -37,12 +43,14 @@ class ContactFrame:
     towards the contact point. point: the touching point of the contact's link. rel_velocity: velocity (3,) of the point on the contact's link
     relative to the surface's material point beneath it; its Jacobian with respect to v maps
     a force on the link (and the opposite force on the surface's body) to generalized forces.
+    tangent_hint: the surface's :meth:`SurfaceParams.tangent_hint` in world coordinates (3,).
     """
 
     phi: ca.SX
     normal: ca.SX
     point: ca.SX
     rel_velocity: ca.SX
+    tangent_hint: ca.SX
 
 
 class NumericSurface(Protocol):
@@ -90,4 +98,6 @@ def sphere_frame(
     v = kin.material_velocity(contact.link, touch)
     if params.link is not None:
         v = v - kin.material_velocity(params.link, below)
-    return ContactFrame(phi=phi, normal=normal, point=touch, rel_velocity=v)
+    R, _ = surface_pose(kin, params)
+    hint = R @ ca.DM(params.tangent_hint())
+    return ContactFrame(phi=phi, normal=normal, point=touch, rel_velocity=v, tangent_hint=hint)

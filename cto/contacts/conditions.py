@@ -30,9 +30,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-import casadi as ca
 import numpy as np
 
+from cto.arraymath import dot
 from cto.registry import Registry
 
 DELTA = 1e-6  # regularisation δ of the discrete gradient (units of Δ: m or rad)
@@ -52,12 +52,6 @@ class NormalStep:
     jn_mid: Any
     delta: Any
     mask: np.ndarray
-
-
-def _dot(a: Any, b: Any) -> Any:
-    if isinstance(a, ca.SX | ca.MX) or isinstance(b, ca.SX | ca.MX):
-        return ca.dot(a, b)
-    return float(np.dot(a, b))
 
 
 class Condition(Protocol):
@@ -89,7 +83,7 @@ class Velocity:
     needs_midpoint: bool = False
 
     def gap(self, s: NormalStep) -> Any:
-        return s.phi_prev + _dot(s.jn, s.delta)
+        return s.phi_prev + dot(s.jn, s.delta)
 
     def direction(self, s: NormalStep) -> Any:
         return s.jn
@@ -105,7 +99,7 @@ class DiscreteGradient:
 
     def direction(self, s: NormalStep) -> Any:
         w_delta = s.mask * s.delta
-        c = (s.phi - s.phi_prev - _dot(s.jn_mid, s.delta)) / (_dot(w_delta, s.delta) + DELTA**2)
+        c = (s.phi - s.phi_prev - dot(s.jn_mid, s.delta)) / (dot(w_delta, s.delta) + DELTA**2)
         return s.jn_mid + c * w_delta
 
 

@@ -31,6 +31,12 @@ class PlaneParams(SurfaceParams):
         if not np.linalg.norm(self.normal) > 1e-9:
             raise where.key("normal").error(f"must have a non-zero length (e.g. [0, 0, 1]), got {list(self.normal)}")
 
+    def tangent_hint(self) -> np.ndarray:
+        """The coordinate axis least aligned with the normal (x for a floor)."""
+        hint = np.zeros(3)
+        hint[int(np.argmin(np.abs(self.normal)))] = 1.0
+        return hint
+
 
 def plane_frame(kin: Kinematics, contact: ContactSpec, params: PlaneParams) -> ContactFrame:
     R, p = surface_pose(kin, params)

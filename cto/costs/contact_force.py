@@ -2,7 +2,8 @@
 object gently (seed §4.2: "minimize the total contact forces between fingers and ball").
 
 ``component: normal`` counts λ_n² only; ``total`` the whole force on the link,
-λ_n² + (λ⁺ − λ⁻)² (normal and tangential parts of the planar model are orthogonal).
+λ_n² + |f_t|², f_t = Eᵀ β the tangential force in the friction model's basis (normal and
+tangential parts are orthogonal; planar: f_t = λ⁺ − λ⁻).
 """
 
 from __future__ import annotations
@@ -31,11 +32,13 @@ def contact_force(x: Vars, p: ContactForceParams) -> CostTerm:
     rows = [x.contact_names.index(c) for c in names]
     if not rows:
         return CostTerm(ca.SX(0.0))
-    normal = ca.vertcat(*[x.contact["normal"][r, :] for r in rows])
-    squared = normal**2
+    squared = [x.contact["normal"][r, :] ** 2 for r in rows]
     if p.component == "total":
-        tangential = ca.vertcat(*[x.contact["tangent_pos"][r, :] - x.contact["tangent_neg"][r, :] for r in rows])
-        squared = squared + tangential**2
+        nc = len(x.contact_names)
+        for a, r in enumerate(rows):
+            for f in x.friction.tangential(x.contact["friction"][r::nc, :]):  # edge j of contact r: row j nc + r
+                squared[a] = squared[a] + f**2
+    squared = ca.vertcat(*squared)
     return CostTerm(p.weight * ca.sum2(x.h * ca.sum1(squared)))
 
 

@@ -8,8 +8,8 @@ k = 0 they are 0.0. All topics are JSON with a jsonschema named by its ``title``
 | topic | schema | fields | published |
 | --- | --- | --- | --- |
 | `/state` | `cto.State` | `t` (s); `q`, `v`: {joint: value}; `u`: {actuator: value} | every knot; `u` of the interval ending at knot k, all 0.0 at k = 0 |
-| `/contacts/<contact>` | `cto.Contact` | `normal_force`, `tangent_force` (N); `gap` (m); `slip` (m/s); `force` {x, y, z} (N, world, on the link); `point` {x, y, z} (m, world); `mode` | every knot; forces of the interval ending at knot k, 0.0 at k = 0; `mode` as on `/modes/contacts/<contact>` |
-| `/modes/contacts/<contact>` | `cto.ContactMode` | `mode`: open, stick, slide+ or slide- | every knot: the mode of step k, at k = 0 that of step 1 |
+| `/contacts/<contact>` | `cto.Contact` | `normal_force`, `tangent_force` (N; planar: signed along t, polyhedral: magnitude); `gap` (m); `slip` (m/s, likewise); `slip_velocity` {x, y, z} (m/s, world, tangential relative velocity; absent in results from before it was stored); `force` {x, y, z} (N, world, on the link); `point` {x, y, z} (m, world); `mode` | every knot; forces of the interval ending at knot k, 0.0 at k = 0; `mode` as on `/modes/contacts/<contact>` |
+| `/modes/contacts/<contact>` | `cto.ContactMode` | `mode`: open, stick, slide+ or slide- (planar friction), slide (polyhedral) | every knot: the mode of step k, at k = 0 that of step 1 |
 | `/modes/limits/<joint>` | `cto.LimitMode` | `mode`: free, lower or upper | as `/modes/contacts/<contact>` |
 | `/solver/iterations` | `cto.SolverIteration` | `stage`, `iteration`, `objective`, `inf_pr`, `inf_du`, `complementarity`, `parameter` | one per Ipopt iteration, at log time = its index in ns (so the time range is not stretched) |
 
@@ -53,7 +53,7 @@ from cto.io.record import (
 )
 from cto.io.scene import scene_messages
 from cto.modes import CONTACT_MODES, LIMIT_MODES
-from cto.result import Result
+from cto.result import Result, along_tangent
 
 _OPTIONS = MCAPWriteOptions(compression=MCAPCompression.Zstd)
 _MEDIA_TYPES = {".yaml": "application/yaml", ".yml": "application/yaml", ".toml": "application/toml"}
@@ -244,12 +244,14 @@ def _contact_messages(ctx: Context, record: RunRecord) -> list[_Logged]:
             "tangent_force": _NUMBER,
             "gap": _NUMBER,
             "slip": _NUMBER,
+            **({"slip_velocity": _VECTOR} if r.slip_velocity.size else {}),
             "force": _VECTOR,
             "point": _VECTOR,
             "mode": {"type": "string", "enum": list(CONTACT_MODES)},
         },
     )
-    normal, tangent, force = _at_knots(r.normal_force), _at_knots(r.tangent_force), _at_knots(r.force_world)
+    normal, force = _at_knots(r.normal_force), _at_knots(r.force_world)
+    tangent, slip = _at_knots(along_tangent(r.tangent_force)), along_tangent(r.slip)
     out = []
     for i, name in enumerate(r.contact_names):
         channel = Channel(CONTACT_PREFIX + name, schema=schema, context=ctx)
@@ -259,11 +261,13 @@ def _contact_messages(ctx: Context, record: RunRecord) -> list[_Logged]:
                 "normal_force": float(normal[i, k]),
                 "tangent_force": float(tangent[i, k]),
                 "gap": float(r.gap[i, k]),
-                "slip": float(r.slip[i, k]),
+                "slip": float(slip[i, k]),
                 "force": _vector(force[i, :, k]),
                 "point": _vector(r.contact_point[i, :, k]),
                 "mode": modes[k],
             }
+            if r.slip_velocity.size:  # files before it was stored have none
+                message["slip_velocity"] = _vector(r.slip_velocity[i, :, k])
             out.append(_Logged(ns, channel, message))
     return out
 

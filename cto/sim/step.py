@@ -5,14 +5,15 @@ its end solves, with everything evaluated at q (semi-implicit, velocity level):
 
     M(q) (v⁺ − v) = h (B u − c(q, v)) + N̂ᵀ p_n + Dᵀ p_d + Lᵀ p_l        (impulses p, N s)
     0 ≤ p_n ⊥ φ(q)/h + N̂ v⁺ ≥ 0                      normal: the linearised gap stays open
-    0 ≤ p_d ⊥ γ E + D v⁺ ≥ 0                          friction along ±t, the cone's 2 edges
+    0 ≤ p_d ⊥ γ E + D v⁺ ≥ 0                          friction along each of the cone's d edges
     0 ≤ γ   ⊥ μ p_n − Eᵀ p_d ≥ 0                       γ (m/s): the sliding speed
     0 ≤ p_l ⊥ (q − lower)/h + v⁺_j ≥ 0, (upper − q)/h − v⁺_j ≥ 0   joint limits
     q⁺ = q + h v⁺
 
-N̂ = nᵀ J and D = [tᵀ J; −tᵀ J] per contact, J the contact point's relative-velocity Jacobian
-and t = ŷ × n the in-plane tangent, as in the planner's planar friction (so p_d's two rows are
-the planner's λ⁺, λ⁻ times h). Substituting v⁺ gives one LCP in (p_n, p_d, p_l, γ), solved by
+N̂ = nᵀ J and D's rows e_jᵀ J per contact, J the contact point's relative-velocity Jacobian
+and e_j the edges of the problem's friction model (:mod:`cto.friction`: ±t with t = ŷ × n for
+the planar one, the polyhedral cone's d edges otherwise), so p_d's rows are the planner's edge
+forces β_j times h. Substituting v⁺ gives one LCP in (p_n, p_d, p_l, γ), solved by
 Lemke's method. M comes from pinocchio's CRBA, c = RNEA(q, v, 0) (gravity and Coriolis), and
 φ, n, J from :class:`cto.verify.PinocchioModel`. A contact whose gap after a free step,
 φ + h min(0, N̂ v_free), exceeds ``margin`` cannot close within the step and is left out; the
@@ -31,16 +32,15 @@ from cto.sim.lcp import LcpSolution, lemke
 from cto.verify import PinocchioModel
 
 MARGIN = 0.05  # m; contacts farther than this after a free step are left out of the LCP
-_Y = np.array([0.0, 1.0, 0.0])
 
 
 @dataclass(frozen=True)
 class StepResult:
     """The state after one step, the impulses that produced it and the LCP's outcome.
 
-    q, v: (nq,), (nv,); NaN when the LCP failed. normal, tangent: (nc,) N s per contact
-    (tangent along t, λ⁺ − λ⁻; 0 for a contact left out). limit: (nl,) N s or N m s, lower
-    minus upper stop.
+    q, v: (nq,), (nv,); NaN when the LCP failed. normal: (nc,) N s per contact; tangent:
+    (nc, m) N s, the friction impulse in the model's tangent basis (planar: along t, λ⁺ − λ⁻);
+    0 for a contact left out. limit: (nl,) N s or N m s, lower minus upper stop.
     """
 
     q: np.ndarray
@@ -95,40 +95,48 @@ class Simulator:
         c = pin.rnea(m.model, m.data, m.qp, v, np.zeros(nv))
         v_free = v + np.linalg.solve(M, h * (self.B @ np.asarray(u, dtype=float) - c))
 
-        phi = np.array([gap for gap, _, _, _ in contacts])
-        normal_rows = np.array([n @ J for _, n, J, _ in contacts]).reshape(nc, nv)
-        tangent_rows = np.array([np.cross(_Y, n) @ J for _, n, J, _ in contacts]).reshape(nc, nv)
+        model = self.problem.friction
+        d = model.directions
+        phi = np.array([s.phi for s in contacts])
+        normal_rows = np.array([s.jn for s in contacts]).reshape(nc, nv)
+        # edge rows e_jᵀ J, edge-major: row j * nc + i is edge j of contact i
+        edge_rows = np.zeros((d, nc, nv))
+        for i, s in enumerate(contacts):
+            basis = model.basis(s.normal, s.tangent_hint)
+            for j in range(d):
+                edge_rows[j, i] = sum(e * t for e, t in zip(model.edges[j], basis)) @ s.J
         active = np.flatnonzero(phi + h * np.minimum(0.0, normal_rows @ v_free) <= self.margin)
         na = len(active)
-        A = np.vstack([normal_rows[active], tangent_rows[active], -tangent_rows[active], self.L])
+        A = np.vstack([normal_rows[active], *[edge_rows[j, active] for j in range(d)], self.L])
         qj = q[self.limit_rows]
-        gaps = np.concatenate([phi[active], np.zeros(2 * na), qj - self.lower, self.upper - qj])
-        lcp_M, lcp_q = _contact_lcp(A @ np.linalg.solve(M, A.T), gaps / h + A @ v_free, self.mu[active])
+        gaps = np.concatenate([phi[active], np.zeros(d * na), qj - self.lower, self.upper - qj])
+        lcp_M, lcp_q = _contact_lcp(A @ np.linalg.solve(M, A.T), gaps / h + A @ v_free, self.mu[active], d)
 
         solution = lemke(lcp_M, lcp_q)
-        normal, tangent, limit = np.zeros(nc), np.zeros(nc), np.zeros(nl)
+        normal, tangent, limit = np.zeros(nc), np.zeros((nc, model.dimension)), np.zeros(nl)
         if not solution.ok:
             nan = np.full(nv, np.nan)
             return StepResult(nan, nan, normal, tangent, limit, solution)
         p = solution.z[: len(A)]
         v_next = v_free + np.linalg.solve(M, A.T @ p)
         normal[active] = p[:na]
-        tangent[active] = p[na : 2 * na] - p[2 * na : 3 * na]
-        limit[:] = p[3 * na : 3 * na + nl] - p[3 * na + nl :]
+        edges = p[na : (d + 1) * na].reshape(d, na)
+        tangent[active] = np.column_stack(model.tangential(edges))
+        limit[:] = p[(d + 1) * na : (d + 1) * na + nl] - p[(d + 1) * na + nl :]
         return StepResult(q + h * v_next, v_next, normal, tangent, limit, solution)
 
 
-def _contact_lcp(W: np.ndarray, b: np.ndarray, mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The LCP in z = (p_n, p_+, p_−, p_l, γ) for na = len(mu) contacts.
+def _contact_lcp(W: np.ndarray, b: np.ndarray, mu: np.ndarray, d: int) -> tuple[np.ndarray, np.ndarray]:
+    """The LCP in z = (p_n, p_d, p_l, γ) for na = len(mu) contacts with d edges each.
 
-    W = A M⁻¹ Aᵀ and b = gaps/h + A v_free over the rows A = (N̂, D₊, D₋, L); the friction rows
-    get + γ E, and the γ rows are μ p_n − p₊ − p₋.
+    W = A M⁻¹ Aᵀ and b = gaps/h + A v_free over the rows A = (N̂, D, L), D edge-major; the
+    edge rows get + γ E, and the γ rows are μ p_n − Eᵀ p_d.
     """
     na, k = len(mu), len(b)
-    E = np.vstack([np.eye(na), np.eye(na)])
+    E = np.vstack([np.eye(na)] * d)
     M = np.zeros((k + na, k + na))
     M[:k, :k] = W
-    M[na : 3 * na, k:] = E
+    M[na : (d + 1) * na, k:] = E
     M[k:, :na] = np.diag(mu)
-    M[k:, na : 3 * na] = -E.T
+    M[k:, na : (d + 1) * na] = -E.T
     return M, np.concatenate([b, np.zeros(na)])

@@ -48,13 +48,15 @@ class ContactSpec:
 
 @dataclass(frozen=True, kw_only=True)
 class FrictionSpec:
-    """Friction model kind and the bound on the sliding-speed slack γ (m/s).
+    """Friction model kind (``planar``, or ``polyhedral`` with ``directions`` d ≥ 3 cone edges,
+    default 4) and the bound on the sliding-speed slack γ (m/s).
 
     γ is undetermined while a contact is open; without a bound it drifts and spoils the
     complementarity residual at ε = 0.
     """
 
     model: str = "planar"
+    directions: int | None = field(default=None, metadata=check(minimum=3))
     max_sliding_speed: float = field(default=10.0, metadata=check(exclusive_minimum=0.0))
 
 
