@@ -47,6 +47,13 @@ class Variable:
     upper: float | None
     is_force: bool
 
+    @property
+    def blocks(self) -> list[str]:
+        """The NLP's variable blocks (nc, N) of this variable: its name, or ``name_j`` per entry.
+        One block per entry keeps the planar model's edge forces as the two blocks λ⁺, λ⁻ that
+        they always were (Ipopt's path, hence which local optimum it finds, depends on the order)."""
+        return [self.name] if self.rows == 1 else [f"{self.name}_{j}" for j in range(self.rows)]
+
 
 @dataclass(frozen=True)
 class Pair:

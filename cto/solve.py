@@ -254,8 +254,8 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
     N = problem.steps
     h = np.array(nlp.time_steps(x)).ravel()
     nc, m = len(problem.contacts), problem.friction.dimension
-    names = [var.name for var in problem.friction.variables]
-    knots = [np.hstack([np.zeros((vals[name].shape[0], 1)), vals[name]]) for name in names]
+    contact = {var.name: np.vstack([vals[b] for b in var.blocks]) for var in problem.friction.variables}
+    knots = [np.hstack([np.zeros((a.shape[0], 1)), a]) for a in contact.values()]
     # slip at knot k is that of the step ending there (the integrator's step velocity, as the
     # friction pairs see it); knot 0 has no step and uses v_0
     v = vals["v"]
@@ -294,5 +294,5 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
         nlp_size=dict(nlp.sizes),
         build_time=nlp.build_time,
         solve_time=sum(s.wall_time for s in stages),
-        extras={name: vals[name] for name in names},
+        extras=contact,
     )

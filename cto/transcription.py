@@ -50,17 +50,12 @@ def transcribe(problem: Problem) -> Nlp:
     v = layout.add("v", n, N + 1)
     effort = np.array([a.effort for a in problem.actuators])
     u = layout.add("u", nu, N, lower=-effort[:, None], upper=effort[:, None], scale=effort)
-    cvars = {
-        var.name: layout.add(
-            var.name,
-            nc * var.rows,
-            N,
-            lower=var.lower,
-            upper=problem.max_sliding_speed if var.upper is None else var.upper,
-            scale=force_scale if var.is_force else 1.0,
-        )
-        for var in model.variables
-    }
+    cvars = {}
+    for var in model.variables:
+        bounds = {"lower": var.lower, "upper": problem.max_sliding_speed if var.upper is None else var.upper}
+        scale = force_scale if var.is_force else 1.0
+        entries = [layout.add(block, nc, N, scale=scale, **bounds) for block in var.blocks]
+        cvars[var.name] = ca.vertcat(*entries)
     lim_lo = layout.add("limit_lower", nl, N, lower=0.0, scale=force_scale)
     lim_hi = layout.add("limit_upper", nl, N, lower=0.0, scale=force_scale)
 
@@ -330,6 +325,10 @@ def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray) -> np.
         final=problem.final,
     )
     values = _at(where, kind.build, given, params)  # e.g. a result file that does not fit
+    for var in problem.friction.variables:  # a result holds a variable's entries stacked
+        if var.name in values and var.rows > 1:
+            stacked = np.asarray(values.pop(var.name))
+            values |= dict(zip(var.blocks, np.split(stacked, var.rows) if stacked.ndim else [stacked] * var.rows))
     blocks = {k: val for k, val in values.items() if k in layout.blocks}
     for name, value in blocks.items():
         b = layout.blocks[name]
