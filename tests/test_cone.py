@@ -180,3 +180,31 @@ def test_symbolic_and_numeric_pairs_agree(model) -> None:
         G, Hs = (np.array(a).ravel() for a in f(x["normal"][k], x["friction"][:, k], x["slip_speed"][k], slip[:, k], g[k]))
         np.testing.assert_allclose(G, [p[0][k] for p in numeric], atol=1e-14)
         np.testing.assert_allclose(Hs, [p[1][k] for p in numeric], atol=1e-14)
+
+
+@pytest.mark.slow
+def test_the_box_push_feels_the_cone() -> None:
+    """problems/box_push.yaml (d = 4) and box_push_d8.yaml (d = 8). For every sliding, loaded
+    corner the friction along its slip direction ŝ is −μ λ c(ŝ), c(ŝ) = max_j (−e_j · ŝ) the
+    cosine from −ŝ to the nearest cone edge: the slide pairs make γ = |v| c(ŝ) and the cone
+    pair makes the dissipated power μ λ γ. Along the diagonal c = cos(π/4) under d = 4, which
+    the d = 4 plan uses throughout; the d = 4 push is the cheaper one."""
+    objective = {}
+    for name, d in (("box_push", 4), ("box_push_d8", 8)):
+        r = plan(PROBLEMS / f"{name}.yaml").result
+        assert r.status == "solved", name
+        objective[name] = r.objective
+        theta = 2 * np.pi * np.arange(d) / d
+        edges = np.column_stack([np.cos(theta), np.sin(theta)])  # the floor's t₁ = x, t₂ = y
+        slip = r.slip_velocity[:, :2, 1:]  # (contact, xy, step)
+        speed = np.linalg.norm(slip, axis=1)
+        sliding = (speed > 1e-3) & (r.normal_force > 1e-3)
+        assert sliding.sum() >= 40, name
+        s_hat = slip.transpose(0, 2, 1)[sliding] / speed[sliding][:, None]  # (n, 2)
+        c = np.max(-s_hat @ edges.T, axis=1)
+        along = np.einsum("nx,nx->n", r.force_world[:, :2, :].transpose(0, 2, 1)[sliding], s_hat)
+        np.testing.assert_allclose(along, -0.4 * c * r.normal_force[sliding], rtol=1e-5, atol=1e-6)
+        if d == 4:
+            diagonal = np.abs(np.arctan2(s_hat[:, 1], s_hat[:, 0]) - np.pi / 4) < 1e-3
+            assert diagonal.mean() > 0.9
+    assert objective["box_push"] < 0.7 * objective["box_push_d8"]
