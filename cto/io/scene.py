@@ -81,6 +81,7 @@ MODE_COLORS = {
     "stick": (0.2, 0.75, 0.3, 1.0),
     "slide+": (1.0, 0.55, 0.1, 1.0),
     "slide-": (0.7, 0.3, 0.9, 1.0),
+    "slide": (1.0, 0.55, 0.1, 1.0),
 }
 TYPICAL_ARROW = 0.1  # m, the median force's arrow is at most this long
 CONTACT_DIAMETER = 0.02  # m
