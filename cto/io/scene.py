@@ -10,7 +10,7 @@ written again gives the same scene. The fixed frame is ``world``; knot k is logg
 | `/tf` | `foxglove.FrameTransforms` (protobuf) | world → every link (parent `world`, child the link; a link named `world` is the fixed frame itself) | every knot |
 | `/scene/robot` | `foxglove.SceneUpdate` (protobuf) | one entity per link with visuals, id and frame the link, `frame_locked`: URDF boxes, cylinders, spheres; meshes embedded as GLB | once, t = 0 |
 | `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn) | once, t = 0 |
-| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ orange, slide- purple); an arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; metadata `mode` and `m_per_N` | every knot |
+| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
 | `/robot_description` | `std_msgs/String` (json) | `{"data": <URDF text>}` | once, t = 0 |
 
 ``m_per_N`` is the largest of 1, 2 or 5 × 10ⁿ m/N that draws the file's median force at most
@@ -94,6 +94,7 @@ _SURFACE_COLOR = (0.45, 0.5, 0.55, 1.0)
 _ELLIPSE_COLOR = (0.3, 0.55, 0.85, 1.0)
 _SPOKE_COLOR = (0.1, 0.2, 0.4, 1.0)
 _FORCE_COLOR = (0.9, 0.15, 0.15, 1.0)
+SLIP_ARROW = 0.06  # m, the sliding direction's arrow
 _GLTF_TO_Z_UP = trimesh.transformations.rotation_matrix(-math.pi / 2, [1.0, 0.0, 0.0])
 
 Logged = tuple[int, Any, Any]  # (log_time ns, channel, message)
@@ -368,22 +369,29 @@ def _contact_messages(ctx: Context, record: RunRecord, times: list[int]) -> list
             point = r.contact_point[i, :, k]
             sphere = SpherePrimitive(pose=_pose(np.eye(3), point), size=diameter, color=_color(MODE_COLORS[mode]))
             force = r.force_world[i, :, k - 1] if k > 0 else np.zeros(3)
+            arrows = _arrow(point, force, scale)
+            if mode.startswith("slide") and r.slip_velocity.size:
+                slip = r.slip_velocity[i, :, k]
+                arrows += _arrow(point, slip, SLIP_ARROW / np.linalg.norm(slip), MODE_COLORS[mode], thin=True)
             entities.append(SceneEntity(
                 timestamp=_timestamp(ns), frame_id=WORLD, id=name, spheres=[sphere],
-                arrows=_arrow(point, force, scale),
+                arrows=arrows,
                 metadata=[KeyValuePair(key="mode", value=mode), KeyValuePair(key="m_per_N", value=repr(scale))],
             ))
         out.append((ns, channel, SceneUpdate(entities=entities)))
     return out
 
 
-def _arrow(tail: np.ndarray, force: np.ndarray, scale: float) -> list[ArrowPrimitive]:
-    """An arrow from ``tail`` along ``force``, ``|force| * scale`` long (none for a zero force)."""
+def _arrow(
+    tail: np.ndarray, force: np.ndarray, scale: float, color: tuple[float, ...] = _FORCE_COLOR, thin: bool = False
+) -> list[ArrowPrimitive]:
+    """An arrow from ``tail`` along ``force``, ``|force| * scale`` long (none for a zero force);
+    ``thin``: half the diameter."""
     length = float(np.linalg.norm(force)) * scale
     if length < 1e-6:
         return []
     rotation = pin.Quaternion.FromTwoVectors(np.array([1.0, 0.0, 0.0]), force / np.linalg.norm(force)).matrix()
     head = min(0.25 * length, 0.03)
+    width = (0.5 if thin else 1.0) * CONTACT_DIAMETER
     return [ArrowPrimitive(pose=_pose(rotation, tail), shaft_length=length - head, head_length=head,
-                           shaft_diameter=0.3 * CONTACT_DIAMETER, head_diameter=0.6 * CONTACT_DIAMETER,
-                           color=_color(_FORCE_COLOR))]
+                           shaft_diameter=0.3 * width, head_diameter=0.6 * width, color=_color(color))]
