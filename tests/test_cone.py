@@ -208,3 +208,29 @@ def test_the_box_push_feels_the_cone() -> None:
             diagonal = np.abs(np.arctan2(s_hat[:, 1], s_hat[:, 0]) - np.pi / 4) < 1e-3
             assert diagonal.mean() > 0.9
     assert objective["box_push"] < 0.7 * objective["box_push_d8"]
+
+
+def test_the_scene_draws_the_sliding_direction(tmp_path: Path) -> None:
+    """While a contact slides, /scene/contacts carries a second, thin arrow of SLIP_ARROW m
+    along its slip velocity (here the puck's diagonal), after the force arrow."""
+    from test_scene import rotation, scene
+
+    from cto.io import write_record
+    from cto.io.scene import CONTACTS_TOPIC, SLIP_ARROW
+
+    planned = plan(write(tmp_path, puck(4, math.pi / 4)))
+    path = tmp_path / "puck.mcap"
+    write_record(path, planned.record())
+    messages = scene(path)[CONTACTS_TOPIC]
+    assert len(messages) == STEPS + 1
+    for k, (_, _, update) in enumerate(messages):
+        [entity] = update.entities
+        if k == 0:  # knot 0 shows step 1's mode (slide) and no force
+            [slip] = entity.arrows
+        else:
+            force, slip = entity.arrows
+            direction = rotation(force.pose.orientation) @ [1.0, 0.0, 0.0]
+            np.testing.assert_allclose(direction, planned.result.force_world[0, :, k - 1] / np.linalg.norm(planned.result.force_world[0, :, k - 1]), atol=1e-9)
+        direction = rotation(slip.pose.orientation) @ [1.0, 0.0, 0.0]
+        np.testing.assert_allclose(direction, [math.sqrt(0.5), math.sqrt(0.5), 0.0], atol=1e-9)
+        assert slip.shaft_length + slip.head_length == pytest.approx(SLIP_ARROW)
