@@ -371,7 +371,7 @@ def _contact_messages(ctx: Context, record: RunRecord, times: list[int]) -> list
             force = r.force_world[i, :, k - 1] if k > 0 else np.zeros(3)
             arrows = _arrow(point, force, scale)
             if mode.startswith("slide") and r.slip_velocity.size:
-                slip = r.slip_velocity[i, :, k]
+                slip = r.slip_velocity[i, :, max(k, 1)]  # the step whose mode is shown
                 arrows += _arrow(point, slip, SLIP_ARROW / np.linalg.norm(slip), MODE_COLORS[mode], thin=True)
             entities.append(SceneEntity(
                 timestamp=_timestamp(ns), frame_id=WORLD, id=name, spheres=[sphere],
