@@ -4,7 +4,7 @@ problem for any topic and the 3D panel draws the finger, the ellipse and the con
 
 Needs tests/viewer/setup.sh (chromium, node, the npm packages in ``$CTO_VIEWER_CACHE``, default
 ``~/.cache/cto-viewer``). Run with ``pytest -m viewer``; ``CTO_VIEWER_SCREENSHOTS=docs`` keeps
-the screenshots of the 3D panel (``finger.png``, ``walker_step.png``).
+the screenshots of the 3D panel (``finger.png``, ``walker_step.png``, ``box_push.png``).
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ if not all(NEEDS.values()):
     if os.environ.get("CTO_VIEWER_REQUIRED"):  # CI: a missing viewer is a failure, not a skip
         raise RuntimeError(missing)
     pytest.skip(missing, allow_module_level=True)
-SEEK = {"finger": 1, "walker_step": 6}  # knots: the finger's largest push; the walker's legs apart
+SEEK = {"finger": 1, "walker_step": 6, "box_push": 10}  # knots: the finger's largest push; the walker's legs apart; the box mid-slide
 
 
 class _RangeHandler(http.server.SimpleHTTPRequestHandler):
@@ -75,7 +75,7 @@ class _RangeHandler(http.server.SimpleHTTPRequestHandler):
         self.wfile.write(data)
 
 
-@pytest.fixture(params=["finger.toml", "walker_step.yaml"], ids=["finger", "walker_step"])
+@pytest.fixture(params=["finger.toml", "walker_step.yaml", "box_push.yaml"], ids=["finger", "walker_step", "box_push"])
 def site(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[tuple[str, str, float]]:
     """The host page, the npm packages, an example's result and its layout on a loopback server:
     (example name, base URL, seek time in s)."""
@@ -124,6 +124,11 @@ def test_a_result_opens_without_problems_and_shows_the_robot(site: tuple[str, st
         assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.06) & (abs(b - r) < 0.1)) > 0.01
         assert colour_share(rgb, (r > 0.6) & (g > 0.3) & (g < 0.6) & (b < 0.3)) > 0.002
         assert colour_share(rgb, (b > 0.5) & (b > r + 0.25)) > 0.002
+        return
+    if name == "box_push":  # the blue box, the red force arrows, the orange sliding corners and their slip arrows
+        assert colour_share(rgb, (b > 0.5) & (b > r + 0.3) & (g < b - 0.1)) > 0.01
+        assert colour_share(rgb, (r > 0.5) & (g < 0.25) & (b < 0.25)) > 0.0005
+        assert colour_share(rgb, (r > 0.7) & (g > 0.3) & (g < 0.7) & (b < 0.3)) > 0.0001
         return
     assert colour_share(rgb, (b > 0.5) & (b > r + 0.25)) > 0.02  # the blue ellipse
     assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.04) & (b > r) & (b < r + 0.1)) > 0.002  # the grey links
