@@ -30,6 +30,15 @@ err = Console(stderr=True, highlight=False)
 
 EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
 Debug = Annotated[bool, typer.Option("--debug", help="Show the full traceback of an error.")]
+MaxMemory = Annotated[
+    float | None,
+    typer.Option(
+        "--max-memory",
+        min=0.001,
+        help="Refuse a problem whose solve is estimated to need more memory, in GB (default: $CTO_MAX_MEMORY, "
+        "else half of this machine's memory).",
+    ),
+]
 
 
 def _print_version(value: bool) -> None:
@@ -128,6 +137,7 @@ def solve(
             help="Refuse a problem whose NLP would have more variables (default: $CTO_MAX_VARIABLES, else 200000).",
         ),
     ] = None,
+    max_mem: MaxMemory = None,
     keep_best: Annotated[
         bool,
         typer.Option("--keep-best", help="On Ctrl-C, write the last iterate to <output stem>.interrupted.mcap."),
@@ -148,14 +158,14 @@ def solve(
     from cto.pipeline import plan
     from cto.problem import load
     from cto.report import problem_summary, result_summary, timeline_summary
-    from cto.size import check_size, max_variables
+    from cto.size import check_size, max_memory, max_variables
 
     progress = None if quiet else _Progress(err)
     interrupt = Interrupt(finish=keep_best)
     try:
         with interrupt:
             compiled = load(problem)
-            check_size(compiled, max_variables(max_vars))
+            check_size(compiled, max_variables(max_vars), max_memory(max_mem))
             target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
             result = plan(compiled, on_event=interrupt.watch(progress))
         if interrupt.requested:
@@ -192,17 +202,18 @@ def check(
         int | None,
         typer.Option("--max-variables", min=1, help="As for `cto solve`: refuse a larger NLP before building it."),
     ] = None,
+    max_mem: MaxMemory = None,
     debug: Debug = False,
 ) -> None:
     """Validate a problem file against its robot and build its NLP, without solving."""
     from cto.problem import load
     from cto.report import problem_summary
-    from cto.size import check_size, max_variables
+    from cto.size import check_size, max_memory, max_variables
     from cto.transcription import transcribe
 
     try:
         compiled = load(problem)
-        check_size(compiled, max_variables(max_vars))
+        check_size(compiled, max_variables(max_vars), max_memory(max_mem))
         nlp = transcribe(compiled)
     except CtoError as e:
         raise _fail(e, debug) from None

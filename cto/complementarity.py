@@ -39,6 +39,7 @@ class Form(Protocol):
     parameter: str
     default_schedule: tuple[float, ...]
     exact_at: float | None
+    rows_per_pair: int  # constraint rows per pair (each reads α and H), for the size estimate
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows: ...
 
@@ -60,6 +61,7 @@ class Relaxed:
     parameter: str = "epsilon"
     default_schedule: tuple[float, ...] = (1e-2, 1e-3, 0.0)
     exact_at: float | None = 0.0
+    rows_per_pair: int = 1
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:
         g = ca.vec(alpha * H) - p
@@ -89,6 +91,7 @@ class Penalty:
     parameter: str = "rho"
     default_schedule: tuple[float, ...] = (1.0, 10.0, 100.0, 1000.0)
     exact_at: float | None = None
+    rows_per_pair: int = 0
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:
         return Rows(g=ca.SX(0, 1), lbg=np.zeros(0), ubg=np.zeros(0), objective=p * ca.sum1(ca.vec(alpha * H)))

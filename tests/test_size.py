@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
 
+import casadi as ca
 import pytest
 import yaml
 from conftest import PROBLEMS, ROBOTS, brick_data
@@ -14,18 +18,47 @@ from typer.testing import CliRunner
 import cto.pipeline  # noqa: F401  (imported up front: the time measured is the refusal's, not the imports')
 from cto.cli import app
 from cto.problem import load
-from cto.size import MAX_VARIABLES, MAX_VARIABLES_ENV, estimate, max_variables
+from cto.size import (
+    BASE_BYTES,
+    GB,
+    MAX_MEMORY_ENV,
+    MAX_VARIABLES,
+    MAX_VARIABLES_ENV,
+    MEMORY_SHARE,
+    estimate,
+    machine_memory,
+    max_memory,
+    max_variables,
+)
+from cto.spec.load import read_data
 from cto.transcription import transcribe
 
 runner = CliRunner()
+SHIPPED = sorted(p.name for p in [*PROBLEMS.glob("*.yaml"), *PROBLEMS.glob("*.toml")])
+MEMORY_FACTOR = 2.2  # cto/size.py's claims
 
 
-@pytest.mark.parametrize("name", ["brick.yaml", "walker.yaml", "finger.toml", "gripper_lift.yaml"])
+@pytest.mark.parametrize("name", SHIPPED)
 def test_the_estimate_is_a_lower_bound_within_a_third_of_the_built_nlp(name: str) -> None:
     problem = load(PROBLEMS / name)
     built = transcribe(problem).sizes["variables"]
     guess = estimate(problem).variables
     assert 0.67 * built <= guess <= built, (guess, built)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_the_nonzero_estimates_are_within_their_factor_of_what_ipopt_is_given(name: str) -> None:
+    """Against the structural sparsity of the built NLP's Jacobian and Lagrangian Hessian (upper
+    triangle, as Ipopt is given it), kinds' rows included: the estimate counts from dimensions only."""
+    problem = load(PROBLEMS / name)
+    nlp = transcribe(problem)
+    jacobian = ca.jacobian_sparsity(nlp.g, nlp.x).nnz()
+    lam_f, lam_g = ca.SX.sym("lam_f"), ca.SX.sym("lam_g", nlp.g.shape[0])
+    gradient = ca.gradient(lam_f * nlp.f + ca.dot(lam_g, nlp.g), nlp.x)
+    hessian = ca.triu(ca.jacobian_sparsity(gradient, nlp.x)).nnz()
+    size = estimate(problem)
+    assert 0.7 * jacobian <= size.jacobian <= 1.3 * jacobian, (size, jacobian)
+    assert 0.7 * hessian <= size.hessian <= 1.6 * hessian, (size, hessian)
 
 
 def test_the_brick_estimate_is_exact() -> None:
@@ -57,19 +90,31 @@ def test_steps_100000_are_refused_in_well_under_a_second(
     assert not (tmp_path / "out.mcap").exists()
 
 
+LIMITS = {  # option, environment variable, what it expects, the estimate it bounds
+    "variables": ("--max-variables", MAX_VARIABLES_ENV, "a whole number of variables", lambda size: size.variables),
+    "memory": ("--max-memory", MAX_MEMORY_ENV, "a number of GB", lambda size: size.memory / GB),
+}
+
+
+@pytest.mark.parametrize("limit", sorted(LIMITS))
 def test_the_limit_is_raised_or_lowered_by_option_or_environment(
-    write_problem: Callable, monkeypatch: pytest.MonkeyPatch
+    limit: str, write_problem: Callable, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    path = write_problem(brick_data())  # 786 variables
-    assert runner.invoke(app, ["check", str(path), "--max-variables", "785"]).exit_code == 2
-    assert runner.invoke(app, ["check", str(path), "--max-variables", "786"]).exit_code == 0
-    monkeypatch.setenv(MAX_VARIABLES_ENV, "700")
+    option, env, expected, bounded = LIMITS[limit]
+    for name in (MAX_VARIABLES_ENV, MAX_MEMORY_ENV):
+        monkeypatch.delenv(name, raising=False)
+    path = write_problem(brick_data())
+    need = bounded(estimate(load(path)))  # 786 variables
+    below, enough = (str(need - 1), str(need)) if isinstance(need, int) else (f"{0.99 * need:.6f}", f"{1.01 * need:.6f}")
+    assert runner.invoke(app, ["check", str(path), option, below]).exit_code == 2
+    assert runner.invoke(app, ["check", str(path), option, enough]).exit_code == 0
+    monkeypatch.setenv(env, below)
     r = runner.invoke(app, ["check", str(path)])
-    assert r.exit_code == 2 and "limit of 700" in r.output
-    assert runner.invoke(app, ["check", str(path), "--max-variables", "1000"]).exit_code == 0  # the option wins
-    monkeypatch.setenv(MAX_VARIABLES_ENV, "many")
+    assert r.exit_code == 2 and "more than the limit of" in r.output
+    assert runner.invoke(app, ["check", str(path), option, enough]).exit_code == 0  # the option wins
+    monkeypatch.setenv(env, "many")
     r = runner.invoke(app, ["check", str(path)])
-    assert r.exit_code == 2 and r.output == f"error: {MAX_VARIABLES_ENV}='many': expected a whole number of variables\n"
+    assert r.exit_code == 2 and r.output == f"error: {env}='many': expected {expected}\n"
 
 
 def test_max_variables_defaults(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -77,3 +122,62 @@ def test_max_variables_defaults(monkeypatch: pytest.MonkeyPatch) -> None:
     assert max_variables() == MAX_VARIABLES and max_variables(10) == 10
     monkeypatch.setenv(MAX_VARIABLES_ENV, "1_000_000")
     assert max_variables() == 1_000_000
+
+
+def test_the_memory_refusal_is_one_line_with_the_estimate_and_how_to_raise_the_limit(
+    write_problem: Callable,
+) -> None:
+    path = write_problem(brick_data())
+    need = estimate(load(path)).memory / GB
+    r = runner.invoke(app, ["check", str(path), "--max-memory", f"{need / 2:.4f}"])
+    assert r.exit_code == 2, r.output
+    [line] = r.output.strip().splitlines()
+    assert line.startswith(f"error: problem.yaml: horizon.steps: 20 steps need about {need:.1f} GB to solve (at least 786 variables, ")
+    assert line.endswith(f"more than the limit of {need / 2:.1f} GB (raise it with --max-memory or {MAX_MEMORY_ENV}, in GB, or use fewer steps)")
+
+
+def test_the_default_memory_limit_is_a_share_of_this_machine(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv(MAX_MEMORY_ENV, raising=False)
+    physical = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    assert 0 < machine_memory() <= physical
+    assert max_memory() == pytest.approx(MEMORY_SHARE * machine_memory())
+    assert max_memory(2.5) == 2.5 * GB
+    monkeypatch.setenv(MAX_MEMORY_ENV, "16")
+    assert max_memory() == 16 * GB
+
+
+def test_more_steps_need_more_memory_in_proportion(write_problem: Callable) -> None:
+    """The model is affine in N: twice the steps, twice the part above the fixed base."""
+    small, large = (estimate(load(_walker(write_problem, steps))) for steps in (30, 60))
+    assert 2 * small.memory - large.memory == pytest.approx(BASE_BYTES, abs=1)
+    assert large.jacobian + large.hessian > 1.95 * (small.jacobian + small.hessian)
+
+
+def _peak_megabytes(command: list[str], log: Path) -> float:
+    """Peak resident memory of ``cto COMMAND`` in a child process (``ru_maxrss``, KiB on Linux)."""
+    with log.open("w") as stderr:
+        child = subprocess.Popen([sys.executable, "-m", "cto.cli", *command], stdout=subprocess.DEVNULL, stderr=stderr)
+        _, status, usage = os.wait4(child.pid, 0)
+    assert os.waitstatus_to_exitcode(status) in (0, 1), log.read_text()
+    return usage.ru_maxrss * 1024 / 1e6
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(sys.platform != "linux", reason="ru_maxrss is in KiB on Linux")
+@pytest.mark.parametrize(("name", "steps"), [("brick.yaml", 300), ("finger.toml", 250)])
+def test_the_memory_estimate_is_within_its_factor_of_the_measured_peak(
+    name: str, steps: int, tmp_path: Path, write_problem: Callable
+) -> None:
+    """The brick (the model's high side) and the finger (its low side: an ellipse carried by a
+    link) on ten to fifteen times their steps, one Ipopt iteration per stage (the peak is the
+    symbolic derivatives' and the two Ipopt instances', before any iteration)."""
+    source = PROBLEMS / name
+    _, data = read_data(source)
+    data["robot"]["urdf"] = str((source.parent / data["robot"]["urdf"]).resolve())
+    data["horizon"]["time_step"]["h"] *= data["horizon"]["steps"] / steps
+    data["horizon"]["steps"] = steps
+    data.setdefault("solver", {}).setdefault("ipopt", {})["max_iter"] = 1
+    path = write_problem(data, "long.yaml")
+    guess = estimate(load(path)).memory / 1e6
+    peak = _peak_megabytes(["solve", str(path), "-q", "-o", str(tmp_path / "out.mcap")], tmp_path / "stderr.txt")
+    assert guess / MEMORY_FACTOR <= peak <= guess * MEMORY_FACTOR, (guess, peak)
