@@ -13,10 +13,10 @@ from rich.live import Live
 from rich.text import Text
 
 from cto.errors import CtoError
-from cto.solve import Event, Iteration, StageFinished, StageStarted
 
 if TYPE_CHECKING:
     from cto.problem import Problem
+    from cto.solve import Event
 
 app = typer.Typer(
     help="Contact-implicit trajectory optimization: plan through contact without a mode schedule.",
@@ -100,6 +100,8 @@ class _Progress:
             self.live.stop()
 
     def __call__(self, event: Event) -> None:
+        from cto.solve import Iteration, StageFinished, StageStarted  # CasADi and pinocchio: not for `cto --help`
+
         if isinstance(event, StageStarted):
             self.stages = event.stages
             self.live = Live(Text(""), console=self.console, refresh_per_second=8, transient=True)

@@ -8,7 +8,6 @@ import hashlib
 import io
 import json
 import math
-from importlib.metadata import PackageNotFoundError, distribution
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +28,6 @@ from cto.io.scene import (
     PLANE_MARGIN,
     PLANE_THICKNESS,
     force_scale,
-    parse_urdf,
 )
 from cto.layout import PLOT, RAW, STATES, THREE_D, layout
 from cto.modes import timeline
@@ -235,31 +233,6 @@ def test_a_urdf_that_declares_its_encoding_gives_the_same_scene(
     [(_, _, robot)] = scene(written(tmp_path, declared, "declared.mcap"))["/scene/robot"]
     assert [e.id for e in robot.entities] == ["proximal", "distal", "fingertip"]
     assert str(robot) == str(scene(written(tmp_path, finger))["/scene/robot"][0][2])  # each file decodes to its own classes
-
-
-def _third_party_urdfs() -> list[Path]:
-    """Every URDF of the example-robot-data package (pip install example-robot-data), if installed."""
-    try:
-        share = distribution("example-robot-data").locate_file("cmeel.prefix/share/example-robot-data/robots")
-    except PackageNotFoundError:
-        return []
-    return sorted(Path(str(share)).rglob("*.urdf"))
-
-
-@pytest.mark.skipif(not _third_party_urdfs(), reason="needs the example-robot-data package")
-def test_every_third_party_urdf_that_pinocchio_loads_gives_a_robot_scene() -> None:
-    checked = declared = 0
-    for path in _third_party_urdfs():
-        text = path.read_text()
-        try:
-            model = pin.buildModelFromXML(text)
-        except ValueError:  # not a URDF cto would load either (e.g. an unexpanded xacro)
-            continue
-        links = {link.name for link in parse_urdf(text).links}
-        assert {f.name for f in model.frames if f.type == pin.FrameType.BODY} <= links, path.name
-        checked += 1
-        declared += text.lstrip().startswith("<?xml") and "encoding" in text.split("?>", 1)[0]
-    assert checked > 50 and declared > 10, (checked, declared)
 
 
 def test_boxes_keep_their_size_and_colour(tmp_path: Path, brick: RunRecord) -> None:

@@ -19,14 +19,14 @@ the same for every message of a file, so arrows are comparable within a file.
 Keep Foxglove's URDF layer (fed by ``/robot_description``) hidden, as cto's layout does: it adds
 the URDF's joint transforms at zero angles, which re-parent the links and freeze the robot.
 Relative mesh paths of the URDF are resolved against ``mesh_dir`` (the URDF's directory; default
-the current directory); a mesh that cannot be found or read is left out of the scene.
+the current directory); a mesh that cannot be found or read is left out of the scene. The URDF's
+visuals are read with the standard library (:mod:`cto.io.urdf_visuals`); yourdfpy and trimesh
+are imported only to load a mesh.
 """
 
 from __future__ import annotations
 
-import io
 import math
-import re
 import tomllib
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -35,9 +35,7 @@ from typing import Any
 
 import numpy as np
 import pinocchio as pin
-import trimesh
 import yaml
-import yourdfpy
 from foxglove import Channel, Context
 from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
 from foxglove.messages import (
@@ -64,6 +62,7 @@ from cto.contacts.plane import PlaneParams
 from cto.contacts.terrain import TerrainParams
 from cto.errors import SpecError
 from cto.io.record import RunRecord
+from cto.io.urdf_visuals import Geometry, UrdfVisuals, parse_urdf
 from cto.robot import Robot
 from cto.spec import Raw, Where, parse, parse_dataclass
 from cto.spec.load import SUFFIXES
@@ -87,7 +86,6 @@ TYPICAL_ARROW = 0.1  # m, the median force's arrow is at most this long
 CONTACT_DIAMETER = 0.02  # m
 PLANE_MARGIN = 0.5  # m beyond the contact points
 PLANE_THICKNESS = 0.01  # m
-_XML_DECLARATION = re.compile(r"^\ufeff?\s*<\?xml[^>]*\?>")
 ELLIPSE_DEPTH = 0.04  # m, along y
 _DEFAULT_COLOR = (0.7, 0.7, 0.7, 1.0)
 _SURFACE_COLOR = (0.45, 0.5, 0.55, 1.0)
@@ -95,7 +93,6 @@ _ELLIPSE_COLOR = (0.3, 0.55, 0.85, 1.0)
 _SPOKE_COLOR = (0.1, 0.2, 0.4, 1.0)
 _FORCE_COLOR = (0.9, 0.15, 0.15, 1.0)
 SLIP_ARROW = 0.06  # m, the sliding direction's arrow
-_GLTF_TO_Z_UP = trimesh.transformations.rotation_matrix(-math.pi / 2, [1.0, 0.0, 0.0])
 
 Logged = tuple[int, Any, Any]  # (log_time ns, channel, message)
 Poses = dict[str, list[pin.SE3]]  # link → world pose at every knot
@@ -120,14 +117,6 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
         *_contact_messages(ctx, record, times),
         (0, description, {"data": record.urdf_text}),
     ]
-
-
-def parse_urdf(text: str) -> yourdfpy.urdf.Robot:
-    """yourdfpy's model of a URDF text. lxml refuses a ``str`` that declares an encoding
-    (``<?xml version="1.0" encoding="utf-8"?>``, as most third-party URDFs begin); the text is
-    already decoded, so that declaration is dropped."""
-    xml = _XML_DECLARATION.sub("", text, count=1)
-    return yourdfpy.URDF.load(io.StringIO(xml), build_scene_graph=False, load_meshes=False).robot
 
 
 def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
@@ -210,10 +199,11 @@ def _tf_messages(ctx: Context, poses: Poses, times: list[int]) -> list[Logged]:
     ]
 
 
-def _robot_entities(urdf: yourdfpy.urdf.Robot, mesh_dir: Path | None, *, prefix: str = "",
+def _robot_entities(urdf: UrdfVisuals, mesh_dir: Path | None, *, prefix: str = "",
                     color: tuple[float, float, float, float] | None = None) -> Iterator[SceneEntity]:
     """One frame-locked entity per link with visual geometry; ``prefix`` goes before every frame
-    and id, ``color`` (RGBA) replaces every visual's colour."""
+    and id, ``color`` (RGBA) replaces every visual's colour. ``urdf`` may also be yourdfpy's
+    ``URDF.robot``, which has the same shape (the tests compare both)."""
     materials = {m.name: m.color.rgba for m in urdf.materials if m.color is not None}
     for link in urdf.links:
         shapes: dict[str, list[Any]] = {"cubes": [], "cylinders": [], "spheres": [], "models": []}
@@ -232,7 +222,7 @@ def _robot_entities(urdf: yourdfpy.urdf.Robot, mesh_dir: Path | None, *, prefix:
                               frame_locked=True, **shapes)
 
 
-def _shape(geometry: yourdfpy.urdf.Geometry, pose: Pose, color: Color, mesh_dir: Path | None) -> tuple[str, Any] | None:
+def _shape(geometry: Geometry, pose: Pose, color: Color, mesh_dir: Path | None) -> tuple[str, Any] | None:
     """A URDF geometry as (SceneEntity field, primitive); a cylinder's axis is its local z, as in both."""
     if geometry.box is not None:
         return "cubes", CubePrimitive(pose=pose, size=_vector(geometry.box.size), color=color)
@@ -253,9 +243,13 @@ def _shape(geometry: yourdfpy.urdf.Geometry, pose: Pose, color: Color, mesh_dir:
     return None
 
 
-def _load_mesh(filename: str, mesh_dir: Path | None) -> trimesh.Trimesh | None:
+def _load_mesh(filename: str, mesh_dir: Path | None) -> Any:
     """The mesh file of a URDF visual (relative paths from ``mesh_dir``, default the current
-    directory), or None when it cannot be found or read."""
+    directory) as a ``trimesh.Trimesh``, or None when it cannot be found or read. yourdfpy and
+    trimesh (with scipy, ~0.9 s to import) are imported here, for a URDF with a mesh only."""
+    import trimesh
+    import yourdfpy
+
     path = Path(yourdfpy.filename_handler_magic(filename, dir=str(mesh_dir or Path("."))))
     if not path.is_file():
         return None
@@ -265,10 +259,13 @@ def _load_mesh(filename: str, mesh_dir: Path | None) -> trimesh.Trimesh | None:
         return None
 
 
-def _glb_bytes(mesh: trimesh.Trimesh) -> bytes:
-    """GLB, rotated so that the viewer's glTF Y-up → Z-up turn brings it back to the URDF's axes."""
+def _glb_bytes(mesh: Any) -> bytes:
+    """GLB of a ``trimesh.Trimesh``, rotated so that the viewer's glTF Y-up → Z-up turn brings it
+    back to the URDF's axes."""
+    import trimesh
+
     mesh = mesh.copy()
-    mesh.apply_transform(_GLTF_TO_Z_UP)
+    mesh.apply_transform(trimesh.transformations.rotation_matrix(-math.pi / 2, [1.0, 0.0, 0.0]))
     return bytes(mesh.export(file_type="glb"))
 
 

@@ -1,0 +1,45 @@
+"""Start-up cost: what `import cto.cli`, `cto --help` and `cto solve` load, each in a fresh
+interpreter. Module checks, not wall-clock thresholds: a heavy import that comes back is a
+regression whatever the machine's speed (the measured times are in the README's bench table)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+# what a command that neither builds nor reads a problem must not pay for (≈ 0.45 s together)
+NUMERIC = ["numpy", "casadi", "pinocchio", "foxglove", "mcap", "yaml", "pydantic"]
+# the mesh stack (≈ 0.9 s): only a URDF with a mesh visual needs it
+MESH = ["yourdfpy", "trimesh", "scipy", "networkx", "lxml"]
+# nor does any shipped command path need these
+OTHER = ["matplotlib", "dask", "distributed"]
+
+
+def loaded_after(code: str) -> list[str]:
+    """The heavy top-level packages in ``sys.modules`` after running ``code`` in a new interpreter."""
+    report = f"import json, sys\nprint(json.dumps(sorted(m for m in {NUMERIC + MESH + OTHER!r} if m in sys.modules)))"
+    run = subprocess.run([sys.executable, "-c", f"{code}\n{report}"], cwd=ROOT, capture_output=True, text=True,
+                         check=True)
+    return json.loads(run.stdout.splitlines()[-1])
+
+
+def cli(*args: str) -> str:
+    """Code that runs ``cto ARGS`` in this interpreter and checks that it exits 0."""
+    return f"from cto.cli import app\ntry:\n    app({list(args)!r}, prog_name='cto')\nexcept SystemExit as e:\n    assert e.code == 0, e.code"
+
+
+def test_importing_the_cli_loads_no_numerics_and_no_mesh_library() -> None:
+    assert loaded_after("import cto.cli") == []
+
+
+def test_help_loads_no_numerics_and_no_mesh_library() -> None:
+    assert loaded_after(cli("--help")) == []
+
+
+def test_solving_and_inspecting_a_robot_of_primitives_load_no_mesh_library(tmp_path: Path) -> None:
+    out = tmp_path / "brick.mcap"
+    assert set(loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))).isdisjoint(MESH + OTHER)
+    assert set(loaded_after(cli("inspect", str(out)))).isdisjoint(MESH + OTHER)
