@@ -66,7 +66,9 @@ class PinocchioModel:
         phi, n, closest = c.geometry.distance(c.surface, center, surface)
         touch = center - c.spec.radius * n
         J = self.point_jacobian(c.spec.link, touch) - self.point_jacobian(c.surface.link, closest)
-        return ContactState(phi - c.spec.radius, n, J, touch, surface[0] @ c.surface.tangent_hint())
+        R_surface = surface[0]
+        hint = R_surface @ np.asarray(c.surface.tangent_hint(R_surface.T @ n), dtype=float)
+        return ContactState(phi - c.spec.radius, n, J, touch, hint)
 
 
 @dataclass(frozen=True)

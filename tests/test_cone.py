@@ -234,3 +234,18 @@ def test_the_scene_draws_the_sliding_direction(tmp_path: Path) -> None:
         direction = rotation(slip.pose.orientation) @ [1.0, 0.0, 0.0]
         np.testing.assert_allclose(direction, [math.sqrt(0.5), math.sqrt(0.5), 0.0], atol=1e-9)
         assert slip.shaft_length + slip.head_length == pytest.approx(SLIP_ARROW)
+
+
+def test_sliding_on_a_solid_box_top_is_the_same_as_on_the_floor(tmp_path: Path) -> None:
+    """The puck on the top face of a `boxes` surface (a table whose top is z = 0) slides as on
+    the plane: midway between the d = 4 edges it decelerates at μ g cos(π/4), planner and LCP."""
+    data = puck(4, math.pi / 4)
+    data["name"] = "puck_on_table"
+    data["environment"]["surfaces"] = [{"name": "ground", "kind": "boxes", "boxes": [{"min": [-2, -2, -0.4], "max": [2, 2, 0.0]}]}]
+    path = write(tmp_path, data)
+    s = np.array([math.cos(math.pi / 4), math.sin(math.pi / 4), 0.0])
+    expected = hand_velocities(SPEED * s, MU * G * H * math.cos(math.pi / 4) * s)
+    result = plan(path).result
+    assert result.status == "solved"
+    np.testing.assert_allclose(result.v, expected, atol=1e-7)
+    np.testing.assert_allclose(lcp_velocities(path), expected, atol=1e-9)

@@ -8,6 +8,7 @@ the reference against independent brute force, and relative velocities against p
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import casadi as ca
@@ -16,6 +17,7 @@ import pinocchio as pin
 import pytest
 
 from cto.contacts import GEOMETRIES, SurfaceParams
+from cto.contacts.boxes import Box, BoxesParams, box_distance
 from cto.contacts.ellipse import EllipseParams
 from cto.contacts.plane import PlaneParams
 from cto.robot import Robot
@@ -231,6 +233,8 @@ SURFACES = {
     "plane_on_disk": ("plane", PlaneParams(name="s", link="disk", point=(0.03, 0.01, -0.02), normal=(0.2, 0.1, 1.0))),
     "static_ellipse": ("ellipse", EllipseParams(name="s", center=(0.1, 0.0, 0.05), semi_axes=(0.1, 0.06))),
     "static_plane": ("plane", PlaneParams(name="s", point=(0.0, 0.1, -0.3), normal=(0.1, -0.3, 1.0))),
+    "boxes_on_disk": ("boxes", BoxesParams(name="s", link="disk", boxes=(Box(min=(0.02, -0.05, -0.03), max=(0.1, 0.05, 0.04)),))),
+    "static_boxes": ("boxes", BoxesParams(name="s", boxes=(Box(min=(-0.3, -0.2, -0.5), max=(0.3, 0.2, -0.2)),))),
 }
 
 
@@ -264,3 +268,28 @@ def test_relative_velocity_matches_pinocchio(surface: str) -> None:
         v_A = pinocchio_velocity(robot, data, spec.link, tip - spec.radius * normal)
         v_B = pinocchio_velocity(robot, data, params.link, tip - (phi[0] + spec.radius) * normal)
         np.testing.assert_allclose(rel, v_A - v_B, rtol=0, atol=ATOL)
+
+
+def test_box_distance_by_hand() -> None:
+    """Signed distance to the box [0, 2] × [0, 1] × [0, 1]: a face, an edge and a corner outside,
+    the nearest face inside; the symbolic form equals the numeric one."""
+    box = Box(min=(0.0, 0.0, 0.0), max=(2.0, 1.0, 1.0))
+    cases = {(1.0, 0.5, 1.3): 0.3, (2.3, 0.5, 1.4): 0.5, (2.3, 1.4, 1.0): 0.5, (-0.3, -0.4, 1.0): 0.5,
+             (2.2, 1.3, 1.6): math.sqrt(0.04 + 0.09 + 0.36), (1.0, 0.5, 0.9): -0.1, (1.9, 0.5, 0.5): -0.1}
+    p = ca.SX.sym("p", 3)
+    symbolic = ca.Function("d", [p], [box_distance(box, p)])
+    for point, expected in cases.items():
+        assert box_distance(box, np.array(point)) == pytest.approx(expected, abs=1e-12)
+        assert float(symbolic(point)) == pytest.approx(expected, abs=1e-12)
+
+
+def test_box_tangent_hint_is_never_normal() -> None:
+    """On every face the hint is a box axis perpendicular to the face's normal (x on a top face)."""
+    params = BoxesParams(name="s", boxes=(Box(min=(0.0, 0.0, 0.0), max=(1.0, 1.0, 1.0)),))
+    n = ca.SX.sym("n", 3)
+    symbolic = ca.Function("hint", [n], [params.tangent_hint(n)])
+    for normal in np.vstack([np.eye(3), -np.eye(3)]):
+        hint = params.tangent_hint(normal)
+        assert abs(hint @ normal) == 0.0 and np.linalg.norm(hint) == 1.0
+        np.testing.assert_array_equal(np.array(symbolic(normal)).ravel(), hint)
+    np.testing.assert_array_equal(params.tangent_hint(np.array([0.0, 0.0, 1.0])), [1.0, 0.0, 0.0])

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import casadi as ca
 import numpy as np
@@ -28,10 +28,11 @@ class SurfaceParams:
     name: str = field(metadata=check(non_empty=True))
     link: str | None = None
 
-    def tangent_hint(self) -> np.ndarray:
-        """A direction (3,) in the surface's frame that is never normal to it: the polyhedral
-        cone's first tangent is its projection on the tangent plane. Geometries drawn in the
-        x–z plane have every normal ⊥ ŷ; a plane overrides this."""
+    def tangent_hint(self, normal: Any) -> Any:
+        """A direction (3,) in the surface's frame that is not parallel to the unit ``normal``
+        (3,, the same frame; numpy or CasADi): the polyhedral cone's first tangent is its
+        projection on the tangent plane. Geometries drawn in the x–z plane have every normal
+        ⊥ ŷ; a plane and solid boxes override this."""
         return np.array([0.0, 1.0, 0.0])
 
 
@@ -99,5 +100,6 @@ def sphere_frame(
     if params.link is not None:
         v = v - kin.material_velocity(params.link, below)
     R, _ = surface_pose(kin, params)
-    hint = R @ ca.DM(params.tangent_hint())
+    hint = params.tangent_hint(R.T @ normal)
+    hint = R @ (ca.DM(hint) if isinstance(hint, np.ndarray) else hint)
     return ContactFrame(phi=phi, normal=normal, point=touch, rel_velocity=v, tangent_hint=hint)

@@ -31,7 +31,7 @@ class PlaneParams(SurfaceParams):
         if not np.linalg.norm(self.normal) > 1e-9:
             raise where.key("normal").error(f"must have a non-zero length (e.g. [0, 0, 1]), got {list(self.normal)}")
 
-    def tangent_hint(self) -> np.ndarray:
+    def tangent_hint(self, normal: object = None) -> np.ndarray:
         """The coordinate axis least aligned with the normal (x for a floor)."""
         hint = np.zeros(3)
         hint[int(np.argmin(np.abs(self.normal)))] = 1.0

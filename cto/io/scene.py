@@ -9,7 +9,7 @@ written again gives the same scene. The fixed frame is ``world``; knot k is logg
 | --- | --- | --- | --- |
 | `/tf` | `foxglove.FrameTransforms` (protobuf) | world → every link (parent `world`, child the link; a link named `world` is the fixed frame itself) | every knot |
 | `/scene/robot` | `foxglove.SceneUpdate` (protobuf) | one entity per link with visuals, id and frame the link, `frame_locked`: URDF boxes, cylinders, spheres; meshes embedded as GLB | once, t = 0 |
-| `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn) | once, t = 0 |
+| `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn); boxes → a box per solid box | once, t = 0 |
 | `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
 | `/robot_description` | `std_msgs/String` (json) | `{"data": <URDF text>}` | once, t = 0 |
 
@@ -57,6 +57,7 @@ from foxglove.messages import (
 )
 
 from cto.contacts import GEOMETRIES, SurfaceParams
+from cto.contacts.boxes import BoxesParams
 from cto.contacts.ellipse import EllipseParams
 from cto.contacts.plane import PlaneParams
 from cto.contacts.terrain import TerrainParams
@@ -332,6 +333,15 @@ def _terrain(params: TerrainParams, record: RunRecord, poses: Poses) -> dict[str
     return {"cubes": cubes}
 
 
+def _boxes(params: BoxesParams, record: RunRecord, poses: Poses) -> dict[str, list[Any]]:
+    """One cube primitive per solid box, in the surface's frame."""
+    return {"cubes": [
+        CubePrimitive(pose=_pose(np.eye(3), b.center), size=Vector3(x=float(b.half[0] * 2), y=float(b.half[1] * 2),
+                      z=float(b.half[2] * 2)), color=_color(_SURFACE_COLOR))
+        for b in params.boxes
+    ]}
+
+
 def _ellipse(params: EllipseParams, record: RunRecord, poses: Poses) -> dict[str, list[Any]]:
     """An elliptic cylinder along y (a along x, b along z) and a spoke from its centre along +x."""
     a, b = params.semi_axes
@@ -348,6 +358,7 @@ _SURFACES: dict[type, Callable[[Any, RunRecord, Poses], dict[str, list[Any]]]] =
     PlaneParams: _plane,
     TerrainParams: _terrain,
     EllipseParams: _ellipse,
+    BoxesParams: _boxes,
 }
 
 
