@@ -20,13 +20,13 @@ floor did on the robot. Computed with pinocchio, independently of the solver.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
 from cto.problem import Problem
-from cto.result import Result
+from cto.result import EnergyAudit, Result
 from cto.verify import PinocchioModel, interval
 
 
@@ -47,34 +47,6 @@ class EnergySteps:
     limits: np.ndarray
     dissipation: np.ndarray
     rest: np.ndarray
-
-
-@dataclass(frozen=True)
-class EnergyAudit:
-    """Energies in J over the whole trajectory (the first nine balance; the rest are checks).
-
-    contact_normal_excess: Σ over steps and contacts of max(0, W_n − max(0, λ_n G)), the normal
-    work beyond the relaxation's allowance. friction_positive, limits_positive: Σ of positive
-    per-step work. throughput: gross actuator work + Σ |ΔPE_k|, the scale that the
-    discretisation rest is judged against.
-    """
-
-    actuator_positive: float
-    actuator_negative: float
-    kinetic_change: float
-    potential_change: float
-    contact_normal: float
-    friction: float
-    limits: float
-    step_dissipation: float
-    discretisation: float
-    contact_normal_excess: float
-    friction_positive: float
-    limits_positive: float
-    throughput: float
-
-    def as_dict(self) -> dict[str, float]:
-        return asdict(self)
 
 
 def energy_steps(problem: Problem, result: Result) -> EnergySteps:

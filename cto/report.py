@@ -3,17 +3,19 @@
 from __future__ import annotations
 
 from dataclasses import fields
+from typing import TYPE_CHECKING
 
 from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
-from cto.energy import EnergyAudit
 from cto.modes import Timeline
-from cto.nlp import Nlp
-from cto.problem import Problem
-from cto.result import Result
-from cto.verify import TOLERANCE
+from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
+from cto.result import EnergyAudit, Result
+
+if TYPE_CHECKING:  # problem_summary's arguments; a result's summary needs neither (no CasADi)
+    from cto.nlp import Nlp
+    from cto.problem import Problem
 
 IPOPT_SHORT = {
     "Solve_Succeeded": "ok",

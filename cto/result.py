@@ -12,6 +12,36 @@ from typing import Any
 
 import numpy as np
 
+RESIDUAL_TOLERANCE = 1e-6  # a result is *solved* only if every residual of :class:`Residuals` is within it
+
+
+@dataclass(frozen=True)
+class EnergyAudit:
+    """Energies in J over the whole trajectory (the first nine balance; the rest are checks).
+
+    contact_normal_excess: Σ over steps and contacts of max(0, W_n − max(0, λ_n G)), the normal
+    work beyond the relaxation's allowance. friction_positive, limits_positive: Σ of positive
+    per-step work. throughput: gross actuator work + Σ |ΔPE_k|, the scale that the
+    discretisation rest is judged against.
+    """
+
+    actuator_positive: float
+    actuator_negative: float
+    kinetic_change: float
+    potential_change: float
+    contact_normal: float
+    friction: float
+    limits: float
+    step_dissipation: float
+    discretisation: float
+    contact_normal_excess: float
+    friction_positive: float
+    limits_positive: float
+    throughput: float
+
+    def as_dict(self) -> dict[str, float]:
+        return asdict(self)
+
 
 @dataclass
 class StageStats:

@@ -16,9 +16,9 @@ import pinocchio as pin
 
 from cto.contacts.conditions import NormalStep
 from cto.problem import Problem
-from cto.result import Residuals, Result
+from cto.result import RESIDUAL_TOLERANCE, Residuals, Result
 
-TOLERANCE = 1e-6
+TOLERANCE = RESIDUAL_TOLERANCE
 
 
 def _skew(a: np.ndarray) -> np.ndarray:

@@ -43,3 +43,10 @@ def test_solving_and_inspecting_a_robot_of_primitives_load_no_mesh_library(tmp_p
     out = tmp_path / "brick.mcap"
     assert set(loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))).isdisjoint(MESH + OTHER)
     assert set(loaded_after(cli("inspect", str(out)))).isdisjoint(MESH + OTHER)
+
+
+def test_inspecting_a_result_loads_no_casadi_and_no_pinocchio(tmp_path: Path) -> None:
+    """Reading a result and its summary is numpy and the MCAP reader: no solver, no robot model."""
+    out = tmp_path / "brick.mcap"
+    loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
+    assert set(loaded_after(cli("inspect", str(out)))).isdisjoint(["casadi", "pinocchio", "foxglove"] + MESH + OTHER)
