@@ -68,7 +68,7 @@ import numpy as np
 
 from cto.io.record import RunRecord
 from cto.problem import Problem, compile_problem
-from cto.result import Result
+from cto.result import RESIDUAL_TOLERANCE, Result
 from cto.sim.step import Simulator
 from cto.spec import load_problem
 from cto.spec.load import read_data
@@ -177,7 +177,8 @@ class OneStep:
     step ends at knot k+1). q, v (nq, N): the state reached, NaN where the LCP failed. In the
     kinetic-energy norm of M(q_k), (N,): position_error ‖q_sim − q_{k+1}‖_M and velocity_error
     ‖v_sim − v_{k+1}‖_M (∞ where the LCP failed), change ‖v_{k+1} − v_k‖_M (the plan's own
-    velocity change) and reference ‖h M⁻¹ F_ref‖_M (> 0)."""
+    velocity change) and reference ‖h M⁻¹ F_ref‖_M, at least the velocity error that momentum
+    residuals within the verification tolerance can make, 1e-6 N s (Σ_ij |M⁻¹_ij|)^½."""
 
     q: np.ndarray
     v: np.ndarray
@@ -199,7 +200,10 @@ def one_step(problem: Problem, result: Result, sim: Simulator | None = None) -> 
         q, h = result.q[:, k], float(result.h[k])
         M = sim.mass_matrix(q)
         force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
-        reference[k] = max(h * np.sqrt(force @ np.linalg.solve(M, force)), 1e-300)
+        # what the dynamics' residual tolerance alone allows, |r_i| ≤ RESIDUAL_TOLERANCE N s per row:
+        # without actuators or gravity (a collision in free space) the force reference is 0
+        allowance = RESIDUAL_TOLERANCE * np.sqrt(np.sum(np.abs(np.linalg.inv(M))))
+        reference[k] = max(h * np.sqrt(force @ np.linalg.solve(M, force)), allowance)
         change[k] = _norm(M, result.v[:, k + 1] - result.v[:, k])
         step = sim.step(q, result.v[:, k], result.u[:, k], h)
         if not step.ok:
