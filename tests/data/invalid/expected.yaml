@@ -90,7 +90,7 @@ unknown_integrator.yaml: 'error: unknown_integrator.yaml: dynamics.integrator: u
 unknown_limits_source.yaml: 'error: unknown_limits_source.yaml: joint_limits.source: expected one of ''urdf'', ''off'', got ''srdf'''
 unknown_link.yaml: 'error: unknown_link.yaml: contacts[0].link: ''brik'' is not a link of brick (did you mean ''brick''? links: world, base_x, base_z, brick)'
 unknown_surface.yaml: 'error: unknown_surface.yaml: contacts[0].surface: unknown surface ''grund'' (did you mean ''ground''? known: ground)'
-unknown_surface_kind.yaml: 'error: unknown_surface_kind.yaml: environment.surfaces[0].kind: unknown surface kind ''plain'' (did you mean ''plane''? known: ellipse, plane, terrain)'
+unknown_surface_kind.yaml: 'error: unknown_surface_kind.yaml: environment.surfaces[0].kind: unknown surface kind ''plain'' (did you mean ''plane''? known: boxes, ellipse, plane, terrain)'
 unknown_surface_link.yaml: 'error: unknown_surface_link.yaml: environment.surfaces[0].link: ''table'' is not a link of brick (links: world, base_x, base_z, brick)'
 unknown_time_step_kind.yaml: 'error: unknown_time_step_kind.yaml: horizon.time_step.kind: unknown time-step kind ''fix'' (did you mean ''fixed''? known: fixed, free_common, free_duration, paired)'
 unknown_top_key.yaml: 'error: unknown_top_key.yaml: solver_options: unknown key (did you mean ''solver''? allowed: name, description, robot, environment, contacts, friction, joint_limits, horizon, dynamics, initial, final, costs, constraints, complementarity, solver, initial_guess)'
