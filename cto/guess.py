@@ -7,23 +7,27 @@ set from the guess by the transcription so the slack equalities hold at the star
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
 
+from cto.configuration import IDENTITY, interpolate_quaternion, resolve_q, resolve_v, rotations
 from cto.errors import CtoError
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind, check_coordinates
 from cto.registry import Registry
-from cto.spec.model import StateSpec
+from cto.robot import Robot
+from cto.spec.model import PoseSpec, StateSpec, TwistSpec
 from cto.spec.parse import Where, check
 
 
 @dataclass(frozen=True)
 class GuessInput:
-    """What a guess kind may use: names, the horizon and the boundary states."""
+    """What a guess kind may use: names (``joint_names``: q's rows, the robot's coordinate
+    names), the horizon and the boundary states (resolved: numbers by coordinate name), and
+    the robot (for its velocity names and how its configurations combine)."""
 
     joint_names: list[str]
     actuator_names: list[str]
@@ -32,6 +36,7 @@ class GuessInput:
     h: np.ndarray  # (N,) guessed time steps
     initial: StateSpec
     final: StateSpec
+    robot: Robot
 
 
 GuessBuild = Callable[[GuessInput, Any], dict[str, np.ndarray]]
@@ -40,19 +45,23 @@ GUESSES: Registry[Kind[GuessBuild]] = Registry("initial-guess kind")
 
 @dataclass(frozen=True, kw_only=True)
 class KeyState:
-    """A state (partial, by joint name) at knot ``knot``."""
+    """A state at knot ``knot``, partial as ``initial`` (q by coordinate or a free flyer's pose,
+    v by velocity name)."""
 
     knot: int = field(metadata=check(minimum=0))
-    q: dict[str, float] = field(default_factory=dict)
-    v: dict[str, float] = field(default_factory=dict)
+    q: dict[str, float | PoseSpec] = field(default_factory=dict)
+    v: dict[str, float | TwistSpec] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, kw_only=True)
 class InterpolateParams:
     """Piecewise-linear interpolation through ``states`` (default: initial at 0, final at N).
 
-    A coordinate given in no key state keeps its initial value (or 0). ``velocity``:
-    ``finite_difference`` of the interpolated q, or the interpolated given ``v`` values.
+    A coordinate given in no key state keeps its initial value (or 0; a quaternion the
+    identity). A quaternion is interpolated along the shorter arc between the key states that
+    give it (slerp), the base's position like any other coordinate. ``velocity``:
+    ``finite_difference`` of the interpolated q (robot.difference / h: the twist that integrates
+    one knot into the next, in the base frame), or the interpolated given ``v`` values.
     """
 
     states: tuple[KeyState, ...] = ()
@@ -60,24 +69,34 @@ class InterpolateParams:
 
 
 def interpolate(x: GuessInput, p: InterpolateParams) -> dict[str, np.ndarray]:
-    states = p.states or (
-        KeyState(knot=0, q=x.initial.q, v=x.initial.v),
-        KeyState(knot=x.steps, q=x.final.q, v=x.final.v),
-    )
-    knots = np.arange(x.steps + 1)
-    base_q = {j: x.initial.q.get(j, 0.0) for j in x.joint_names}
-    base_v = {j: x.initial.v.get(j, 0.0) for j in x.joint_names}
-    q = np.array([_through(states, "q", j, base_q[j], knots) for j in x.joint_names])
-    if p.velocity == "finite_difference":
-        v = np.zeros_like(q)
-        v[:, 1:] = np.diff(q, axis=1) / x.h
+    robot = x.robot
+    if p.states:
+        where = Where("initial_guess")  # validated: resolving cannot raise here
+        states = [(s.knot, resolve_q(robot, s.q, where), resolve_v(robot, s.v, where)) for s in p.states]
     else:
-        v = np.array([_through(states, "v", j, base_v[j], knots) for j in x.joint_names])
+        states = [(0, x.initial.q, x.initial.v), (x.steps, x.final.q, x.final.v)]
+    knots = np.arange(x.steps + 1)
+    rotation = {n: (j, names) for j, names in rotations(robot) for n in names}
+    q = np.zeros((robot.nq, len(knots)))
+    for i, name in enumerate(robot.coordinate_names):
+        if name not in rotation:
+            q[i] = _through([(k, qs) for k, qs, _ in states], name, x.initial.q.get(name, 0.0), knots)
+    for joint, names in rotations(robot):
+        points = sorted(((k, np.array([qs[n] for n in names])) for k, qs, _ in states if names[0] in qs), key=lambda p: p[0])
+        start = np.array([x.initial.q.get(n, i) for n, i in zip(names, IDENTITY)])
+        q[joint.rotation_slice] = interpolate_quaternion(points or [(0, start)], knots)
+    if p.velocity == "finite_difference":
+        v = np.zeros((robot.nv, len(knots)))
+        v[:, 1:] = np.column_stack([robot.difference(q[:, k - 1], q[:, k]) for k in knots[1:]]) / x.h
+    else:
+        vs = [(k, v_k) for k, _, v_k in states]
+        v = np.array([_through(vs, j, x.initial.v.get(j, 0.0), knots) for j in robot.velocity_names])
     return {"q": q, "v": v}
 
 
-def _through(states: tuple[KeyState, ...], which: str, joint: str, default: float, knots: np.ndarray) -> np.ndarray:
-    pts = sorted((s.knot, getattr(s, which)[joint]) for s in states if joint in getattr(s, which))
+def _through(states: list[tuple[int, Mapping[str, float]]], name: str, default: float, knots: np.ndarray) -> np.ndarray:
+    """Row ``name`` at ``knots``, linear through the (knot, values) that give it, else ``default``."""
+    pts = sorted((k, values[name]) for k, values in states if name in values)
     if not pts:
         return np.full(len(knots), default)
     ks, vals = zip(*pts)
@@ -89,8 +108,8 @@ def validate_interpolate(p: InterpolateParams, ctx: Context, where: Where) -> No
         at = where.key("states").index(i)
         if s.knot > ctx.steps:
             raise at.key("knot").error(f"must be ≤ the number of steps ({ctx.steps}), got {s.knot}")
-        check_joints(s.q, ctx.robot.joint_names, at.key("q"))
-        check_joints(s.v, ctx.robot.joint_names, at.key("v"))
+        resolve_q(ctx.robot, s.q, at.key("q"))
+        resolve_v(ctx.robot, s.v, at.key("v"))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -128,7 +147,7 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
 
 
 def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:
-    check_joints(p.shift, ctx.robot.joint_names, where.key("shift"))
+    check_coordinates(p.shift, ctx.robot, where.key("shift"))
 
 
 GUESSES.register("interpolate")(Kind(InterpolateParams, interpolate, validate_interpolate))

@@ -55,3 +55,22 @@ def check_joints(names: Any, known: list[str], where: Where, what: str = "joint"
         if name not in known:
             at = where.index(i) if isinstance(names, (list, tuple)) else where.key(name)
             raise SpecError(at.source, at.key_path, not_one_of_message(name, what, known))
+
+
+def row_word(robot: Robot, block: str) -> str:
+    """What messages call a name of q's rows (``block`` 'q') or v's ('v'): 'joint' on a robot of
+    one-DOF joints, where the rows are the joints; 'coordinate' or 'velocity' on one with a
+    floating base."""
+    if robot.vector_space:
+        return "joint"
+    return "coordinate" if block == "q" else "velocity"
+
+
+def check_coordinates(names: Any, robot: Robot, where: Where) -> None:
+    """Every name is one of the robot's coordinate names (q's rows)."""
+    check_joints(names, robot.coordinate_names, where, row_word(robot, "q"))
+
+
+def check_velocities(names: Any, robot: Robot, where: Where) -> None:
+    """Every name is one of the robot's velocity names (v's rows)."""
+    check_joints(names, robot.velocity_names, where, row_word(robot, "v"))

@@ -10,6 +10,7 @@ state rows, a camera for a metre-sized scene around the origin.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import numpy as np
@@ -23,7 +24,7 @@ _MARGIN = 0.1  # m around the links and contact points when framing the camera
 
 def layout(record: RunRecord | None = None) -> dict[str, Any]:
     """The layout JSON (as data) for ``record``, or the generic one."""
-    paths = [] if record is None else [f"{STATE_TOPIC}.q.{j}" for j in record.result.joint_names]
+    paths = [] if record is None else [f"{STATE_TOPIC}.q.{_field(j)}" for j in record.result.joint_names]
     rows = [] if record is None else [
         *(f"{CONTACT_MODE_PREFIX}{c}.mode" for c in record.timeline.contacts),
         *(f"{LIMIT_MODE_PREFIX}{j}.mode" for j in record.timeline.limits),
@@ -61,6 +62,12 @@ def layout(record: RunRecord | None = None) -> dict[str, Any]:
             },
         },
     }
+
+
+def _field(name: str) -> str:
+    """A field name in a Foxglove message path: as it is when it is an id, else quoted (a free
+    flyer's ``root_joint.x`` would otherwise read as field ``x`` of ``root_joint``)."""
+    return name if re.fullmatch(r"[A-Za-z0-9_]+", name) else f'"{name}"'
 
 
 def _three_d(record: RunRecord | None) -> dict[str, Any]:

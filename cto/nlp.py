@@ -117,7 +117,8 @@ class Layout:
 class Vars:
     """The symbolic trajectory that costs and constraints are written against.
 
-    q, v: (n, N+1); u: (nu, N); h: (1, N) time steps (constants or variables);
+    q: (nq, N+1), rows named by ``joint_names`` (the robot's coordinate names: the joints of a
+    robot of one-DOF joints); v: (nv, N+1), rows named by ``velocity_names``; u: (nu, N); h: (1, N) time steps (constants or variables);
     contact: per-contact variables by model name (nc rows; nc d for the edge forces ``friction``,
     edge j of contact i in row j nc + i; by N); knot k's forces act over interval k.
     robot and gravity (3,) (m/s²) are there for kinds that need masses or kinematics (CoM,
@@ -146,7 +147,17 @@ class Vars:
         return self.q.shape[1] - 1
 
     def joint(self, name: str) -> int:
+        """The row of q of coordinate ``name`` (a one-DOF joint's name, ``root_joint.z``, ...)."""
         return self.joint_names.index(name)
+
+    def velocity(self, name: str) -> int:
+        """The row of v (and of a generalized force) of velocity ``name`` (a one-DOF joint's name,
+        ``root_joint.vx``, ...)."""
+        return self.robot.velocity_index[name]
+
+    @property
+    def velocity_names(self) -> list[str]:
+        return self.robot.velocity_names
 
     def duration(self) -> ca.SX:
         return ca.sum2(self.h)

@@ -1,7 +1,8 @@
 """The physical verdict of a result, from the energy audit and a replay, independent of the solver.
 
 Ipopt's "solved" says the NLP's equations hold; this says the plan is physics. With
-E_ref = m |g| · 1 m (the energy of lifting the robot by a metre) and W_act the gross actuator
+E_ref = m max(|g|, 9.81 m/s²) · 1 m (the energy of lifting the robot by a metre; without
+gravity still that of the Earth's, so that round-off is not a leak) and W_act the gross actuator
 work Σ |u·Δ|, the tolerance on a leak is E_tol = 1e-4 E_ref + 0.01 W_act, and the checks are:
 
 * floor work: normal contact work beyond the relaxation's allowance λ_n G (energy audit
@@ -44,6 +45,7 @@ from cto.result import Result
 from cto.sim.replay import one_step
 
 LEAK_OF_REFERENCE = 1e-4  # of m |g| · 1 m
+STANDARD_GRAVITY = 9.81  # m/s²: the least |g| of E_ref, so that without gravity round-off is no leak
 LEAK_OF_ACTUATOR_WORK = 0.01
 REST_OF_THROUGHPUT = 0.05
 
@@ -83,7 +85,8 @@ class Verdict:
 def energy_tolerance(mass: float, gravity: np.ndarray, audit: EnergyAudit) -> float:
     """E_tol (J): see the module docstring."""
     gross = audit.actuator_positive - audit.actuator_negative
-    return LEAK_OF_REFERENCE * mass * float(np.linalg.norm(gravity)) + LEAK_OF_ACTUATOR_WORK * gross
+    weight = mass * max(float(np.linalg.norm(gravity)), STANDARD_GRAVITY)
+    return LEAK_OF_REFERENCE * weight + LEAK_OF_ACTUATOR_WORK * gross
 
 
 def replay_ratios(problem: Problem, result: Result) -> tuple[float, float]:

@@ -215,27 +215,45 @@ def _key_height(keys: list[str]) -> float:
 
 def joints_figure(r: Result, linear: set[str], tl: Timeline) -> Figure:
     """q and v of every joint over the knots, and the inputs u (actuators are joints) as steps over
-    the intervals; a joint's colour is the same in every panel."""
+    the intervals; a joint's colour is the same in every panel (a free flyer's coordinates and
+    velocities, ``root_joint.x`` … ``root_joint.qw`` and ``root_joint.vx`` … ``root_joint.wz``, each
+    their own)."""
     panels = 3 if r.actuator_names else 2
     fig = _figure(2.3 * panels)
     axes = fig.subplots(panels, 1, sharex=True)
-    units = {name: ("m", "m/s", "N") if name in linear else ("rad", "rad/s", "N m") for name in r.joint_names}
+    rows = [r.joint_names, r.velocity_names, r.actuator_names]
+    units = [{name: _unit(name, linear, k) for name in names} for k, names in enumerate(rows)]
+    names = list(dict.fromkeys([*r.joint_names, *r.velocity_names]))
     style = {
         name: {"color": f"C{j % 10}", "linestyle": LINESTYLES[j // 10 % len(LINESTYLES)], "linewidth": 1.5}
-        for j, name in enumerate(r.joint_names)
+        for j, name in enumerate(names)
     }
     for j, name in enumerate(r.joint_names):
-        axes[0].plot(r.t, r.q[j], label=f"{name} ({units[name][0]})", **MARKERS, **style[name])
-        axes[1].plot(r.t, r.v[j], label=f"{name} ({units[name][1]})", **MARKERS, **style[name])
+        axes[0].plot(r.t, r.q[j], label=f"{name} ({units[0][name]})", **MARKERS, **style[name])
+    for j, name in enumerate(r.velocity_names):
+        axes[1].plot(r.t, r.v[j], label=f"{name} ({units[1][name]})", **MARKERS, **style[name])
     for i, name in enumerate(r.actuator_names):
-        axes[2].stairs(r.u[i], r.t, baseline=None, zorder=2, label=f"{name} ({units[name][2]})", **style[name])
+        axes[2].stairs(r.u[i], r.t, baseline=None, zorder=2, label=f"{name} ({units[2][name]})", **style[name])
     for k, (ax, label) in enumerate(zip(axes, ["position q", "velocity v", "input u"])):
-        names = r.actuator_names if k == 2 else r.joint_names
-        ax.set_ylabel(f"{label} ({', '.join(dict.fromkeys(units[n][k] for n in names))})")
+        ax.set_ylabel(f"{label} ({', '.join(dict.fromkeys(units[k].values()))})")
         _decorate(ax, tl)
     axes[0].set_title(f"{r.problem}: joint trajectories (u per interval)", loc="left")
     axes[-1].set_xlabel("time (s)")
     return fig
+
+
+# The unit of a free flyer's coordinate or velocity by its suffix (``root_joint.qw``): position,
+# quaternion (no unit), linear and angular velocity.
+_SUFFIX_UNITS = {**dict.fromkeys("xyz", "m"), **dict.fromkeys(("qx", "qy", "qz", "qw"), "1"),
+                 **dict.fromkeys(("vx", "vy", "vz"), "m/s"), **dict.fromkeys(("wx", "wy", "wz"), "rad/s")}
+
+
+def _unit(name: str, linear: set[str], block: int) -> str:
+    """Unit of row ``name`` of q (block 0), v (1) or u (2): a prismatic joint's m, m/s, N, any
+    other one-DOF joint's rad, rad/s, N m, a free flyer's by the suffix of its name."""
+    if name not in linear and "." in name and name.rsplit(".", 1)[1] in _SUFFIX_UNITS:
+        return _SUFFIX_UNITS[name.rsplit(".", 1)[1]]
+    return ("m", "m/s", "N")[block] if name in linear else ("rad", "rad/s", "N m")[block]
 
 
 def forces_figure(r: Result, tl: Timeline) -> Figure:

@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from cto.complementarity import FORMS, Form
+from cto.configuration import resolve_q, resolve_v
 from cto.constraints.base import CONSTRAINTS, ConstraintBuild  # the package import registers every kind
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams
 from cto.contacts.conditions import CONDITIONS, Condition
@@ -99,9 +100,14 @@ def compile_problem(pf: ProblemFile) -> Problem:
     spec = pf.spec
     root = pf.where()
     try:
-        robot = Robot(spec.robot.urdf)
+        robot = Robot(spec.robot.urdf, spec.robot.floating_base)
     except RobotError as e:
         raise root.key("robot").key("urdf").error(str(e)) from None
+    if not robot.joints:
+        raise root.key("robot").key("urdf").error(
+            f"{robot.urdf.name}: no joint moves the robot; a single rigid body moves on a floating base "
+            "(robot.floating_base: true)"
+        )
     joints = robot.joint_names
 
     actuators = spec.robot.actuators
@@ -109,6 +115,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     for i, a in enumerate(actuators):
         if a.joint not in joints:
             raise at.index(i).key("joint").error(not_one_of_message(a.joint, "joint", joints, robot.name))
+        _one_dof(robot, a.joint, at.index(i).key("joint"), "an actuator drives")
     _unique([a.joint for a in actuators], at, "actuated joint")
 
     surfaces = _surfaces(spec.environment.surfaces, robot, root.key("environment").key("surfaces"))
@@ -140,8 +147,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     names = ([a.joint for a in actuators], [c.name for c in spec.contacts])
     ctx = Context(robot, *names, spec.horizon.steps, spec.environment.gravity)
     limits = _limits(spec, robot, ctx, root.key("joint_limits"))
-    for which in ("initial", "final"):
-        _check_state(getattr(spec, which), robot, limits, root.key(which))
+    initial, final = (_state(getattr(spec, which), robot, limits, root.key(which)) for which in ("initial", "final"))
 
     try:
         form = FORMS.get(spec.complementarity.form)
@@ -180,8 +186,8 @@ def compile_problem(pf: ProblemFile) -> Problem:
         constraints=constraints,
         form=form,
         schedule=tuple(float(s) for s in schedule),
-        initial=spec.initial,
-        final=spec.final,
+        initial=initial,
+        final=final,
         guess=guess,
         ipopt=dict(spec.solver.ipopt),
     )
@@ -241,6 +247,7 @@ def _limits(spec: Any, robot: Robot, ctx: Context, where: Where) -> tuple[JointL
         j = robot.joints[robot.joint_index[name]]
         lo, hi = js.override.get(name, (j.lower, j.upper))
         at = where.key("override").key(name) if name in js.override else where.key("joints")
+        _one_dof(robot, name, at, "a joint limit bounds")
         if not (np.isfinite(lo) and np.isfinite(hi)):
             raise at.error(f"joint {name!r} has no finite limits in the URDF; give them under joint_limits.override")
         if lo >= hi:
@@ -249,12 +256,21 @@ def _limits(spec: Any, robot: Robot, ctx: Context, where: Where) -> tuple[JointL
     return tuple(limits)
 
 
-def _check_state(state: StateSpec, robot: Robot, limits: tuple[JointLimit, ...], where: Where) -> None:
-    check_joints(state.q, robot.joint_names, where.key("q"))
-    check_joints(state.v, robot.joint_names, where.key("v"))
+def _one_dof(robot: Robot, name: str, where: Where, what: str) -> None:
+    """``name`` (a joint of ``robot``) is a one-DOF joint, the only kind ``what``."""
+    j = robot.joints[robot.joint_index[name]]
+    if not j.one_dof:
+        raise where.error(f"{name!r} is a {j.kind} joint ({j.nv} velocities); {what} one-DOF joints only")
+
+
+def _state(state: StateSpec, robot: Robot, limits: tuple[JointLimit, ...], where: Where) -> StateSpec:
+    """``state`` with its q in numbers by coordinate name (:func:`cto.configuration.resolve_q`)."""
+    q = resolve_q(robot, state.q, where.key("q"))
+    v = resolve_v(robot, state.v, where.key("v"))
     for lim in limits:
-        if lim.joint in state.q and not lim.lower <= state.q[lim.joint] <= lim.upper:
+        if lim.joint in q and not lim.lower <= q[lim.joint] <= lim.upper:
             raise where.key("q").key(lim.joint).error(
-                f"impossible bounds: {state.q[lim.joint]:g} lies outside the joint limits [{lim.lower:g}, {lim.upper:g}]"
+                f"impossible bounds: {q[lim.joint]:g} lies outside the joint limits [{lim.lower:g}, {lim.upper:g}]"
             )
+    return StateSpec(q=q, v=v)
 

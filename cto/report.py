@@ -41,7 +41,7 @@ MODE_STYLE = {
 def problem_summary(problem: Problem, nlp: Nlp) -> Table:
     t = Table(title=f"problem {problem.name}", show_header=False, title_justify="left")
     robot = problem.robot
-    t.add_row("robot", f"{robot.name}: {robot.nq} DOF, {robot.total_mass:g} kg, actuated: {', '.join(problem.actuator_names) or '-'}")
+    t.add_row("robot", f"{robot.name}: {robot.nv} DOF{' (floating base)' if robot.floating_base else ''}, {robot.total_mass:g} kg, actuated: {', '.join(problem.actuator_names) or '-'}")
     t.add_row("contacts", ", ".join(f"{c.spec.name}→{c.surface.name} (μ {c.spec.friction:g})" for c in problem.contacts) or "-")
     t.add_row("joint limits", ", ".join(f"{lim.joint} [{lim.lower:g}, {lim.upper:g}]" for lim in problem.limits) or "-")
     t.add_row("horizon", f"{problem.steps} steps, time step: {problem.time_step[0].params.__name__.removesuffix('Params')}")

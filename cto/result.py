@@ -78,7 +78,14 @@ class Residuals:
 
 @dataclass
 class Result:
-    """A trajectory of one problem. See the module docstring for the array conventions."""
+    """A trajectory of one problem. See the module docstring for the array conventions.
+
+    ``joint_names`` name q's rows (the robot's coordinate names: its joints when every joint
+    has one degree of freedom, ``root_joint.x`` … ``root_joint.qw`` for a floating base) and
+    ``velocity_names`` v's (``root_joint.vx`` … ``root_joint.wz``; the same as ``joint_names``
+    in files written before floating bases). ``floating_base``: the robot was loaded with
+    one (``Robot(urdf, floating_base=True)``), so a reader can rebuild it from the URDF.
+    """
 
     problem: str
     status: str
@@ -87,8 +94,8 @@ class Result:
     contact_names: list[str]
     limit_names: list[str]
     t: np.ndarray  # (N+1,) s
-    q: np.ndarray  # (nq, N+1)
-    v: np.ndarray  # (nv, N+1)
+    q: np.ndarray  # (nq, N+1), rows joint_names
+    v: np.ndarray  # (nv, N+1), rows velocity_names
     u: np.ndarray  # (nu, N)
     normal_force: np.ndarray  # (nc, N) N
     tangent_force: np.ndarray  # (nc, m, N) N, f_t in the friction model's tangent basis (planar: λ⁺ − λ⁻ along t)
@@ -113,8 +120,12 @@ class Result:
     # (nc, 3, N+1) m/s, the relative tangential velocity in world coordinates; empty in files
     # written before it was stored
     slip_velocity: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    velocity_names: list[str] = field(default_factory=list)
+    floating_base: bool = False
 
     def __post_init__(self) -> None:
+        if not self.velocity_names:
+            self.velocity_names = list(self.joint_names)
         # a planar result may give slip and tangential force without their basis axis (nc, K)
         for name in ("slip", "tangent_force"):
             a = np.asarray(getattr(self, name))
@@ -134,7 +145,12 @@ class Result:
         return sum(s.iterations for s in self.stages)
 
     def joint(self, name: str) -> int:
+        """The row of q of coordinate ``name``."""
         return self.joint_names.index(name)
+
+    def velocity(self, name: str) -> int:
+        """The row of v of velocity ``name``."""
+        return self.velocity_names.index(name)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-able data (arrays as nested lists)."""

@@ -130,6 +130,12 @@ class Joint:
     def one_dof(self) -> bool:
         return self.nv == 1
 
+    @property
+    def rotation_slice(self) -> slice | None:
+        """The q rows of the joint's unit quaternion (qx, qy, qz, qw): a free flyer's or spherical
+        joint's last four coordinates; None for a one-DOF joint."""
+        return None if self.one_dof else slice(self.idx_q + self.nq - 4, self.idx_q + self.nq)
+
 
 @dataclass(frozen=True)
 class Link:
@@ -173,6 +179,11 @@ class Robot:
     @property
     def nv(self) -> int:
         return sum(j.nv for j in self.joints)
+
+    @property
+    def vector_space(self) -> bool:
+        """Every joint has one degree of freedom: q and v have the same rows, q ⊕ dv = q + dv."""
+        return all(j.one_dof for j in self.joints)
 
     @property
     def joint_names(self) -> list[str]:
@@ -313,6 +324,8 @@ class Robot:
         """q ⊕ dv (nq,): pinocchio's ``integrate`` (the exponential maps of SE(3) and SO(3) for free
         flyers and spherical joints); a one-DOF coordinate is a sum, a continuous angle unwrapped.
         The numeric twin of :func:`cto.symbolic.integrate`."""
+        if self.vector_space:
+            return q + dv
         out = self.from_pinocchio_q(pin.integrate(self.model, self.to_pinocchio_q(q), dv))
         for j in self.joints:
             if j.one_dof:
@@ -324,10 +337,21 @@ class Robot:
         the local rotation vector of a spherical joint, angle ≤ π); q1 − q0 for a one-DOF
         coordinate, a continuous angle unwrapped. Needs unit quaternions (pinocchio's contract).
         The numeric twin of :func:`cto.symbolic.difference`."""
+        if self.vector_space:
+            return q1 - q0
         out = pin.difference(self.model, self.to_pinocchio_q(q0), self.to_pinocchio_q(q1))
         for j in self.joints:
             if j.one_dof:
                 out[j.v_slice] = q1[j.q_slice] - q0[j.q_slice]
+        return out
+
+    def normalize(self, q: np.ndarray) -> np.ndarray:
+        """q (nq,) or (nq, K) with every quaternion scaled to unit length (a copy), e.g. after a
+        linear interpolation of configurations."""
+        out = np.array(q, dtype=float)
+        for j in self.joints:
+            if j.rotation_slice is not None:
+                out[j.rotation_slice] /= np.linalg.norm(out[j.rotation_slice], axis=0)
         return out
 
     def centre_of_mass(self, q: np.ndarray) -> np.ndarray:

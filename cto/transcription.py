@@ -22,14 +22,17 @@ from typing import Any, TypeVar
 import casadi as ca
 import numpy as np
 
+from cto.configuration import rotations
 from cto.contacts.base import ContactFrame
 from cto.contacts.conditions import NormalStep
 from cto.errors import CtoError, SpecError
 from cto.friction import Pair
 from cto.nlp import Layout, Nlp, Vars
 from cto.problem import Problem
+from cto.robot import Robot
 from cto.spec.parse import Where
 from cto.symbolic import Kinematics, integrate, rnea
+from cto.symbolic.configuration import coordinate_residuals
 
 T = TypeVar("T")
 
@@ -38,7 +41,7 @@ def transcribe(problem: Problem) -> Nlp:
     """Build the NLP of ``problem`` (decision variables, objective, constraints, bounds, guess)."""
     start = time.perf_counter()
     robot, N = problem.robot, problem.steps
-    n, nu, nc, nl = robot.nv, len(problem.actuators), len(problem.contacts), len(problem.limits)
+    nu, nc, nl = len(problem.actuators), len(problem.contacts), len(problem.limits)
     force_scale = robot.total_mass * max(float(np.linalg.norm(problem.gravity)), 9.81)
     model = problem.friction
 
@@ -46,8 +49,8 @@ def transcribe(problem: Problem) -> Nlp:
     ts_kind, ts_params = problem.time_step
     grid = ts_kind.build(layout, N, ts_params)
     h_nominal = float(np.mean(grid.guess))
-    q = layout.add("q", n, N + 1)
-    v = layout.add("v", n, N + 1)
+    q = layout.add("q", robot.nq, N + 1)
+    v = layout.add("v", robot.nv, N + 1)
     effort = np.array([a.effort for a in problem.actuators])
     u = layout.add("u", nu, N, lower=-effort[:, None], upper=effort[:, None], scale=effort)
     cvars = {}
@@ -73,7 +76,7 @@ def transcribe(problem: Problem) -> Nlp:
     comp = problem.form.rows(scaled_alpha, scaled_H, p)
 
     x_vars = Vars(
-        q, v, u, grid.h, cvars, normal_velocity, contact_position, robot.joint_names, problem.actuator_names, problem.contact_names,
+        q, v, u, grid.h, cvars, normal_velocity, contact_position, robot.coordinate_names, problem.actuator_names, problem.contact_names,
         layout, robot, problem.gravity, contacts=problem.contacts, friction=model,
     )
     root = problem.file.where()
@@ -93,6 +96,7 @@ def transcribe(problem: Problem) -> Nlp:
         (comp.g, comp.lbg, comp.ubg),
         (phi0, 0.0, np.inf),
         (grid.g, grid.lbg, grid.ubg),
+        _boundary_rows(problem, q),
         *[(r.g, r.lbg, r.ubg) for r in constraint_rows],
         *[(r.g, r.lbg, r.ubg) for r in cost_rows],
     ]
@@ -146,7 +150,9 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     interval's end, as a CasADi Function."""
     robot, model = problem.robot, problem.friction
     n, nu, nl = robot.nv, len(problem.actuators), len(problem.limits)
-    qp, vp, qk, vk = (ca.SX.sym(s, n) for s in ("q_prev", "v_prev", "q", "v"))
+    sizes = {"q_prev": robot.nq, "v_prev": n, "q": robot.nq, "v": n}
+    qp, vp, qk, vk = (ca.SX.sym(s, size) for s, size in sizes.items())
+    plus = lambda q, dv: integrate(q, dv, robot)  # q ⊕ dv of this robot
     uk = ca.SX.sym("u", nu)
     hk = ca.SX.sym("h")
     cv = _contact_symbols(problem)
@@ -157,13 +163,13 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     w = ca.SX.sym("w", n)
     w_of_step = problem.integrator.step_velocity(vp, vk)
     delta = hk * w
-    q_eval, v_eval = problem.integrator.evaluation(qp, vp, qk, vk, hk, integrate)
+    q_eval, v_eval = problem.integrator.evaluation(qp, vp, qk, vk, hk, plus)
     condition = problem.condition
     kin = Kinematics(robot, qk, w)
     kin_prev = Kinematics(robot, qp, ca.SX.zeros(n))
     # J_n at the midpoint: a velocity symbol of its own, so the gradient does not differentiate q_m(w)
     w_mid = ca.SX.sym("w_mid", n)
-    kin_mid = Kinematics(robot, integrate(qp, 0.5 * delta), w_mid) if condition.needs_midpoint else None
+    kin_mid = Kinematics(robot, plus(qp, 0.5 * delta), w_mid) if condition.needs_midpoint else None
     tau_contact = ca.SX.zeros(n)
     normal_velocity, position = [], []
     pairs: list[Pair] = []
@@ -188,17 +194,17 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         pairs += model.pairs(slip, x_i, c.spec.friction, condition.gap(step))
     tau_limits = ca.SX.zeros(n)
     for i, lim in enumerate(problem.limits):
-        j = robot.joint_index[lim.joint]
-        tau_limits[j] += lo[i] - hi[i]
+        j = robot.joints[robot.joint_index[lim.joint]]  # one-DOF: one coordinate, one velocity
+        tau_limits[j.idx_v] += lo[i] - hi[i]
         pairs += [
-            Pair("lower", qk[j] - lim.lower, lo[i], ("position", "force")),
-            Pair("upper", lim.upper - qk[j], hi[i], ("position", "force")),
+            Pair("lower", qk[j.idx_q] - lim.lower, lo[i], ("position", "force")),
+            Pair("upper", lim.upper - qk[j.idx_q], hi[i], ("position", "force")),
         ]
 
     B = ca.DM(robot.actuation_matrix(problem.actuator_names))
     kin_eval = Kinematics(robot, q_eval, v_eval)
     momentum = hk * (rnea(kin_eval, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits)
-    integ = qk - integrate(qp, hk * w)
+    integ = qk - plus(qp, hk * w)
     G = ca.vertcat(*[pr.G for pr in pairs]) if pairs else ca.SX(0, 1)
     H = ca.vertcat(*[pr.H for pr in pairs]) if pairs else ca.SX(0, 1)
     unit_scale = {"distance": 0.1, "force": force_scale, "speed": 1.0, "position": 1.0}
@@ -288,16 +294,41 @@ def _outputs_function(problem: Problem) -> ca.Function:
 
 
 def _boundary_bounds(problem: Problem, layout: Layout) -> None:
-    """Initial and final states given in the file are fixed through variable bounds."""
-    N, names = problem.steps, problem.robot.joint_names
+    """Initial and final states given in the file are fixed through variable bounds, except a
+    final quaternion (:func:`_boundary_rows`)."""
+    N, robot = problem.steps, problem.robot
+    index = {"q": robot.coordinate_index, "v": robot.velocity_index}
     for block in ("q", "v"):
         b = layout.blocks[block]
         lower = np.full((b.rows, b.cols), -np.inf)
         upper = np.full((b.rows, b.cols), np.inf)
         for state, k in ((problem.initial, 0), (problem.final, N)):
-            for joint, value in getattr(state, block).items():
-                lower[names.index(joint), k] = upper[names.index(joint), k] = value
+            for name, value in getattr(state, block).items():
+                if k == N and block == "q" and name in _rotation_coordinates(robot):
+                    continue
+                lower[index[block][name], k] = upper[index[block][name], k] = value
         layout.set_bounds(block, lower, upper)
+
+
+def _rotation_coordinates(robot: Robot) -> set[str]:
+    return {name for _, names in rotations(robot) for name in names}
+
+
+def _boundary_rows(problem: Problem, q: ca.SX) -> tuple[ca.SX, np.ndarray, np.ndarray]:
+    """Rows of the boundary quaternions (none for a robot of one-DOF joints). A final one is held
+    by its rotation vector (:func:`cto.symbolic.configuration.coordinate_residuals`): bounds on its
+    four components would be four rows on three degrees of freedom, since every knot after the
+    first inherits |q| = 1 from the integrate rows. An initial one left free needs |q|² = 1."""
+    robot = problem.robot
+    rotation = _rotation_coordinates(robot)
+    final = {name: value for name, value in problem.final.q.items() if name in rotation}
+    exprs, values = coordinate_residuals(robot, q[:, -1], final)
+    for joint, names in rotations(robot):
+        if names[0] not in problem.initial.q:
+            exprs.append(ca.sumsqr(q[joint.rotation_slice, 0]))
+            values.append(1.0)
+    g = ca.vertcat(*exprs) if exprs else ca.SX(0, 1)
+    return g, np.array(values), np.array(values)
 
 
 def _at(where: Where, build: Callable[..., T], *args: Any) -> T:
@@ -316,13 +347,14 @@ def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray) -> np.
     kind, params = problem.guess
     where = problem.file.where().key("initial_guess")
     given = GuessInput(
-        joint_names=problem.robot.joint_names,
+        joint_names=problem.robot.coordinate_names,
         actuator_names=problem.actuator_names,
         contact_names=problem.contact_names,
         steps=problem.steps,
         h=h_guess,
         initial=problem.initial,
         final=problem.final,
+        robot=problem.robot,
     )
     values = _at(where, kind.build, given, params)  # e.g. a result file that does not fit
     for var in problem.friction.variables:  # a result holds a variable's entries stacked

@@ -93,8 +93,8 @@ class ContactState:
 class Interval:
     """The generalized forces and contact quantities of interval k (ending at knot k), numeric.
 
-    w, delta: the step velocity and displacement Δ = h w (nv,). q_eval, v_eval: where eq. (7)'s
-    inverse dynamics are evaluated (nv,). normal, tangential: (nc, nv) generalized force of each
+    w, delta: the step velocity and displacement Δ = h w (nv,). q_eval (nq,), v_eval (nv,): where
+    eq. (7)'s inverse dynamics are evaluated. normal, tangential: (nc, nv) generalized force of each
     contact's normal force (λ_n j̄) and friction (J_relᵀ f_t); limits (nv,) that of the joint
     stops (lower minus upper). gap: (nc,) the condition's G. phi: (nc,) φ(q_k) (m).
     slip: (nc, m) the slip coordinates t_a·J_rel w (m/s) in the friction model's basis.
@@ -114,18 +114,18 @@ class Interval:
 
 def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
     """Interval k ≥ 1 of ``result`` under its problem's integrator and contact condition."""
-    problem = m.problem
-    nc, nv = len(problem.contacts), problem.robot.nv
+    problem, robot = m.problem, m.problem.robot
+    nc, nv = len(problem.contacts), robot.nv
     q_prev, q, v_prev, v = result.q[:, k - 1], result.q[:, k], result.v[:, k - 1], result.v[:, k]
     h = float(result.h[k - 1])
     w = problem.integrator.step_velocity(v_prev, v)
     delta = h * w
-    q_eval, v_eval = problem.integrator.evaluation(q_prev, v_prev, q, v, h, np.add)
+    q_eval, v_eval = problem.integrator.evaluation(q_prev, v_prev, q, v, h, robot.integrate)
     m.at(q_prev)
     phi_prev = np.array([m.contact(i).phi for i in range(nc)])
     jn_mid = [None] * nc
     if problem.condition.needs_midpoint:
-        m.at(q_prev + 0.5 * delta)
+        m.at(robot.integrate(q_prev, 0.5 * delta))
         jn_mid = [m.contact(i).jn for i in range(nc)]
     m.at(q)
     model = problem.friction
@@ -142,7 +142,7 @@ def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
         gap[i] = problem.condition.gap(step)
         slip[i] = model.slip(s.normal, s.tangent_hint, s.J @ w)
     limits = np.zeros(nv)
-    rows = [problem.robot.joint_index[lim.joint] for lim in problem.limits]
+    rows = [robot.joints[robot.joint_index[lim.joint]].idx_v for lim in problem.limits]
     np.add.at(limits, rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
     return Interval(w, delta, q_eval, v_eval, normal, tangential, limits, gap, phi, slip)
 
@@ -158,7 +158,10 @@ def contact_variables(problem: Problem, result: Result, i: int) -> dict[str, np.
 
 
 def verify(problem: Problem, result: Result, bounds_violation: float) -> Residuals:
-    """Residuals of eq. (7) and of every complementarity pair; ``bounds_violation`` is passed through."""
+    """Residuals of eq. (7) and of every complementarity pair; ``bounds_violation`` is passed through.
+    The position rows are q_k ⊖ q_{k−1} − Δ (nv,: m or rad, a quaternion's error as a rotation
+    angle), the momentum rows as the transcription's; the length of every quaternion must be 1
+    (counted with the position rows)."""
     m = PinocchioModel(problem)
     robot = problem.robot
     N, nc = result.N, len(problem.contacts)
@@ -175,8 +178,12 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
         tau = pin.rnea(m.model, m.data, m.qp, iv.v_eval, a)
         tau_c = np.sum(iv.normal + iv.tangential, axis=0)
         momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - iv.limits)
-        position = result.q[:, k] - result.q[:, k - 1] - iv.delta
+        position = robot.difference(result.q[:, k - 1], result.q[:, k]) - iv.delta  # q_k ⊖ q_{k−1} − Δ (nv,)
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
+    for j in robot.joints:  # every configuration is one: unit quaternions
+        if j.rotation_slice is not None:
+            norm = np.linalg.norm(result.q[j.rotation_slice], axis=0)
+            worst_dyn = max(worst_dyn, float(np.max(np.abs(norm - 1.0))))
     m.at(result.q[:, 0])
     phi0 = np.array([m.contact(i).phi for i in range(nc)])
 
@@ -184,7 +191,7 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     for i, c in enumerate(problem.contacts):
         pairs += problem.friction.numeric_pairs(slip[i], contact_variables(problem, result, i), c.spec.friction, gap[i])
     for i, lim in enumerate(problem.limits):
-        qj = result.q[robot.joint_index[lim.joint], 1:]
+        qj = result.q[robot.coordinate_index[lim.joint], 1:]
         pairs += [(qj - lim.lower, result.limit_lower[i]), (lim.upper - qj, result.limit_upper[i])]
     G = np.concatenate([g for g, _ in pairs]) if pairs else np.zeros(0)
     H = np.concatenate([hh for _, hh in pairs]) if pairs else np.zeros(0)

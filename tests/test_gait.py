@@ -123,8 +123,9 @@ def test_walker_urdf_is_p3(walker: Robot) -> None:
 
 @pytest.mark.parametrize("urdf", URDFS, ids=[p.stem for p in URDFS])
 def test_com_matches_pinocchio(urdf: Path) -> None:
-    """make_com is pinocchio's centerOfMass and vcom at seeded random states."""
-    robot = Robot(urdf)
+    """make_com is pinocchio's centerOfMass and vcom at seeded random states (a URDF without joints,
+    a single body, on a floating base)."""
+    robot = Robot(urdf, floating_base="<joint" not in urdf.read_text())
     com = make_com(robot)
     rng = np.random.default_rng(5)
     for _ in range(20):

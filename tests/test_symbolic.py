@@ -25,7 +25,8 @@ from cto.symbolic.kinematics import Kinematics
 
 TESTS = Path(__file__).resolve().parent
 MIXED = TESTS / "data" / "mixed_joints.urdf"
-URDFS = [*sorted((TESTS.parent / "robots").glob("*.urdf")), MIXED]
+# robots with joints (a single body such as free_box.urdf moves on a free flyer: tests/test_freeflyer.py)
+URDFS = [*sorted(p for p in (TESTS.parent / "robots").glob("*.urdf") if "<joint" in p.read_text()), MIXED]
 N_STATES = 25
 ATOL = 1e-9
 GRAVITIES = {"default": np.array([0.0, 0.0, -9.81]), "tilted": np.array([1.3, -0.8, -9.5])}

@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
-from cto.kinds import Context, Kind
+from cto.kinds import Context, Kind, row_word
 from cto.nlp import Vars
 from cto.registry import unknown_name_message
 from cto.robot import Robot
@@ -30,10 +30,14 @@ class JointVelocityParams:
 
 
 def urdf_velocity_limits(robot: Robot) -> dict[str, float]:
-    """{joint: v̄} for every joint whose URDF velocity limit is finite and positive."""
+    """{joint: v̄} for every one-DOF joint whose URDF velocity limit is finite and positive (a
+    free flyer has none)."""
     m = robot.model
     out = {}
-    for i, name in enumerate(robot.joint_names):
+    for i, j in enumerate(robot.joints):
+        if not j.one_dof:
+            continue
+        name = j.name
         limit = float(m.velocityLimit[m.idx_vs[i + 1]])
         if np.isfinite(limit) and limit > 0:
             out[name] = limit
@@ -51,7 +55,7 @@ def bounds(p: JointVelocityParams, robot: Robot) -> dict[str, float]:
 def joint_velocity(x: Vars, p: JointVelocityParams) -> ConstraintRows:
     """Rows v_j,k for each bounded joint j (outer) and knot k = 0..N (inner), −v̄_j ≤ v_j,k ≤ v̄_j."""
     limits = bounds(p, x.robot)
-    rows = [ca.transpose(x.v[x.joint(name), :]) for name in limits]
+    rows = [ca.transpose(x.v[x.velocity(name), :]) for name in limits]
     upper = np.repeat(np.array(list(limits.values())), x.N + 1)
     return ConstraintRows(ca.vertcat(*rows), -upper, upper)
 
@@ -66,8 +70,9 @@ def validate(p: JointVelocityParams, ctx: Context, where: Where) -> None:
         if not p.limits:
             raise where.key("limits").error("must not be empty")
         for name in p.limits:
-            if name not in robot.joint_names:
-                raise where.key("limits").key(name).error(unknown_name_message("joint", name, robot.joint_names))
+            if name not in robot.velocity_index:
+                what = row_word(robot, "v")
+                raise where.key("limits").key(name).error(unknown_name_message(what, name, robot.velocity_names))
         return
     urdf = urdf_velocity_limits(robot)
     for i, name in enumerate(p.joints or ()):

@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
-from cto.kinds import Context, Kind
+from cto.kinds import Context, Kind, row_word
 from cto.nlp import Vars
 from cto.registry import not_one_of_message
 from cto.spec.parse import Where
@@ -46,8 +46,9 @@ def stride(x: Vars, p: StrideParams) -> ConstraintRows:
 def validate(p: StrideParams, ctx: Context, where: Where) -> None:
     if (p.joint is not None) == p.com:
         raise where.error("give exactly one of 'joint' (a coordinate) and 'com: true' (the centre of mass)")
-    if p.joint is not None and p.joint not in ctx.robot.joint_names:
-        raise where.key("joint").error(not_one_of_message(p.joint, "joint", ctx.robot.joint_names))
+    robot = ctx.robot
+    if p.joint is not None and p.joint not in robot.coordinate_index:
+        raise where.key("joint").error(not_one_of_message(p.joint, row_word(robot, "q"), robot.coordinate_names))
     if p.max is not None and p.max < p.min:
         raise where.key("max").error(f"impossible bounds: max {p.max:g} < min {p.min:g}")
 

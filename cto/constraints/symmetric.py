@@ -3,7 +3,13 @@
 q_N = P q_0 and v_N = P v_0 on every coordinate not excluded, where P (n, n) is a signed
 permutation, (P x)_i = s_i x_σ(i): σ swaps the joints of each declared pair (left ↔ right) and
 fixes the others, s_i = −1 for the joints in ``flip``. P must be an involution (P P = I: a half
-gait mirrored twice is the full gait), so a pair's joints flip together or not at all.
+gait mirrored twice is the full gait), so a pair's joints flip together or not at all. On a
+floating base q and v have their own names (``root_joint.y``, ``root_joint.vy``) and so their
+own P: a name in ``flip`` or ``pairs`` acts on the block it names. The mirror about the x–z
+plane flips y, qx, qz of the base's pose (R ↦ S R S with S = diag(1, −1, 1) takes the
+quaternion (qx, qy, qz, qw) to (−qx, qy, −qz, qw)) and vy, wx, wz of its twist. A quaternion,
+mapped onto itself by P, is mirrored through difference: the rotation vector from P q_0 to q_N
+(3 rows, rad) is 0, whichever sign either quaternion has.
 Coordinates that advance over a step (base x position) are ``exclude``d; their advance is the
 ``stride`` kind's job. Eq. (39) states this on the CoM and pitch; on a planar floating base with
 identical legs from one hip point it is the same condition written on the base coordinates.
@@ -11,15 +17,17 @@ identical legs from one hip point it is the same condition written on the base c
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows, equal
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind, check_coordinates, check_joints, check_velocities
 from cto.nlp import Vars
-from cto.spec.parse import Where, check
+from cto.robot import Robot
+from cto.spec.parse import Where
+from cto.symbolic.lie import so3_difference
 
 
 @dataclass(frozen=True)
@@ -45,22 +53,30 @@ class Excluded:
 
 @dataclass(frozen=True, kw_only=True)
 class SymmetricParams:
-    """``pairs``: joints swapped by the mirror; ``flip``: joints whose sign it changes."""
+    """``pairs``: joints swapped by the mirror; ``flip``: joints whose sign it changes (a single
+    floating body's mirror is flips alone)."""
 
-    pairs: tuple[tuple[str, str], ...] = field(metadata=check(non_empty=True))
+    pairs: tuple[tuple[str, str], ...] = ()
     flip: tuple[str, ...] = ()
     exclude: Excluded = Excluded()
 
 
 def mirror_map(
-    joint_names: list[str], pairs: tuple[tuple[str, str], ...], flip: tuple[str, ...], where: Where
+    joint_names: list[str], pairs: tuple[tuple[str, str], ...], flip: tuple[str, ...], where: Where,
+    others: list[str] | None = None,
 ) -> Mirror:
-    """P of ``pairs`` and ``flip``; a joint named twice, or P P ≠ I, is a SpecError at its key."""
+    """P of ``pairs`` and ``flip`` on the rows ``joint_names``; a joint named twice, or P P ≠ I,
+    is a SpecError at its key. ``others``: the names of the other block (v's, when these are
+    q's); a pair or flip of those names alone is that block's and left out here."""
     n = len(joint_names)
+    mine = set(joint_names)
+    theirs = set(others or ()) - mine
     source = np.arange(n)
     seen: dict[str, str] = {}
     for i, pair in enumerate(pairs):
         at = where.key("pairs").index(i)
+        if all(name in theirs for name in pair):
+            continue
         check_joints(pair, joint_names, at)
         for k, name in enumerate(pair):
             if name in seen:
@@ -68,9 +84,11 @@ def mirror_map(
             seen[name] = at.index(k).key_path
         a, b = (joint_names.index(name) for name in pair)
         source[a], source[b] = b, a
-    check_joints(flip, joint_names, where.key("flip"))
+    check_joints(flip, [*joint_names, *sorted(theirs)], where.key("flip"))
     sign = np.ones(n)
     for k, name in enumerate(flip):
+        if name in theirs:
+            continue
         if sign[joint_names.index(name)] < 0:
             raise where.key("flip").index(k).error(f"{name!r} is listed twice")
         sign[joint_names.index(name)] = -1.0
@@ -85,18 +103,51 @@ def mirror_map(
 
 
 def symmetric(x: Vars, p: SymmetricParams) -> ConstraintRows:
-    mirror = mirror_map(x.joint_names, p.pairs, p.flip, Where("symmetric"))  # validated: cannot raise here
+    q_names, v_names = x.joint_names, x.velocity_names
+    where = Where("symmetric")  # validated: nothing raises here
     exprs: list[ca.SX] = []
-    for block, excluded in ((x.q, p.exclude.q), (x.v, p.exclude.v)):
-        image = mirror.apply(block[:, 0])
-        exprs += [block[i, -1] - image[i] for i, name in enumerate(x.joint_names) if name not in excluded]
+    for block, names, others, excluded in ((x.q, q_names, v_names, p.exclude.q), (x.v, v_names, q_names, p.exclude.v)):
+        image = mirror_map(names, p.pairs, p.flip, where, others).apply(block[:, 0])
+        quaternion = _quaternion_rows(x.robot) if block is x.q else {}
+        for i, name in enumerate(names):
+            if name in excluded:
+                continue
+            if i not in quaternion:
+                exprs.append(block[i, -1] - image[i])
+            elif quaternion[i].start == i:  # its three rows, at its first component
+                rows = quaternion[i]
+                turn = so3_difference(image[rows], block[rows, -1])
+                exprs += [turn[r] for r in range(3)]
     return equal(exprs, [0.0] * len(exprs))
 
 
+def _quaternion_rows(robot: Robot) -> dict[int, slice]:
+    """Each q row of a quaternion → the rows of that quaternion."""
+    return {i: j.rotation_slice for j in robot.joints if j.rotation_slice is not None
+            for i in range(j.rotation_slice.start, j.rotation_slice.stop)}
+
+
 def validate(p: SymmetricParams, ctx: Context, where: Where) -> None:
-    mirror_map(ctx.robot.joint_names, p.pairs, p.flip, where)
-    check_joints(p.exclude.q, ctx.robot.joint_names, where.key("exclude").key("q"))
-    check_joints(p.exclude.v, ctx.robot.joint_names, where.key("exclude").key("v"))
+    robot = ctx.robot
+    if not p.pairs and not p.flip:
+        raise where.error("a symmetric constraint needs 'pairs' (joints the mirror swaps) or 'flip' (signs it changes)")
+    mirror = mirror_map(robot.coordinate_names, p.pairs, p.flip, where, robot.velocity_names)
+    mirror_map(robot.velocity_names, p.pairs, p.flip, where, robot.coordinate_names)
+    check_coordinates(p.exclude.q, robot, where.key("exclude").key("q"))
+    check_velocities(p.exclude.v, robot, where.key("exclude").key("v"))
+    for j in robot.joints:
+        rows = j.rotation_slice
+        if rows is None:
+            continue
+        names = robot.coordinate_names[rows]
+        out = [i for i in range(robot.nq) if not rows.start <= i < rows.stop]
+        if np.any(mirror.matrix[rows][:, out]):
+            raise where.key("pairs").error(f"the mirror must map {', '.join(names)} among themselves: a quaternion stays one")
+        excluded = [n for n in names if n in p.exclude.q]
+        if excluded and len(excluded) < 4:
+            raise where.key("exclude").key("q").error(
+                f"the orientation of {j.name!r} is one rotation: exclude all of {', '.join(names)} or none"
+            )
 
 
 CONSTRAINTS.register("symmetric")(Kind(SymmetricParams, symmetric, validate))

@@ -1,5 +1,7 @@
-"""Waypoint: the state (partial q and v by joint name) at one knot is prescribed, the knot given by
-its index or, on a fixed time grid, by its time."""
+"""Waypoint: the state (partial q by coordinate name or a free flyer's pose, partial v by velocity
+name, as in ``initial``) at one knot is prescribed, the knot given by its index or, on a fixed
+time grid, by its time. A quaternion is held by its rotation vector from the target
+(:func:`cto.symbolic.configuration.coordinate_residuals`)."""
 
 from __future__ import annotations
 
@@ -8,11 +10,14 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from cto.configuration import resolve_q, resolve_v
 from cto.constraints.base import CONSTRAINTS, ConstraintRows, equal
 from cto.errors import CtoError
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind
 from cto.nlp import Vars
+from cto.spec.model import PoseSpec, TwistSpec
 from cto.spec.parse import Where, check
+from cto.symbolic.configuration import coordinate_residuals
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -21,14 +26,16 @@ class WaypointParams:
 
     knot: int | None = field(default=None, metadata=check(minimum=0))
     time: float | None = field(default=None, metadata=check(minimum=0.0))
-    q: dict[str, float] = field(default_factory=dict)
-    v: dict[str, float] = field(default_factory=dict)
+    q: dict[str, float | PoseSpec] = field(default_factory=dict)
+    v: dict[str, float | TwistSpec] = field(default_factory=dict)
 
 
 def waypoint(x: Vars, p: WaypointParams) -> ConstraintRows:
     k = p.knot if p.knot is not None else knot_at(x.h, p.time)
-    exprs = [x.q[x.joint(j), k] for j in p.q] + [x.v[x.joint(j), k] for j in p.v]
-    return equal(exprs, list(p.q.values()) + list(p.v.values()))
+    exprs, targets = coordinate_residuals(x.robot, x.q[:, k], resolve_q(x.robot, p.q, Where("waypoint")))
+    v = resolve_v(x.robot, p.v, Where("waypoint"))
+    exprs += [x.v[x.velocity(j), k] for j in v]
+    return equal(exprs, targets + list(v.values()))
 
 
 def knot_at(h: ca.SX, time: float) -> int:
@@ -49,8 +56,8 @@ def validate(p: WaypointParams, ctx: Context, where: Where) -> None:
         raise where.error("a waypoint needs exactly one of 'knot' and 'time'")
     if p.knot is not None and p.knot > ctx.steps:
         raise where.key("knot").error(f"must be ≤ the number of steps ({ctx.steps}), got {p.knot}")
-    check_joints(p.q, ctx.robot.joint_names, where.key("q"))
-    check_joints(p.v, ctx.robot.joint_names, where.key("v"))
+    resolve_q(ctx.robot, p.q, where.key("q"))
+    resolve_v(ctx.robot, p.v, where.key("v"))
 
 
 CONSTRAINTS.register("waypoint")(Kind(WaypointParams, waypoint, validate))

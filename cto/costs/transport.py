@@ -26,7 +26,7 @@ import numpy as np
 from cto.constraints.base import equal
 from cto.costs.base import COSTS, CostParams, CostTerm
 from cto.errors import CtoError
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind, check_joints, row_word
 from cto.nlp import Vars
 from cto.registry import not_one_of_message
 from cto.spec.parse import Where
@@ -48,7 +48,7 @@ def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
     if gravity == 0.0:
         raise CtoError("cost_of_transport divides by m g d: it needs gravity")
     cols = list(range(len(x.actuator_names))) if p.joints is None else [x.actuator_names.index(j) for j in p.joints]
-    joints = [x.joint(x.actuator_names[c]) for c in cols]
+    joints = [x.velocity(x.actuator_names[c]) for c in cols]
     power = x.v[joints, 1:] * x.u[cols, :]  # (n_joints, N), W
     scale = x.layout.blocks["u"].scale[cols]  # N m, times 1 rad/s
     scope = f"{p.name}." if p.name else ""  # a named entry's variables are its own: two terms never clash
@@ -75,8 +75,9 @@ def validate(p: TransportParams, ctx: Context, where: Where) -> None:
         raise where.error("cost_of_transport divides by m g d: it needs gravity (environment.gravity is zero)")
     if p.joints is not None:
         check_joints(p.joints, ctx.actuators, where.key("joints"), "actuated joint")
-    if p.distance not in ctx.robot.joint_names:
-        raise where.key("distance").error(not_one_of_message(p.distance, "joint", ctx.robot.joint_names))
+    robot = ctx.robot
+    if p.distance not in robot.coordinate_index:
+        raise where.key("distance").error(not_one_of_message(p.distance, row_word(robot, "q"), robot.coordinate_names))
 
 
 COSTS.register("cost_of_transport")(Kind(TransportParams, cost_of_transport, validate))

@@ -7,26 +7,27 @@ from dataclasses import dataclass, field
 import casadi as ca
 
 from cto.costs.base import COSTS, CostParams, CostTerm
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind, check_velocities
 from cto.nlp import Vars
 from cto.spec.parse import Where, check
 
 
 @dataclass(frozen=True, kw_only=True)
 class VelocityParams(CostParams):
-    """``joints`` tracked towards ``target`` (rad/s or m/s); target 0 penalises motion."""
+    """``joints`` (velocity names: a one-DOF joint, ``root_joint.vx``, ...) tracked towards
+    ``target`` (rad/s or m/s); target 0 penalises motion."""
 
     joints: tuple[str, ...] = field(metadata=check(non_empty=True))
     target: float = 0.0
 
 
 def joint_velocity(x: Vars, p: VelocityParams) -> CostTerm:
-    err = ca.vertcat(*[x.v[x.joint(j), 1:] - p.target for j in p.joints])
+    err = ca.vertcat(*[x.v[x.velocity(j), 1:] - p.target for j in p.joints])
     return CostTerm(p.weight * ca.sum2(x.h * ca.sum1(err**2)))
 
 
 def validate(p: VelocityParams, ctx: Context, where: Where) -> None:
-    check_joints(p.joints, ctx.robot.joint_names, where.key("joints"))
+    check_velocities(p.joints, ctx.robot, where.key("joints"))
 
 
 COSTS.register("joint_velocity")(Kind(VelocityParams, joint_velocity, validate))

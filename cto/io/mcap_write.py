@@ -7,7 +7,7 @@ k = 0 they are 0.0. All topics are JSON with a jsonschema named by its ``title``
 
 | topic | schema | fields | published |
 | --- | --- | --- | --- |
-| `/state` | `cto.State` | `t` (s); `q`, `v`: {joint: value}; `u`: {actuator: value} | every knot; `u` of the interval ending at knot k, all 0.0 at k = 0 |
+| `/state` | `cto.State` | `t` (s); `q`: {coordinate: value}, `v`: {velocity: value} (a joint's name each, or `root_joint.x` … `root_joint.qw`, `root_joint.vx` … `root_joint.wz`); `u`: {actuator: value} | every knot; `u` of the interval ending at knot k, all 0.0 at k = 0 |
 | `/contacts/<contact>` | `cto.Contact` | `normal_force`, `tangent_force` (N; planar: signed along t, polyhedral: magnitude); `gap` (m); `slip` (m/s, likewise); `slip_velocity` {x, y, z} (m/s, world, tangential relative velocity; absent in results from before it was stored); `force` {x, y, z} (N, world, on the link); `point` {x, y, z} (m, world); `mode` | every knot; forces of the interval ending at knot k, 0.0 at k = 0; `mode` as on `/modes/contacts/<contact>` |
 | `/modes/contacts/<contact>` | `cto.ContactMode` | `mode`: open, stick, slide+ or slide- (planar friction), slide (polyhedral) | every knot: the mode of step k, at k = 0 that of step 1 |
 | `/modes/limits/<joint>` | `cto.LimitMode` | `mode`: free, lower or upper | as `/modes/contacts/<contact>` |
@@ -213,7 +213,7 @@ def _state_messages(ctx: Context, result: Result) -> list[_Logged]:
         {
             "t": _NUMBER,
             "q": _named_schema(result.joint_names),
-            "v": _named_schema(result.joint_names),
+            "v": _named_schema(result.velocity_names),
             "u": _named_schema(result.actuator_names),
         },
     )
@@ -226,7 +226,7 @@ def _state_messages(ctx: Context, result: Result) -> list[_Logged]:
             {
                 "t": float(result.t[k]),
                 "q": _named(result.joint_names, result.q[:, k]),
-                "v": _named(result.joint_names, result.v[:, k]),
+                "v": _named(result.velocity_names, result.v[:, k]),
                 "u": _named(result.actuator_names, u[:, k]),
             },
         )

@@ -126,15 +126,15 @@ def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
     with TemporaryDirectory() as tmp:
         path = Path(tmp) / Path(record.urdf_name).name
         path.write_text(record.urdf_text, encoding="utf-8")
-        robot = Robot(path)
+        robot = Robot(path, record.result.floating_base)
     result = record.result
     q = result.q if q is None else q
-    rows = [result.joint(j.name) for j in robot.joints]
+    rows = [result.joint(name) for name in robot.coordinate_names]
     data = robot.model.createData()
     frames = {link.name: robot.link_frame_id(link.name) for link in robot.links if link.name != WORLD}
     poses: Poses = {name: [] for name in frames}
     for k in range(q.shape[1]):
-        pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(q[rows, k]))
+        pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(robot.normalize(q[rows, k])))
         for name, frame in frames.items():
             poses[name].append(data.oMf[frame].copy())
     return poses

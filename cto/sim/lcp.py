@@ -56,7 +56,9 @@ def lemke(
     if M.shape != (n, n) or d.shape != (n,) or np.any(d <= 0):
         raise ValueError(f"lemke: need M (n, n), q (n,), d (n,) > 0; got {M.shape}, {q.shape}, {d.shape}")
     cap = 50 * (n + 1) if max_iterations is None else max_iterations
-    if np.all(q >= 0):
+    if np.all(q >= -tol * max(1.0, float(np.max(np.abs(q), initial=0.0)))):
+        # z = 0 solves it; a round-off negative (a tangential row D v_free of ±1e-16 for a body
+        # falling straight) would otherwise start a pivot that ends on a ray
         return LcpSolution(np.zeros(n), q.copy(), SOLVED, 0)
 
     # Columns: w (0..n-1), z (n..2n-1), z0 (2n); rows: w - M z - d z0 = q.

@@ -104,9 +104,10 @@ class Replay:
     """The simulated trajectories and their deviations from the plan.
 
     Step k (k = 1..N) ends at knot k; its arrays have N columns (column k−1). one_step_q/_v
-    (nq, N): the state the simulator reaches from planned knot k−1. rollout_q/_v (nq, N+1):
-    the open-loop rollout, NaN after a step whose LCP failed. Errors are ∞-norms over joints
-    (m or rad, m/s or rad/s): one_step_position/_velocity (N,), ∞ where the step's LCP failed,
+    (nq, N), (nv, N): the state the simulator reaches from planned knot k−1. rollout_q/_v
+    (nq, N+1), (nv, N+1): the open-loop rollout, NaN after a step whose LCP failed.
+    ``joint_names``: q's rows. Errors are ∞-norms over joints (m or rad, m/s or rad/s; a
+    configuration's through q_plan ⊖ q_sim, a quaternion's as an angle): one_step_position/_velocity (N,), ∞ where the step's LCP failed,
     and rollout_position/_velocity (N+1,), NaN after the rollout stopped. position_ratio,
     velocity_ratio (N,): see the module docstring.
     """
@@ -162,11 +163,11 @@ def replay(problem: Problem, result: Result) -> Replay:
         one_step_v=one.v,
         rollout_q=roll_q,
         rollout_v=roll_v,
-        one_step_position=_deviation(one.q, result.q[:, 1:], missing=np.inf),
+        one_step_position=_position_deviation(problem, one.q, result.q[:, 1:], missing=np.inf),
         one_step_velocity=_deviation(one.v, result.v[:, 1:], missing=np.inf),
         position_ratio=one.position_error / (result.h * one.reference),
         velocity_ratio=one.velocity_error / one.reference,
-        rollout_position=_deviation(roll_q, result.q, missing=np.nan),
+        rollout_position=_position_deviation(problem, roll_q, result.q, missing=np.nan),
         rollout_velocity=_deviation(roll_v, result.v, missing=np.nan),
     )
 
@@ -174,8 +175,8 @@ def replay(problem: Problem, result: Result) -> Replay:
 @dataclass(frozen=True)
 class OneStep:
     """One simulator step from every planned knot k with the plan's u and h (column k; the
-    step ends at knot k+1). q, v (nq, N): the state reached, NaN where the LCP failed. In the
-    kinetic-energy norm of M(q_k), (N,): position_error ‖q_sim − q_{k+1}‖_M and velocity_error
+    step ends at knot k+1). q, v (nq, N), (nv, N): the state reached, NaN where the LCP failed.
+    In the kinetic-energy norm of M(q_k), (N,): position_error ‖q_sim ⊖ q_{k+1}‖_M and velocity_error
     ‖v_sim − v_{k+1}‖_M (∞ where the LCP failed), change ‖v_{k+1} − v_k‖_M (the plan's own
     velocity change) and reference ‖h M⁻¹ F_ref‖_M, at least the velocity error that momentum
     residuals within the verification tolerance can make, 1e-6 N s (Σ_ij |M⁻¹_ij|)^½."""
@@ -191,9 +192,10 @@ class OneStep:
 def one_step(problem: Problem, result: Result, sim: Simulator | None = None) -> OneStep:
     """The one-step replay of every interval of ``result`` (see :class:`OneStep`)."""
     sim = Simulator(problem) if sim is None else sim
-    N, nq = result.N, result.q.shape[0]
+    robot = problem.robot
+    N, nq, nv = result.N, result.q.shape[0], result.v.shape[0]
     effort = np.array([a.effort for a in problem.actuators])
-    one_q, one_v = np.full((nq, N), np.nan), np.full((nq, N), np.nan)
+    one_q, one_v = np.full((nq, N), np.nan), np.full((nv, N), np.nan)
     position_error, velocity_error = np.full(N, np.inf), np.full(N, np.inf)
     change, reference = np.zeros(N), np.zeros(N)
     for k in range(N):
@@ -209,7 +211,7 @@ def one_step(problem: Problem, result: Result, sim: Simulator | None = None) -> 
         if not step.ok:
             continue
         one_q[:, k], one_v[:, k] = step.q, step.v
-        position_error[k] = _norm(M, step.q - result.q[:, k + 1])
+        position_error[k] = _norm(M, robot.difference(result.q[:, k + 1], step.q))
         velocity_error[k] = _norm(M, step.v - result.v[:, k + 1])
     return OneStep(one_q, one_v, position_error, velocity_error, change, reference)
 
@@ -221,8 +223,8 @@ def _norm(M: np.ndarray, x: np.ndarray) -> float:
 
 def _rollout(sim: Simulator, result: Result) -> tuple[np.ndarray, np.ndarray]:
     """q, v (nq, N+1) of the open-loop rollout from knot 0; NaN after a failed LCP."""
-    nq, N = result.q.shape[0], result.N
-    q, v = np.full((nq, N + 1), np.nan), np.full((nq, N + 1), np.nan)
+    (nq, nv), N = (result.q.shape[0], result.v.shape[0]), result.N
+    q, v = np.full((nq, N + 1), np.nan), np.full((nv, N + 1), np.nan)
     q[:, 0], v[:, 0] = result.q[:, 0], result.v[:, 0]
     for k in range(N):
         step = sim.step(q[:, k], v[:, k], result.u[:, k], float(result.h[k]))
@@ -230,6 +232,19 @@ def _rollout(sim: Simulator, result: Result) -> tuple[np.ndarray, np.ndarray]:
             break
         q[:, k + 1], v[:, k + 1] = step.q, step.v
     return q, v
+
+
+def _position_deviation(problem: Problem, simulated: np.ndarray, planned: np.ndarray, missing: float) -> np.ndarray:
+    """:func:`_deviation` of configurations, through ``planned ⊖ simulated`` (a quaternion's
+    error as a rotation angle, rad)."""
+    robot = problem.robot
+    if robot.vector_space:
+        return _deviation(simulated, planned, missing)
+    finite = np.all(np.isfinite(simulated), axis=0)
+    change = np.zeros((robot.nv, simulated.shape[1]))
+    for k in np.flatnonzero(finite):
+        change[:, k] = robot.difference(planned[:, k], simulated[:, k])
+    return np.where(finite, np.max(np.abs(change), axis=0, initial=0.0), missing)
 
 
 def _deviation(simulated: np.ndarray, planned: np.ndarray, missing: float) -> np.ndarray:

@@ -8,7 +8,7 @@ its end solves, with everything evaluated at q (semi-implicit, velocity level):
     0 ≤ p_d ⊥ γ E + D v⁺ ≥ 0                          friction along each of the cone's d edges
     0 ≤ γ   ⊥ μ p_n − Eᵀ p_d ≥ 0                       γ (m/s): the sliding speed
     0 ≤ p_l ⊥ (q − lower)/h + v⁺_j ≥ 0, (upper − q)/h − v⁺_j ≥ 0   joint limits
-    q⁺ = q + h v⁺
+    q⁺ = q ⊕ h v⁺                                      (q + h v⁺ for one-DOF joints; Robot.integrate)
 
 N̂ = nᵀ J and D's rows e_jᵀ J per contact, J the contact point's relative-velocity Jacobian
 and e_j the edges of the problem's friction model (:mod:`cto.friction`: ±t with t = ŷ × n for
@@ -65,7 +65,9 @@ class Simulator:
         robot = problem.robot
         self.B = robot.actuation_matrix(problem.actuator_names)
         self.mu = np.array([c.spec.friction for c in problem.contacts])
-        self.limit_rows = [robot.joint_index[lim.joint] for lim in problem.limits]
+        limited = [robot.joints[robot.joint_index[lim.joint]] for lim in problem.limits]  # one-DOF each
+        self.limit_rows = [j.idx_v for j in limited]  # of v
+        self.limit_coordinates = [j.idx_q for j in limited]  # of q
         self.lower = np.array([lim.lower for lim in problem.limits])
         self.upper = np.array([lim.upper for lim in problem.limits])
         nl = len(problem.limits)
@@ -108,7 +110,7 @@ class Simulator:
         active = np.flatnonzero(phi + h * np.minimum(0.0, normal_rows @ v_free) <= self.margin)
         na = len(active)
         A = np.vstack([normal_rows[active], *[edge_rows[j, active] for j in range(d)], self.L])
-        qj = q[self.limit_rows]
+        qj = q[self.limit_coordinates]
         gaps = np.concatenate([phi[active], np.zeros(d * na), qj - self.lower, self.upper - qj])
         lcp_M, lcp_q = _contact_lcp(A @ np.linalg.solve(M, A.T), gaps / h + A @ v_free, self.mu[active], d)
 
@@ -123,7 +125,7 @@ class Simulator:
         edges = p[na : (d + 1) * na].reshape(d, na)
         tangent[active] = np.column_stack(model.tangential(edges))
         limit[:] = p[(d + 1) * na : (d + 1) * na + nl] - p[(d + 1) * na + nl :]
-        return StepResult(q + h * v_next, v_next, normal, tangent, limit, solution)
+        return StepResult(self.problem.robot.integrate(q, h * v_next), v_next, normal, tangent, limit, solution)
 
 
 def _contact_lcp(W: np.ndarray, b: np.ndarray, mu: np.ndarray, d: int) -> tuple[np.ndarray, np.ndarray]:

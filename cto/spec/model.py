@@ -7,11 +7,12 @@ kind is one module. Units are SI; angles in radians.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cto.spec.parse import Raw, check
+from cto.spec.parse import Raw, Where, check
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -24,7 +25,12 @@ class Actuator:
 
 @dataclass(frozen=True, kw_only=True)
 class RobotSpec:
+    """``floating_base``: the URDF's root link moves freely on pinocchio's free-flyer joint
+    ``root_joint`` (coordinates ``root_joint.x`` … ``root_joint.qw``, velocities ``root_joint.vx`` …
+    ``root_joint.wz`` in the base's own frame; see :mod:`cto.robot`)."""
+
     urdf: Path
+    floating_base: bool = False
     actuators: tuple[Actuator, ...] = ()
 
 
@@ -79,12 +85,102 @@ class HorizonSpec:
     time_step: Raw
 
 
+QUATERNION_TOLERANCE = 1e-3  # a given quaternion may be this far from unit length (it is normalised)
+
+
+@dataclass(frozen=True, kw_only=True)
+class PoseSpec:
+    """The pose of a free-flyer joint in its parent frame (for ``root_joint``: the base in the
+    world), or the orientation of a spherical joint, given under the joint's name in a ``q``:
+    ``position`` (x, y, z) in m, and the orientation either as ``rpy`` (roll, pitch, yaw in
+    rad: R = Rz(yaw) Ry(pitch) Rx(roll), pinocchio's ``rpyToMatrix``) or as a unit
+    ``quaternion`` (qx, qy, qz, qw), scalar last; or single coordinates by their suffix (``z``,
+    ``qw``: what TOML's dotted key ``root_joint.z = 0.2`` becomes). A part left out is left free.
+    """
+
+    position: tuple[float, float, float] | None = None
+    rpy: tuple[float, float, float] | None = None
+    quaternion: tuple[float, float, float, float] | None = None
+    x: float | None = None
+    y: float | None = None
+    z: float | None = None
+    qx: float | None = None
+    qy: float | None = None
+    qz: float | None = None
+    qw: float | None = None
+
+    def validate(self, where: Where) -> None:
+        _one_form(self, where, "position", ("position",), ("x", "y", "z"))
+        _one_form(self, where, "orientation", ("rpy", "quaternion"), ("qx", "qy", "qz", "qw"))
+        if not self.coordinates() and self.rpy is None:
+            raise where.error("an empty pose: give 'position', 'rpy', 'quaternion' or coordinates x … qw")
+        if self.quaternion is not None:
+            norm = math.sqrt(sum(c * c for c in self.quaternion))
+            if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+                raise where.key("quaternion").error(
+                    f"must be a unit quaternion (qx, qy, qz, qw), got length {norm:.6g}"
+                )
+
+    def coordinates(self) -> dict[str, float]:
+        """The coordinates it gives by suffix (x … qw), all but an ``rpy`` (which
+        :func:`cto.configuration.resolve_q` turns into a quaternion)."""
+        out = {s: getattr(self, s) for s in ("x", "y", "z", "qx", "qy", "qz", "qw") if getattr(self, s) is not None}
+        for vector, suffixes in ((self.position, ("x", "y", "z")), (self.quaternion, ("qx", "qy", "qz", "qw"))):
+            if vector is not None:
+                out |= dict(zip(suffixes, vector))
+        return out
+
+
+@dataclass(frozen=True, kw_only=True)
+class TwistSpec:
+    """The velocity of a free-flyer joint (or a spherical joint's angular velocity) under the
+    joint's name in a ``v``, in the joint's own frame (pinocchio's convention): ``linear``
+    (vx, vy, vz) in m/s and ``angular`` (wx, wy, wz) in rad/s, or single components by suffix."""
+
+    linear: tuple[float, float, float] | None = None
+    angular: tuple[float, float, float] | None = None
+    vx: float | None = None
+    vy: float | None = None
+    vz: float | None = None
+    wx: float | None = None
+    wy: float | None = None
+    wz: float | None = None
+
+    def validate(self, where: Where) -> None:
+        _one_form(self, where, "linear velocity", ("linear",), ("vx", "vy", "vz"))
+        _one_form(self, where, "angular velocity", ("angular",), ("wx", "wy", "wz"))
+        if not self.velocities():
+            raise where.error("an empty twist: give 'linear', 'angular' or components vx … wz")
+
+    def velocities(self) -> dict[str, float]:
+        """The components it gives by suffix (vx … wz)."""
+        out = {s: getattr(self, s) for s in ("vx", "vy", "vz", "wx", "wy", "wz") if getattr(self, s) is not None}
+        for vector, suffixes in ((self.linear, ("vx", "vy", "vz")), (self.angular, ("wx", "wy", "wz"))):
+            if vector is not None:
+                out |= dict(zip(suffixes, vector))
+        return out
+
+
+def _one_form(spec: Any, where: Where, what: str, wholes: tuple[str, ...], parts: tuple[str, ...]) -> None:
+    """``spec`` gives ``what`` at most once: one of ``wholes``, or any of its components ``parts``."""
+    given = [n for n in (*wholes, *parts) if getattr(spec, n) is not None]
+    if len(given) > 1 and any(n in wholes for n in given):
+        raise where.key(given[1]).error(
+            f"give the {what} once: {' or '.join(repr(w) for w in wholes)}, or its components {', '.join(parts)}"
+        )
+
+
 @dataclass(frozen=True, kw_only=True)
 class StateSpec:
-    """A (partial) state by joint name: positions ``q`` and velocities ``v``."""
+    """A (partial) state: positions ``q`` by coordinate name (a one-DOF joint's name, or
+    ``root_joint.z``, ``root_joint.qw``, …), or a free flyer's pose by its joint's name
+    (:class:`PoseSpec`), and velocities ``v`` by velocity name (a one-DOF joint's name, or
+    ``root_joint.vx`` … ``root_joint.wz``, the base's twist in its own frame) or a free flyer's
+    twist by its joint's name (:class:`TwistSpec`). Once the problem is compiled
+    (:mod:`cto.configuration`), both hold numbers only, a quaternion whole and of unit length."""
 
-    q: dict[str, float] = field(default_factory=dict)
-    v: dict[str, float] = field(default_factory=dict)
+    q: dict[str, float | PoseSpec] = field(default_factory=dict)
+    v: dict[str, float | TwistSpec] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, kw_only=True)

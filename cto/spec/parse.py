@@ -117,6 +117,9 @@ def parse(tp: Any, data: Any, where: Where, meta: Mapping[str, Any] | None = Non
                 errors.append(e)
         if len(errors) == 1:
             raise errors[0]
+        shaped = [e for a, e in zip(args, errors) if _same_shape(a, data)]
+        if len(shaped) == 1:  # a mapping for the one mapping type: its own error says more
+            raise shaped[0]
         raise where.error(f"expected {describe(tp)}, got {_show(data)}")
     if origin is Literal:
         allowed = get_args(tp)
@@ -221,6 +224,13 @@ def _check_number(value: float, where: Where, meta: Mapping[str, Any]) -> None:
         raise where.error(f"must be ≤ {hi:g}, got {value:g}")
     if lo_ex is not None and value <= lo_ex:
         raise where.error(f"must be > {lo_ex:g}, got {value:g}")
+
+
+def _same_shape(tp: Any, data: Any) -> bool:
+    """``data`` is a mapping and ``tp`` a mapping type, or a list and ``tp`` a tuple."""
+    if isinstance(data, Mapping):
+        return dataclasses.is_dataclass(tp) or tp is Raw or get_origin(tp) in (dict, Mapping)
+    return isinstance(data, (list, tuple)) and get_origin(tp) is tuple
 
 
 def _show(data: Any) -> str:

@@ -53,10 +53,10 @@ def integrate(q: ca.SX, dv: ca.SX, robot: Robot | None = None) -> ca.SX:
 
     Joint by joint: a sum for one-DOF coordinates, q · exp6(dv) for a free flyer and
     q ⊗ exp(dv) for a spherical joint (:mod:`cto.symbolic.lie`). ``robot`` may be left out
-    when every joint is one-DOF (then nq == nv and this is q + dv); a size mismatch says it
-    was needed.
+    when every joint is one-DOF (then nq == nv and this is q + dv, as it is for such a robot);
+    a size mismatch says it was needed.
     """
-    if robot is None:
+    if robot is None or robot.vector_space:
         if q.numel() != dv.numel():
             raise ValueError(
                 f"integrate: q has {q.numel()} rows and dv {dv.numel()}: a robot with quaternion joints needs robot="
@@ -72,8 +72,10 @@ def difference(q0: ca.SX, q1: ca.SX, robot: Robot) -> ca.SX:
     log3(q0* ⊗ q1) for a spherical joint, rotation angle in [0, π]. It depends only on the
     rotations the quaternions stand for (their sign and norm do not matter), so it is the
     residual for periodic, symmetric or final-pose conditions on a floating base, where a plain
-    subtraction of quaternions is not.
+    subtraction of quaternions is not. For a robot of one-DOF joints only it is q1 − q0.
     """
+    if robot.vector_space:
+        return q1 - q0
     return ca.vertcat(*(JOINT_KINDS[j.kind].difference(q0[j.q_slice], q1[j.q_slice]) for j in robot.joints))
 
 

@@ -1,0 +1,18 @@
+# part of the base's quaternion: qw alone means no rotation
+name: box
+robot:
+  urdf: ../../../robots/free_box.urdf
+  floating_base: true
+environment:
+  gravity: [0.0, 0.0, -9.81]
+  surfaces:
+    - {name: ground, kind: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+contacts:
+  - {name: corner, link: box, point: [0.15, 0.1, -0.05], surface: ground, friction: 0.5}
+friction: {model: polyhedral, directions: 4}
+joint_limits: {source: "off"}
+horizon:
+  steps: 10
+  time_step: {kind: fixed, h: 0.05}
+initial:
+  q: {root_joint.z: 0.2, root_joint.qw: 1.0}
