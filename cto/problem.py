@@ -27,7 +27,7 @@ from cto.kinds import Context, Kind, check_joints, parse_kind
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot
 from cto.spec import ProblemFile, Where, load_problem, parse_dataclass
-from cto.spec.model import Actuator, ContactSpec, FrictionSpec, StateSpec
+from cto.spec.model import Actuator, ContactSpec, FrictionSpec, PackageFile, StateSpec
 from cto.timesteps import TIME_STEPS, TimeStepBuild
 
 
@@ -100,7 +100,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     spec = pf.spec
     root = pf.where()
     try:
-        robot = Robot(spec.robot.urdf, spec.robot.floating_base)
+        robot = Robot(_urdf_path(spec.robot.urdf, root.key("robot").key("urdf")), spec.robot.floating_base)
     except RobotError as e:
         raise root.key("robot").key("urdf").error(str(e)) from None
     if not robot.joints:
@@ -191,6 +191,18 @@ def compile_problem(pf: ProblemFile) -> Problem:
         guess=guess,
         ipopt=dict(spec.solver.ipopt),
     )
+
+
+def _urdf_path(urdf: Path | PackageFile, where: Where) -> Path:
+    """The URDF file: given, or found in an installed package."""
+    if isinstance(urdf, Path):
+        return urdf
+    from cto.packages import PackageFileError, package_file
+
+    try:
+        return package_file(urdf.package, urdf.path)
+    except PackageFileError as e:
+        raise where.error(str(e)) from None
 
 
 def _friction_model(spec: FrictionSpec, where: Where) -> Cone:

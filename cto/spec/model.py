@@ -24,12 +24,21 @@ class Actuator:
 
 
 @dataclass(frozen=True, kw_only=True)
+class PackageFile:
+    """A file of an installed Python package, its path matched as a suffix of the package's
+    files (:mod:`cto.packages`), e.g. ``{package: example-robot-data, path: robots/solo_description/robots/solo12.urdf}``."""
+
+    package: str = field(metadata=check(non_empty=True))
+    path: str = field(metadata=check(non_empty=True))
+
+
+@dataclass(frozen=True, kw_only=True)
 class RobotSpec:
     """``floating_base``: the URDF's root link moves freely on pinocchio's free-flyer joint
     ``root_joint`` (coordinates ``root_joint.x`` … ``root_joint.qw``, velocities ``root_joint.vx`` …
     ``root_joint.wz`` in the base's own frame; see :mod:`cto.robot`)."""
 
-    urdf: Path
+    urdf: Path | PackageFile  # a file (relative to the problem file) or a package's file
     floating_base: bool = False
     actuators: tuple[Actuator, ...] = ()
 

@@ -227,9 +227,12 @@ def _check_number(value: float, where: Where, meta: Mapping[str, Any]) -> None:
 
 
 def _same_shape(tp: Any, data: Any) -> bool:
-    """``data`` is a mapping and ``tp`` a mapping type, or a list and ``tp`` a tuple."""
+    """``data`` is a mapping and ``tp`` a mapping type, a list and ``tp`` a tuple, or a string
+    and ``tp`` a string or a file path."""
     if isinstance(data, Mapping):
         return dataclasses.is_dataclass(tp) or tp is Raw or get_origin(tp) in (dict, Mapping)
+    if isinstance(data, str):
+        return tp in (str, Path)
     return isinstance(data, (list, tuple)) and get_origin(tp) is tuple
 
 
