@@ -249,3 +249,31 @@ def test_sliding_on_a_solid_box_top_is_the_same_as_on_the_floor(tmp_path: Path) 
     assert result.status == "solved"
     np.testing.assert_allclose(result.v, expected, atol=1e-7)
     np.testing.assert_allclose(lcp_velocities(path), expected, atol=1e-9)
+
+
+def test_a_ball_hitting_a_free_cube_shares_its_momentum(tmp_path: Path) -> None:
+    """Body against body in 3D (robots/pusher_cube.urdf without gravity): the 0.2 kg ball at
+    0.5 m/s hits the 0.5 kg cube's face head-on; backward Euler's impact is plastic, so both go
+    on at m₁ v / (m₁ + m₂) = 1/7 m/s, the cube without turning, and the LCP stepper agrees."""
+    data = {
+        "name": "collide",
+        "robot": {"urdf": str(PROBLEMS.parent / "robots/pusher_cube.urdf")},
+        "environment": {"gravity": [0.0, 0.0, 0.0], "surfaces": [
+            {"name": "cube_faces", "kind": "boxes", "link": "cube", "boxes": [{"min": [-0.05] * 3, "max": [0.05] * 3}]}]},
+        "contacts": [{"name": "tip_cube", "link": "pusher", "radius": 0.02, "surface": "cube_faces", "friction": 0.8}],
+        "friction": {"model": "polyhedral", "directions": 4},
+        "joint_limits": {"source": "off"},
+        "horizon": {"steps": 10, "time_step": {"kind": "fixed", "h": 0.02}},
+        "dynamics": {"integrator": "backward_euler", "contact_condition": "discrete_gradient"},
+        "initial": {"q": {"px": -0.08, "py": 0.0, "pz": 0.05, "cx": 0.0, "cy": 0.0, "cz": 0.05, "cyaw": 0.0, "cpitch": 0.0, "croll": 0.0},
+                    "v": {"px": 0.5, "py": 0.0, "pz": 0.0, "cx": 0.0, "cy": 0.0, "cz": 0.0, "cyaw": 0.0, "cpitch": 0.0, "croll": 0.0}},
+    }
+    r = plan(write(tmp_path, data)).result
+    assert r.status == "solved", r.physical
+    shared = 0.2 * 0.5 / 0.7
+    after = r.t > 0.05  # the gap of 1 cm closes in the second step
+    np.testing.assert_allclose(r.v[r.joint("px"), after], shared, atol=1e-8)
+    np.testing.assert_allclose(r.v[r.joint("cx"), after], shared, atol=1e-8)
+    np.testing.assert_allclose(r.v[[r.joint(j) for j in ("cy", "cz", "cyaw", "cpitch", "croll")]], 0.0, atol=1e-8)
+    impulse = np.sum(r.normal_force[0] * r.h)
+    assert impulse == pytest.approx(0.2 * (0.5 - shared), abs=1e-8)
