@@ -4,7 +4,7 @@ problem for any topic and the 3D panel draws the finger, the ellipse and the con
 
 Needs tests/viewer/setup.sh (chromium, node, the npm packages in ``$CTO_VIEWER_CACHE``, default
 ``~/.cache/cto-viewer``). Run with ``pytest -m viewer``; ``CTO_VIEWER_SCREENSHOTS=docs`` keeps
-the screenshots of the 3D panel (``finger.png``, ``walker_step.png``, ``box_push.png``).
+the screenshots of the 3D panel (``finger.png``, ``walker_step.png``, ``box_push.png``, ``solo_trot.png``).
 """
 
 from __future__ import annotations
@@ -45,7 +45,8 @@ if not all(NEEDS.values()):
     if os.environ.get("CTO_VIEWER_REQUIRED"):  # CI: a missing viewer is a failure, not a skip
         raise RuntimeError(missing)
     pytest.skip(missing, allow_module_level=True)
-SEEK = {"finger": 1, "walker_step": 6, "box_push": 10}  # knots: the finger's largest push; the walker's legs apart; the box mid-slide
+SEEK = {"finger": 1, "walker_step": 6, "box_push": 10, "solo_trot": 20}  # knots: the finger's largest push; the walker's
+# legs apart; the box mid-slide; solo12 on one diagonal pair, the other swinging
 
 
 class _RangeHandler(http.server.SimpleHTTPRequestHandler):
@@ -75,17 +76,19 @@ class _RangeHandler(http.server.SimpleHTTPRequestHandler):
         self.wfile.write(data)
 
 
-@pytest.fixture(params=["finger.toml", "walker_step.yaml", "box_push.yaml"], ids=["finger", "walker_step", "box_push"])
+@pytest.fixture(params=["finger.toml", "walker_step.yaml", "box_push.yaml", "solo_trot.yaml"],
+                ids=["finger", "walker_step", "box_push", "solo_trot"])
 def site(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[tuple[str, str, float]]:
     """The host page, the npm packages, an example's result and its layout on a loopback server:
     (example name, base URL, seek time in s)."""
     name = Path(request.param).stem
-    record = plan(ROOT / "problems" / request.param).record()
+    planned = plan(ROOT / "problems" / request.param)
+    record = planned.record()
     folder = tmp_path / "site"
     folder.mkdir()
     shutil.copy(VIEWER / "index.html", folder / "index.html")
     (folder / "node_modules").symlink_to(CACHE / "node_modules")
-    write_record(folder / "result.mcap", record, mesh_dir=ROOT / "robots")
+    write_record(folder / "result.mcap", record, mesh_dir=planned.problem.robot.urdf.parent)
     (folder / "layout.json").write_text(json.dumps(layout(record)))
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_RangeHandler, directory=folder))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
@@ -124,6 +127,11 @@ def test_a_result_opens_without_problems_and_shows_the_robot(site: tuple[str, st
         assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.06) & (abs(b - r) < 0.1)) > 0.01
         assert colour_share(rgb, (r > 0.6) & (g > 0.3) & (g < 0.6) & (b < 0.3)) > 0.002
         assert colour_share(rgb, (b > 0.5) & (b > r + 0.25)) > 0.002
+        return
+    if name == "solo_trot":  # the light grey solo12 meshes, green standing feet, a red force arrow
+        assert colour_share(rgb, (r > 0.55) & (abs(r - g) < 0.04) & (abs(b - r) < 0.04)) > 0.02
+        assert colour_share(rgb, (g > 0.5) & (g > r + 0.25) & (g > b + 0.2)) > 0.00005
+        assert colour_share(rgb, (r > 0.5) & (g < 0.25) & (b < 0.25)) > 0.00005
         return
     if name == "box_push":  # the blue box, the red force arrows, the orange sliding corners and their slip arrows
         assert colour_share(rgb, (b > 0.5) & (b > r + 0.3) & (g < b - 0.1)) > 0.01
