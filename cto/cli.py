@@ -339,13 +339,20 @@ def regress(
         ),
     ] = None,
     junit: Annotated[Path | None, typer.Option("--junit", help="Also write a JUnit XML report to this file.")] = None,
+    slow: Annotated[
+        bool,
+        typer.Option("--slow", help="Also run the baseline's entries marked slow; with --update, mark the given problems slow."),
+    ] = False,
     debug: Debug = False,
 ) -> None:
     """Solve problems and compare each with the baseline: status, objective, residuals, mode
-    sequences; iterations and wall times are reported.
+    sequences; iterations and wall times are reported. Entries marked slow (long solves) run
+    only with --slow.
 
     Exit status: 0 all hold (or the baseline was written), 1 a regression, 2 bad input.
     """
+    from dataclasses import replace
+
     from rich.markup import escape
 
     from cto.paths import check_output_dir, check_output_file, write_text
@@ -360,11 +367,13 @@ def regress(
         if junit is not None:
             check_output_file(junit, [*(problems or []), baseline])
         known = Baseline() if update and not baseline.exists() else read_baseline(baseline)
-        paths = _regress_problems(problems, known.problems, baseline, update)
+        paths, skipped = _regress_problems(problems, known.problems, baseline, update, slow)
         reports, entries = [], {}
         for path in paths:
             with err.status(f"solving {path}", spinner="dots"):
-                entries[key(path, baseline)] = now = solve(path, runs)
+                name = key(path, baseline)
+                marked = known.problems[name].slow if name in known.problems else False
+                entries[name] = now = replace(solve(path, runs), slow=marked or (update and slow and bool(problems)))
             if not update:
                 reports.append(Report(str(path), compare(known.problems[key(path, baseline)], now, tol), now.wall_time))
         if update:
@@ -380,6 +389,8 @@ def regress(
         out.print(f"wrote {baseline} ({len(entries)} updated; MCAPs in {runs})", markup=False, soft_wrap=True)
         raise typer.Exit(EXIT_SOLVED)
     _print_regress_table(reports)
+    if skipped:
+        out.print(f"skipped {len(skipped)} slow entries ({', '.join(skipped)}; --slow runs them)", markup=False, soft_wrap=True)
     for r in reports:
         for c in r.checks:
             if not c.ok or c.quantity == "problem":
@@ -394,14 +405,19 @@ def regress(
     raise typer.Exit(EXIT_NOT_SOLVED if failed else EXIT_SOLVED)
 
 
-def _regress_problems(problems: list[Path] | None, known: dict, baseline: Path, update: bool) -> list[Path]:
-    """The problems to run: those given, else the baseline's, else all of problems/; each checked."""
+def _regress_problems(
+    problems: list[Path] | None, known: dict, baseline: Path, update: bool, slow: bool
+) -> tuple[list[Path], list[str]]:
+    """The problems to run: those given, else the baseline's (its slow entries only with
+    ``slow``), else all of problems/; each checked. Also the baseline keys left out as slow."""
     from cto.regress import key, problem_path
 
+    skipped: list[str] = []
     if problems:
         paths = list(problems)
     elif known:
-        paths = [problem_path(k, baseline) for k in sorted(known)]
+        skipped = sorted(k for k, e in known.items() if e.slow and not slow)
+        paths = [problem_path(k, baseline) for k in sorted(known) if k not in skipped]
     else:
         paths = sorted(p for p in Path("problems").glob("*") if p.suffix.lower() in (".yaml", ".yml", ".toml"))
         if not paths:
@@ -414,7 +430,7 @@ def _regress_problems(problems: list[Path] | None, known: dict, baseline: Path, 
             raise CtoError(f"{p}: two problems named {p.name} would share one result file; run them separately")
         if not update and key(p, baseline) not in known:
             raise CtoError(f"{p}: not in {baseline} (add it with: cto regress --update {p})")
-    return paths
+    return paths, skipped
 
 
 def _print_regress_table(reports: list) -> None:

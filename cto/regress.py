@@ -37,7 +37,8 @@ class Entry:
     """What one solve of a problem gave, as stored in the baseline.
 
     ``modes``: per contact or limit row, its per-step modes run-length encoded
-    (``stick*2 slide+*15 stick*3``). ``wall_time``: s, load to verified result.
+    (``stick*2 slide+*15 stick*3``). ``wall_time``: s, load to verified result. ``slow``: a long
+    solve, run only when asked (``cto regress --slow``).
     """
 
     problem_sha256: str
@@ -48,6 +49,7 @@ class Entry:
     physical: dict[str, bool] = field(default_factory=dict)  # verdict check name -> held (cto.physical)
     iterations: int = field(metadata=check(minimum=0))
     wall_time: float = field(metadata=check(minimum=0.0))
+    slow: bool = False
 
     def sequence(self, row: str) -> list[str]:
         """The modes a row goes through, repeats merged (as ``Timeline.sequence``)."""
@@ -115,8 +117,12 @@ def read_baseline(path: Path) -> Baseline:
 
 
 def dumps(baseline: Baseline) -> str:
-    """The file text: sorted keys, two-space indent, a final newline."""
-    return json.dumps(asdict(baseline), sort_keys=True, indent=2) + "\n"
+    """The file text: sorted keys, two-space indent, a final newline (``slow`` only where true)."""
+    data = asdict(baseline)
+    for e in data["problems"].values():
+        if not e["slow"]:
+            del e["slow"]
+    return json.dumps(data, sort_keys=True, indent=2) + "\n"
 
 
 def write_baseline(path: Path, baseline: Baseline) -> None:

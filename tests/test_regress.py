@@ -164,3 +164,18 @@ def test_regress_and_batch_have_help() -> None:
     for command in ("regress", "batch"):
         r = runner.invoke(app, [command, "--help"])
         assert r.exit_code == 0 and "Usage" in r.output and "Exit status" in r.output
+
+
+def test_slow_entries_run_only_when_asked(tmp_path: Path) -> None:
+    """An entry stored with --update --slow is left out of a plain run (and said so) and run by --slow."""
+    baseline, runs = tmp_path / "baseline.json", tmp_path / "runs"
+    problem = ROOT / "problems" / "double_pendulum.yaml"
+    stored = runner.invoke(app, ["regress", "--update", "--slow", str(problem), "--baseline", str(baseline), "-o", str(runs)])
+    assert stored.exit_code == 0, stored.output
+    assert next(iter(read_baseline(baseline).problems.values())).slow
+    plain = runner.invoke(app, ["regress", "--baseline", str(baseline), "-o", str(runs)])
+    assert plain.exit_code == 0 and "0 problems" in plain.output and "skipped 1 slow entries" in plain.output
+    asked = runner.invoke(app, ["regress", "--slow", "--baseline", str(baseline), "-o", str(runs)])
+    assert asked.exit_code == 0 and "1 problems: 1 hold" in asked.output
+    updated = runner.invoke(app, ["regress", "--update", "--baseline", str(baseline), "-o", str(runs)])
+    assert updated.exit_code == 0 and next(iter(read_baseline(baseline).problems.values())).slow  # the mark is kept
