@@ -2,16 +2,23 @@
 
 Multiplying eq. (7) by the step velocity w_k (:mod:`cto.integrators`) gives, per step,
 
-    ΔKE + ΔPE = W_actuators + W_contact_normal + W_friction + W_limits − D_step + rest
+    ΔKE + ΔPE + ΔE_elastic = W_actuators + W_contact_normal + W_friction + W_limits
+                             − D_damping − D_step + rest
 
 where every work term is τ·Δ of its generalized force over the step displacement Δ = h w
 (the normal force through the contact condition's direction j̄, :mod:`cto.contacts.conditions`),
 and D_step = Δvᵀ M(q_e) (w − v̄) is the kinetic energy the scheme itself removes: ½ Δvᵀ M Δv ≥ 0
 for backward Euler (an inelastic impact's loss, plus O(h) numerical damping), 0 for the midpoint
-rule. ``rest`` (``discretisation``) is what remains: the mismatch between the discrete gravity
-and Coriolis work and the exact change of potential energy and of the mass matrix, O(h^(p+1))
-per step for a scheme of order p. It is the integrator's own term: small against the energy
-throughput of a physical trajectory, large for one that exploits the time discretisation.
+rule. The passive elements (:mod:`cto.passive`) enter through their stored energy E(q) at the
+knots, ΔE_elastic = E(q_k) − E(q_{k−1}) (a potential like gravity's), and their dampers' loss
+D_damping = −τ_d·Δ ≥ 0 (τ_d at the evaluation point); their springs' work τ_el·Δ is not booked
+apart: its difference from −ΔE_elastic, O(h^(p+1)) (backward Euler: −½ k Δq² per step of a
+joint spring, exactly; the midpoint rule: 0), is part of the rest. ``rest``
+(``discretisation``) is what remains: the mismatch between the discrete gravity and Coriolis
+work and the exact change of potential energy and of the mass matrix (and of the elastic
+energy), O(h^(p+1)) per step for a scheme of order p. It is the integrator's own term: small
+against the energy throughput of a physical trajectory, large for one that exploits the time
+discretisation.
 
 Per-step contact work is also kept per contact, with the *allowance* of the condition: the
 λ_n G_k that the relaxation permits (0 at ε = 0). Normal work above its allowance is work the
@@ -25,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from cto.passive.terms import stored_energy
 from cto.problem import Problem
 from cto.result import EnergyAudit, Result
 from cto.verify import PinocchioModel, interval
@@ -35,7 +43,8 @@ class EnergySteps:
     """Per-step energies (J), step k (1..N) in column k−1.
 
     actuator (nu, N); kinetic, potential (N,) changes over each step; normal, friction (nc, N)
-    work per contact; normal_allowance (nc, N) λ_n G; limits, dissipation, rest (N,).
+    work per contact; normal_allowance (nc, N) λ_n G; limits, dissipation, rest (N,);
+    elastic (N,) the change of the passive elements' stored energy, damping (N,) their dampers' loss.
     """
 
     actuator: np.ndarray
@@ -47,6 +56,8 @@ class EnergySteps:
     limits: np.ndarray
     dissipation: np.ndarray
     rest: np.ndarray
+    elastic: np.ndarray
+    damping: np.ndarray
 
 
 def energy_steps(problem: Problem, result: Result) -> EnergySteps:
@@ -58,8 +69,9 @@ def energy_steps(problem: Problem, result: Result) -> EnergySteps:
     actuator = np.zeros((nu, N))
     normal, allowance, friction = np.zeros((nc, N)), np.zeros((nc, N)), np.zeros((nc, N))
     limits, dissipation = np.zeros(N), np.zeros(N)
-    kinetic, potential = np.zeros(N + 1), np.zeros(N + 1)
+    kinetic, potential, elastic, damping = np.zeros(N + 1), np.zeros(N + 1), np.zeros(N + 1), np.zeros(N)
     for k in range(N + 1):
+        elastic[k] = stored_energy(m, problem, result.q[:, k])
         m.at(result.q[:, k])
         v = result.v[:, k]
         kinetic[k] = 0.5 * v @ _mass(m) @ v
@@ -67,6 +79,7 @@ def energy_steps(problem: Problem, result: Result) -> EnergySteps:
         if k == 0:
             continue
         iv = interval(m, result, k)
+        damping[k - 1] = -iv.passive.damping @ iv.delta
         actuator[:, k - 1] = result.u[:, k - 1] * (B.T @ iv.delta)
         normal[:, k - 1] = iv.normal @ iv.delta
         allowance[:, k - 1] = np.maximum(result.normal_force[:, k - 1] * iv.gap, 0.0)
@@ -75,9 +88,10 @@ def energy_steps(problem: Problem, result: Result) -> EnergySteps:
         m.at(iv.q_eval)
         dv = v - result.v[:, k - 1]
         dissipation[k - 1] = dv @ _mass(m) @ (iv.w - 0.5 * (v + result.v[:, k - 1]))
-    dke, dpe = np.diff(kinetic), np.diff(potential)
-    work = actuator.sum(axis=0) + normal.sum(axis=0) + friction.sum(axis=0) + limits - dissipation
-    return EnergySteps(actuator, dke, dpe, normal, allowance, friction, limits, dissipation, dke + dpe - work)
+    dke, dpe, delastic = np.diff(kinetic), np.diff(potential), np.diff(elastic)
+    work = actuator.sum(axis=0) + normal.sum(axis=0) + friction.sum(axis=0) + limits - damping - dissipation
+    rest = dke + dpe + delastic - work
+    return EnergySteps(actuator, dke, dpe, normal, allowance, friction, limits, dissipation, rest, delastic, damping)
 
 
 def audit(problem: Problem, result: Result) -> EnergyAudit:
@@ -96,7 +110,9 @@ def audit(problem: Problem, result: Result) -> EnergyAudit:
         np.sum(np.maximum(s.normal - s.normal_allowance, 0.0)),
         np.sum(np.maximum(s.friction, 0.0)),
         np.sum(np.maximum(s.limits, 0.0)),
-        gross + np.sum(np.abs(s.potential)),
+        gross + np.sum(np.abs(s.potential)) + np.sum(np.abs(s.elastic)),
+        np.sum(s.elastic),
+        np.sum(s.damping),
     )
     return EnergyAudit(*(float(x) for x in values))
 

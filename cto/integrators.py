@@ -3,11 +3,12 @@
 Every scheme moves the configuration along a step velocity w_k over interval k (ending at knot k),
 
     q_k = q_{k−1} ⊕ h_k w_k,
-    h_k [RNEA(q_e, v_e, (v_k − v_{k−1})/h_k) − B u_k − τ_contact − τ_limits] = 0,
+    h_k [RNEA(q_e, v_e, (v_k − v_{k−1})/h_k) − B u_k − τ_contact − τ_limits − τ_p(q_e, v_e)] = 0,
 
 and contact and limit forces act through the displacement Δ = h_k w_k (see
 :mod:`cto.contacts.conditions`), so a generalized force τ does the work τ·Δ over a step under
-every scheme. Multiplying the momentum row by w_k gives the energy balance of a step,
+every scheme; the passive elements' τ_p (:mod:`cto.passive`) is evaluated where the inverse
+dynamics are. Multiplying the momentum row by w_k gives the energy balance of a step,
 ΔKE + ΔPE = Σ τ·Δ − D + (discretisation rest), with D = Δvᵀ M(q_e) (w − v̄), v̄ = (v_{k−1} + v_k)/2.
 
 ``backward_euler`` (eq. 7): w = v_k, (q_e, v_e) = (q_k, v_k). First order; D = ½ Δvᵀ M Δv ≥ 0

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from cto.io.passive_scene import PASSIVE_TOPIC, elements_of
 from cto.io.record import CONTACT_MODE_PREFIX, LIMIT_MODE_PREFIX, STATE_TOPIC, RunRecord
 from cto.io.scene import CONTACTS_TOPIC, ENVIRONMENT_TOPIC, ROBOT_DESCRIPTION_TOPIC, ROBOT_TOPIC, WORLD, link_poses
 
@@ -91,6 +92,7 @@ def _three_d(record: RunRecord | None) -> dict[str, Any]:
             ENVIRONMENT_TOPIC: {"visible": True},
             CONTACTS_TOPIC: {"visible": True},
             ROBOT_DESCRIPTION_TOPIC: {"visible": False},
+            **({PASSIVE_TOPIC: {"visible": True}} if record is not None and elements_of(record) else {}),
         },
         "layers": {
             "grid": {"layerId": "foxglove.Grid", "visible": True, "frameId": WORLD, "size": 2, "divisions": 20,

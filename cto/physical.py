@@ -9,8 +9,9 @@ work Σ |u·Δ|, the tolerance on a leak is E_tol = 1e-4 E_ref + 0.01 W_act, and
   ``contact_normal_excess``) ≤ E_tol — the ground must not push a separating point;
 * friction work > 0 and joint-stop work > 0 (summed over the steps where they are positive) ≤ E_tol;
 * energy from the discretisation: the audit's rest ≤ 0.05 · throughput + E_tol, where
-  throughput is W_act + Σ_k |ΔPE_k|: energy the scheme creates must stay small against the work
-  that flows through the actuators and gravity, or the plan lives off the time discretisation.
+  throughput is W_act + Σ_k |ΔPE_k| + Σ_k |ΔE_elastic,k|: energy the scheme creates must stay
+  small against the work that flows through the actuators, gravity and the springs, or the plan
+  lives off the time discretisation.
   A negative rest (the scheme losing energy beyond D_step: the plan pays for more than physics
   needs) is reported by the audit and not refused;
 * replay (when the integrator is replayable): from every planned knot k, one step of the
@@ -26,8 +27,9 @@ work Σ |u·Δ|, the tolerance on a leak is E_tol = 1e-4 E_ref + 0.01 W_act, and
   check (measured: a correct plan of a tall box pivoting fast at h = 0.01 s disagrees with the
   stepper by 30 % of its own velocity change); spurious roots of the implicit step are caught by
   the discretisation check (the energy they create) and ruled out by ``joint_velocity`` bounds.
-  Steps next to a change of the set of loaded contacts and stops (a touch-down, a lift-off) are
-  left out: there two first-order schemes may put the event in neighbouring steps.
+  Steps next to a change of the set of loaded contacts, stops and tendons (a touch-down, a
+  lift-off, a tendon going taut) are left out: there two first-order schemes may put the event
+  in neighbouring steps.
 
 A result that solved but fails a check gets the status ``solved_unphysical``.
 """
@@ -40,6 +42,7 @@ from typing import Any
 import numpy as np
 
 from cto.energy import EnergyAudit
+from cto.passive.terms import event_forces
 from cto.problem import Problem
 from cto.result import Result
 from cto.sim.replay import one_step
@@ -92,7 +95,8 @@ def energy_tolerance(mass: float, gravity: np.ndarray, audit: EnergyAudit) -> fl
 def replay_ratios(problem: Problem, result: Result) -> tuple[float, float]:
     """The largest ratio_q and ratio_v of the module docstring (∞ where a step's LCP failed)."""
     one = one_step(problem, result)
-    loaded = np.vstack([result.normal_force, result.limit_lower, result.limit_upper]) > 1e-6 * _weight(problem)
+    forces = [result.normal_force, result.limit_lower, result.limit_upper, *event_forces(problem, result)]
+    loaded = np.vstack(forces) > 1e-6 * _weight(problem)
     change = np.any(loaded[:, 1:] != loaded[:, :-1], axis=0)  # (N−1,): between intervals k and k+1
     near_event = np.zeros(result.N, dtype=bool)
     near_event[1:] |= change

@@ -24,6 +24,8 @@ from cto.guess import GUESSES, GuessBuild, InterpolateParams
 from cto.integrators import INTEGRATORS, Integrator
 from cto.ipopt_options import check_ipopt_options
 from cto.kinds import Context, Kind, check_joints, parse_kind
+from cto.passive.base import Element
+from cto.passive.terms import compile_passive
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot
 from cto.spec import ProblemFile, Where, load_problem, parse_dataclass
@@ -77,6 +79,7 @@ class Problem:
     final: StateSpec
     guess: tuple[Kind[GuessBuild], Any]
     ipopt: dict[str, Any]
+    passive: tuple[Element, ...] = ()  # springs, dampers, tendons (cto/passive/)
 
     @property
     def name(self) -> str:
@@ -147,6 +150,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     names = ([a.joint for a in actuators], [c.name for c in spec.contacts])
     ctx = Context(robot, *names, spec.horizon.steps, spec.environment.gravity)
     limits = _limits(spec, robot, ctx, root.key("joint_limits"))
+    passive = compile_passive(spec.passive, ctx, root)
     initial, final = (_state(getattr(spec, which), robot, limits, root.key(which)) for which in ("initial", "final"))
 
     try:
@@ -190,6 +194,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         final=final,
         guess=guess,
         ipopt=dict(spec.solver.ipopt),
+        passive=passive,
     )
 
 

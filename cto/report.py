@@ -96,7 +96,7 @@ def result_summary(result: Result) -> Group:
             res.add_row(name, Text(f"{value:.2e}", style="red" if bad else "green"), limit)
         parts.append(res)
     if result.energy:
-        e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE = work − step dissipation + discretisation", title_justify="left")
+        e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE + ΔE_elastic = work − damping − step dissipation + discretisation", title_justify="left")
         for name in (f.name for f in fields(EnergyAudit)):
             if name in result.energy:
                 e.add_row(name.replace("_", " "), f"{result.energy[name]:.4g}")

@@ -17,12 +17,14 @@ RESIDUAL_TOLERANCE = 1e-6  # a result is *solved* only if every residual of :cla
 
 @dataclass(frozen=True)
 class EnergyAudit:
-    """Energies in J over the whole trajectory (the first nine balance; the rest are checks).
+    """Energies in J over the whole trajectory (the first nine and the last two balance; the
+    others are checks).
 
     contact_normal_excess: Σ over steps and contacts of max(0, W_n − max(0, λ_n G)), the normal
     work beyond the relaxation's allowance. friction_positive, limits_positive: Σ of positive
-    per-step work. throughput: gross actuator work + Σ |ΔPE_k|, the scale that the
-    discretisation rest is judged against.
+    per-step work. throughput: gross actuator work + Σ |ΔPE_k| + Σ |ΔE_elastic,k|, the scale
+    that the discretisation rest is judged against. elastic_change: ΔE_elastic of the passive
+    elements (cto.passive); passive_damping: their dampers' loss (≥ 0).
     """
 
     actuator_positive: float
@@ -38,6 +40,8 @@ class EnergyAudit:
     friction_positive: float
     limits_positive: float
     throughput: float
+    elastic_change: float = 0.0
+    passive_damping: float = 0.0
 
     def as_dict(self) -> dict[str, float]:
         return asdict(self)

@@ -15,6 +15,7 @@ import casadi as ca
 import numpy as np
 
 from cto.nlp import Nlp
+from cto.passive.terms import extras as passive_extras
 from cto.problem import Problem
 from cto.result import Result, StageStats
 
@@ -296,5 +297,5 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
         nlp_size=dict(nlp.sizes),
         build_time=nlp.build_time,
         solve_time=sum(s.wall_time for s in stages),
-        extras=contact,
+        extras=contact | passive_extras(problem, vals),
     )

@@ -3,10 +3,12 @@
 Per interval k = 1..N (ending at knot k), with the integrator's step velocity w_k and
 evaluation point (q_e, v_e) (:mod:`cto.integrators`; backward Euler: w = v_k, (q_e, v_e) = (q_k, v_k)):
   q_k − integrate(q_{k−1}, h_k w_k) = 0
-  h_k [RNEA(q_e, v_e, (v_k − v_{k−1})/h_k) − B u_k − Σ_c (λ_n j̄_c + J_cᵀ f_t,c) − τ_limits] = 0   (eq. 7)
+  h_k [RNEA(q_e, v_e, (v_k − v_{k−1})/h_k) − B u_k − Σ_c (λ_n j̄_c + J_cᵀ f_t,c) − τ_limits − τ_p] = 0   (eq. 7)
   α = G(q_k, w_k, λ_k) with α ≥ 0, and 0 ≤ α ⊥ H ≥ 0 relaxed by the chosen form (eqs. 8–19, 26–29)
 where the normal gap G and direction j̄ come from the contact condition
 (:mod:`cto.contacts.conditions`) and friction f_t acts through the contact point's Jacobian.
+The passive elements' τ_p is evaluated at (q_e, v_e), and their pairs (a tendon's) join the
+others (:mod:`cto.passive`).
 The per-interval pieces are one CasADi Function mapped over all intervals, so building is
 fast and the graph stays small. Variables are scaled (forces by m g, inputs by their limits,
 h by its guess) and the dynamics rows are divided by m g h, so Ipopt sees O(1) numbers.
@@ -28,6 +30,7 @@ from cto.contacts.conditions import NormalStep
 from cto.errors import CtoError, SpecError
 from cto.friction import Pair
 from cto.nlp import Layout, Nlp, Vars
+from cto.passive import symbolic as passive
 from cto.problem import Problem
 from cto.robot import Robot
 from cto.spec.parse import Where
@@ -61,6 +64,10 @@ def transcribe(problem: Problem) -> Nlp:
         cvars[var.name] = ca.vertcat(*entries)
     lim_lo = layout.add("limit_lower", nl, N, lower=0.0, scale=force_scale)
     lim_hi = layout.add("limit_upper", nl, N, lower=0.0, scale=force_scale)
+    pvars = [  # the passive elements' variables (a tendon's tension), one block each
+        layout.add(name, var.rows, N, lower=var.lower, upper=var.upper, scale=force_scale if var.is_force else 1.0)
+        for name, var in passive.variables(problem)
+    ]
 
     knot, g_scale, h_scale = _knot_function(problem, force_scale, h_nominal)
     n_pairs = len(g_scale)
@@ -68,7 +75,7 @@ def transcribe(problem: Problem) -> Nlp:
     _boundary_bounds(problem, layout)
 
     integ, dyn, G, H, normal_velocity, contact_position = knot.map(N)(
-        q[:, :-1], v[:, :-1], q[:, 1:], v[:, 1:], u, grid.h, *cvars.values(), lim_lo, lim_hi
+        q[:, :-1], v[:, :-1], q[:, 1:], v[:, 1:], u, grid.h, *cvars.values(), lim_lo, lim_hi, *pvars
     )
     p = ca.SX.sym(problem.form.parameter)
     scaled_alpha = alpha / ca.DM(np.tile(g_scale[:, None], (1, N)))
@@ -157,6 +164,7 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
     hk = ca.SX.sym("h")
     cv = _contact_symbols(problem)
     lo, hi = ca.SX.sym("limit_lower", nl), ca.SX.sym("limit_upper", nl)
+    ps = passive.symbols(problem)
 
     # Contacts are evaluated at the end of the step, moving with the integrator's step
     # velocity w (a symbol here, substituted below): Δ = h w, and every force works through Δ.
@@ -201,9 +209,11 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
             Pair("upper", lim.upper - qk[j.idx_q], hi[i], ("position", "force")),
         ]
 
+    tau_passive, passive_pairs = passive.interval_terms(problem, q_eval, v_eval, ps)
+    pairs += passive_pairs
     B = ca.DM(robot.actuation_matrix(problem.actuator_names))
     kin_eval = Kinematics(robot, q_eval, v_eval)
-    momentum = hk * (rnea(kin_eval, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits)
+    momentum = hk * (rnea(kin_eval, (vk - vp) / hk, problem.gravity) - B @ uk - tau_contact - tau_limits - tau_passive)
     integ = qk - plus(qp, hk * w)
     G = ca.vertcat(*[pr.G for pr in pairs]) if pairs else ca.SX(0, 1)
     H = ca.vertcat(*[pr.H for pr in pairs]) if pairs else ca.SX(0, 1)
@@ -219,7 +229,7 @@ def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tu
         ca.vertcat(*position) if position else ca.SX(0, 1),
     ]
     outputs = ca.substitute(outputs, [w], [w_of_step])
-    fn = ca.Function("interval", [qp, vp, qk, vk, uk, hk, *cv.values(), lo, hi], outputs, {"cse": True})
+    fn = ca.Function("interval", [qp, vp, qk, vk, uk, hk, *cv.values(), lo, hi, *ps.values()], outputs, {"cse": True})
     return fn, g_scale, h_scale
 
 

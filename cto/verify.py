@@ -1,7 +1,8 @@
 """Physics residuals of a result, computed independently of the solver and of cto's CasADi code.
 
 Dynamics come from pinocchio's numerical RNEA and joint Jacobians, distances from each
-geometry's numpy reference, complementarity pairs from the friction model's numpy form; the
+geometry's numpy reference, complementarity pairs from the friction model's numpy form, the
+passive elements' forces and pairs from their laws on pinocchio's Jacobians; the
 integrator and the contact condition are applied to those numbers through the same
 definitions the transcription uses (:mod:`cto.integrators`, :mod:`cto.contacts.conditions`).
 A trajectory is *solved* only if every residual is within ``TOLERANCE``.
@@ -15,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from cto.contacts.conditions import NormalStep
+from cto.passive.terms import PassiveInterval, interval_terms
 from cto.problem import Problem
 from cto.result import RESIDUAL_TOLERANCE, Residuals, Result
 
@@ -54,6 +56,7 @@ class PinocchioModel:
         if joint == 0:
             return np.zeros((3, self.robot.nv))
         J = pin.getJointJacobian(self.model, self.data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        J = J.reshape(6, self.robot.nv)  # a one-velocity model's comes back as a (6,) vector
         o = self.data.oMi[joint].translation
         return J[:3] - _skew(p_W - o) @ J[3:]
 
@@ -98,6 +101,7 @@ class Interval:
     contact's normal force (λ_n j̄) and friction (J_relᵀ f_t); limits (nv,) that of the joint
     stops (lower minus upper). gap: (nc,) the condition's G. phi: (nc,) φ(q_k) (m).
     slip: (nc, m) the slip coordinates t_a·J_rel w (m/s) in the friction model's basis.
+    passive: the passive elements' generalized forces at (q_eval, v_eval) and their pairs.
     """
 
     w: np.ndarray
@@ -110,6 +114,7 @@ class Interval:
     gap: np.ndarray
     phi: np.ndarray
     slip: np.ndarray
+    passive: PassiveInterval
 
 
 def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
@@ -144,7 +149,8 @@ def interval(m: PinocchioModel, result: Result, k: int) -> Interval:
     limits = np.zeros(nv)
     rows = [robot.joints[robot.joint_index[lim.joint]].idx_v for lim in problem.limits]
     np.add.at(limits, rows, result.limit_lower[:, k - 1] - result.limit_upper[:, k - 1])
-    return Interval(w, delta, q_eval, v_eval, normal, tangential, limits, gap, phi, slip)
+    passive = interval_terms(m, problem, result, k, q_eval, v_eval)
+    return Interval(w, delta, q_eval, v_eval, normal, tangential, limits, gap, phi, slip, passive)
 
 
 def contact_variables(problem: Problem, result: Result, i: int) -> dict[str, np.ndarray]:
@@ -170,14 +176,17 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     gap = np.zeros((nc, N))
     slip = np.zeros((nc, problem.friction.dimension, N))
     worst_dyn = 0.0
+    passive_pairs: list[tuple[float, float]] = []
     for k in range(1, N + 1):
         iv = interval(m, result, k)
         gap[:, k - 1], slip[:, :, k - 1] = iv.gap, iv.slip
+        passive_pairs += iv.passive.pairs
         m.at(iv.q_eval)
         a = (result.v[:, k] - result.v[:, k - 1]) / h[k - 1]
         tau = pin.rnea(m.model, m.data, m.qp, iv.v_eval, a)
         tau_c = np.sum(iv.normal + iv.tangential, axis=0)
-        momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - iv.limits)
+        tau_p = iv.passive.elastic + iv.passive.damping
+        momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - iv.limits - tau_p)
         position = robot.difference(result.q[:, k - 1], result.q[:, k]) - iv.delta  # q_k ⊖ q_{k−1} − Δ (nv,)
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
     for j in robot.joints:  # every configuration is one: unit quaternions
@@ -193,6 +202,7 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
     for i, lim in enumerate(problem.limits):
         qj = result.q[robot.coordinate_index[lim.joint], 1:]
         pairs += [(qj - lim.lower, result.limit_lower[i]), (lim.upper - qj, result.limit_upper[i])]
+    pairs += [(np.array([g]), np.array([hh])) for g, hh in passive_pairs]
     G = np.concatenate([g for g, _ in pairs]) if pairs else np.zeros(0)
     H = np.concatenate([hh for _, hh in pairs]) if pairs else np.zeros(0)
     min_gap = float(min(np.min(G, initial=np.inf), np.min(phi0, initial=np.inf)))

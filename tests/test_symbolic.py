@@ -161,7 +161,7 @@ def test_point_jacobians_match_frame_jacobians(case: Case) -> None:
         J_origin, J_offset = (dense(x) for x in case.jacobians(q))
         for i, link in enumerate(robot.link_names):
             fid = robot.link_frame_id(link)
-            J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+            J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED).reshape(6, robot.nv)  # (6,) for one velocity
             oMf = data.oMf[fid]
             r = oMf.rotation @ case.offsets[i]
             rows = slice(3 * i, 3 * i + 3)

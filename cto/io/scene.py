@@ -11,6 +11,7 @@ written again gives the same scene. The fixed frame is ``world``; knot k is logg
 | `/scene/robot` | `foxglove.SceneUpdate` (protobuf) | one entity per link with visuals, id and frame the link, `frame_locked`: URDF boxes, cylinders, spheres; meshes embedded as GLB | once, t = 0 |
 | `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn); boxes → a box per solid box | once, t = 0 |
 | `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
+| `/scene/passive` | `foxglove.SceneUpdate` (protobuf) | one entity per passive element (spring, tendon, damper), id its name, in `world`: a line between its anchors, grey while a tendon is slack (:mod:`cto.io.passive_scene`); none without elements | every knot |
 | `/robot_description` | `std_msgs/String` (json) | `{"data": <URDF text>}` | once, t = 0 |
 
 ``m_per_N`` is the largest of 1, 2 or 5 × 10ⁿ m/N that draws the file's median force at most
@@ -62,6 +63,7 @@ from cto.contacts.ellipse import EllipseParams
 from cto.contacts.plane import PlaneParams
 from cto.contacts.terrain import TerrainParams
 from cto.errors import SpecError
+from cto.io.passive_scene import passive_messages
 from cto.io.record import RunRecord
 from cto.io.urdf_visuals import Geometry, UrdfVisuals, parse_urdf
 from cto.robot import Robot
@@ -116,6 +118,7 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
         (0, SceneUpdateChannel(ENVIRONMENT_TOPIC, context=ctx),
          SceneUpdate(entities=[e for s in surfaces(record) if (e := _surface_entity(s, record, poses))])),
         *_contact_messages(ctx, record, times),
+        *passive_messages(ctx, record, poses, times),
         (0, description, {"data": record.urdf_text}),
     ]
 

@@ -25,12 +25,14 @@ h² M⁻¹ F, so the two ratios of step k are
 
     velocity_ratio_k = ‖v_sim − v_{k+1}‖_M / ‖h M⁻¹ F_ref‖_M
     position_ratio_k = ‖q_sim − q_{k+1}‖_M / (h ‖h M⁻¹ F_ref‖_M),
-    F_ref = FORCE_FRACTION (|B| effort + |g(q_k)|),
+    F_ref = FORCE_FRACTION (|B| effort + |g(q_k)| + max_j |τ_p(q_j, v_j)|),
 
 a 5 % error of every actuator's effort bound plus 5 % of the weight each joint carries
-(g = RNEA(q, 0, 0)). A step is *flagged* when either ratio exceeds RATIO_LIMIT = 1; a failed LCP
-counts as ratio ∞ (and with neither actuators nor gravity any deviation above round-off is
-flagged). Why both: q_sim = q_k + h v_sim, so
+(g = RNEA(q, 0, 0)) and of the largest force the passive elements put on it over the plan
+(τ_p, :mod:`cto.passive`: a spring's load is a load like the weight, but it passes through 0
+twice a period, where a reference at the knot would flag any rounding). A step is *flagged*
+when either ratio exceeds RATIO_LIMIT = 1; a failed LCP counts as ratio ∞ (and with neither
+actuators, gravity nor springs any deviation above round-off is flagged). Why both: q_sim = q_k + h v_sim, so
 
     q_sim − q_{k+1} = h (v_sim − v_{k+1}) − d_k,   d_k = q_{k+1} − q_k − h v_{k+1},
 
@@ -67,6 +69,7 @@ from tempfile import TemporaryDirectory
 import numpy as np
 
 from cto.io.record import RunRecord
+from cto.passive.terms import applied_force
 from cto.problem import Problem, compile_problem
 from cto.result import RESIDUAL_TOLERANCE, Result
 from cto.sim.step import Simulator
@@ -198,10 +201,11 @@ def one_step(problem: Problem, result: Result, sim: Simulator | None = None) -> 
     one_q, one_v = np.full((nq, N), np.nan), np.full((nv, N), np.nan)
     position_error, velocity_error = np.full(N, np.inf), np.full(N, np.inf)
     change, reference = np.zeros(N), np.zeros(N)
+    springs = passive_load(sim, problem, result)
     for k in range(N):
         q, h = result.q[:, k], float(result.h[k])
         M = sim.mass_matrix(q)
-        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)))
+        force = FORCE_FRACTION * (np.abs(sim.B) @ effort + np.abs(sim.gravity(q)) + springs)
         # what the dynamics' residual tolerance alone allows, |r_i| ≤ RESIDUAL_TOLERANCE N s per row:
         # without actuators or gravity (a collision in free space) the force reference is 0
         allowance = RESIDUAL_TOLERANCE * np.sqrt(np.sum(np.abs(np.linalg.inv(M))))
@@ -214,6 +218,13 @@ def one_step(problem: Problem, result: Result, sim: Simulator | None = None) -> 
         position_error[k] = _norm(M, robot.difference(result.q[:, k + 1], step.q))
         velocity_error[k] = _norm(M, step.v - result.v[:, k + 1])
     return OneStep(one_q, one_v, position_error, velocity_error, change, reference)
+
+
+def passive_load(sim: Simulator, problem: Problem, result: Result) -> np.ndarray:
+    """(nv,) the largest |τ_p| of the passive elements over the plan's knots (0 without any)."""
+    if not problem.passive:
+        return np.zeros(problem.robot.nv)
+    return np.max([np.abs(applied_force(sim.pin, problem, q, v)) for q, v in zip(result.q.T, result.v.T)], axis=0)
 
 
 def _norm(M: np.ndarray, x: np.ndarray) -> float:

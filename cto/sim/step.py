@@ -1,23 +1,38 @@
 """One step of a time-stepping rigid-contact simulator (Stewart–Trinkle / Anitescu–Potra).
 
 Given (q, v) at the start of a step of length h and the input u held over it, the velocity at
-its end solves, with everything evaluated at q (semi-implicit, velocity level):
+its end solves, with everything but the passive elements evaluated at q (semi-implicit, velocity
+level):
 
-    M(q) (v⁺ − v) = h (B u − c(q, v)) + N̂ᵀ p_n + Dᵀ p_d + Lᵀ p_l        (impulses p, N s)
+    M(q) (v⁺ − v) = h (B u − c(q, v) + τ_p(q⁺, v⁺)) + N̂ᵀ p_n + Dᵀ p_d + Lᵀ p_l − ∇Lᵀ p_t   (impulses p, N s)
     0 ≤ p_n ⊥ φ(q)/h + N̂ v⁺ ≥ 0                      normal: the linearised gap stays open
     0 ≤ p_d ⊥ γ E + D v⁺ ≥ 0                          friction along each of the cone's d edges
     0 ≤ γ   ⊥ μ p_n − Eᵀ p_d ≥ 0                       γ (m/s): the sliding speed
     0 ≤ p_l ⊥ (q − lower)/h + v⁺_j ≥ 0, (upper − q)/h − v⁺_j ≥ 0   joint limits
+    0 ≤ p_t ⊥ p_t/(h² k) + (L₀ − L)/h − ∇L·v⁺ ≥ 0    each tendon (its impulse acts as −∇L p_t)
     q⁺ = q ⊕ h v⁺                                      (q + h v⁺ for one-DOF joints; Robot.integrate)
 
 N̂ = nᵀ J and D's rows e_jᵀ J per contact, J the contact point's relative-velocity Jacobian
 and e_j the edges of the problem's friction model (:mod:`cto.friction`: ±t with t = ŷ × n for
 the planar one, the polyhedral cone's d edges otherwise), so p_d's rows are the planner's edge
-forces β_j times h. Substituting v⁺ gives one LCP in (p_n, p_d, p_l, γ), solved by
-Lemke's method. M comes from pinocchio's CRBA, c = RNEA(q, v, 0) (gravity and Coriolis), and
-φ, n, J from :class:`cto.verify.PinocchioModel`. A contact whose gap after a free step,
-φ + h min(0, N̂ v_free), exceeds ``margin`` cannot close within the step and is left out; the
-linearisation of a curved surface is poor that far away anyway.
+forces β_j times h. Substituting v⁺ gives one LCP in (p_n, p_d, p_l, p_t, γ), solved by
+Lemke's method. M comes from pinocchio's CRBA, c = RNEA(q, v, 0) (gravity and Coriolis),
+φ, n, J from :class:`cto.verify.PinocchioModel`.
+
+Passive elements (:mod:`cto.passive`). A tendon is the compliant unilateral row above (L and ∇L
+at q, L⁺ ≈ L + h ∇L·v⁺, p_t = h T: the planner's pair 0 ≤ T − k (L⁺ − L₀) ⊥ T ≥ 0 divided by
+h k; :meth:`cto.passive.tendon.Tendon.lcp_row`), so a cable that goes taut within a step does so
+here too. Springs and dampers give τ_p (:func:`cto.passive.terms.applied_force`), applied in the
+free step linearly implicitly, τ_p(q⁺, v⁺) ≈ τ_p(q, v) + K h v⁺ + C (v⁺ − v) with K = ∂τ_p/∂q
+and C = ∂τ_p/∂v at the start (central differences), i.e. with the effective mass M − h C − h² K
+in place of M everywhere above: on a linear spring this is backward Euler itself, so a plan's
+springs are checked to round-off instead of to the O(h² k v) by which an explicit spring would
+differ (a ratio of about h ω / 5 % per step, ω² = k/m: every plan with a stiff spring would be
+flagged).
+
+A contact whose gap after a free step, φ + h min(0, N̂ v_free), exceeds ``margin`` cannot close
+within the step and is left out; the linearisation of a curved surface is poor that far away
+anyway.
 """
 
 from __future__ import annotations
@@ -27,6 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from cto.passive.terms import lcp_rows, linearization
 from cto.problem import Problem
 from cto.sim.lcp import LcpSolution, lemke
 from cto.verify import PinocchioModel
@@ -95,8 +111,12 @@ class Simulator:
         contacts = [m.contact(i) for i in range(nc)]
         M = self.mass_matrix(q)
         c = pin.rnea(m.model, m.data, m.qp, v, np.zeros(nv))
-        v_free = v + np.linalg.solve(M, h * (self.B @ np.asarray(u, dtype=float) - c))
+        # passive elements, linearly implicit: τ_p(q⁺, v⁺) ≈ τ_p + K h v⁺ + C (v⁺ − v)
+        tau_p, K, C = linearization(m, self.problem, q, v)
+        M = M - h * C - h * h * K
+        v_free = v + np.linalg.solve(M, h * (self.B @ np.asarray(u, dtype=float) - c + tau_p + h * K @ v))
 
+        tendons, slack, stiffness = lcp_rows(m, self.problem, q)
         model = self.problem.friction
         d = model.directions
         phi = np.array([s.phi for s in contacts])
@@ -109,10 +129,12 @@ class Simulator:
                 edge_rows[j, i] = sum(e * t for e, t in zip(model.edges[j], basis)) @ s.J
         active = np.flatnonzero(phi + h * np.minimum(0.0, normal_rows @ v_free) <= self.margin)
         na = len(active)
-        A = np.vstack([normal_rows[active], *[edge_rows[j, active] for j in range(d)], self.L])
+        A = np.vstack([normal_rows[active], *[edge_rows[j, active] for j in range(d)], self.L, tendons])
         qj = q[self.limit_coordinates]
-        gaps = np.concatenate([phi[active], np.zeros(d * na), qj - self.lower, self.upper - qj])
-        lcp_M, lcp_q = _contact_lcp(A @ np.linalg.solve(M, A.T), gaps / h + A @ v_free, self.mu[active], d)
+        gaps = np.concatenate([phi[active], np.zeros(d * na), qj - self.lower, self.upper - qj, slack])
+        W = A @ np.linalg.solve(M, A.T)
+        W[len(A) - len(slack) :, len(A) - len(slack) :] += np.diag(1.0 / (h * h * stiffness))  # compliance
+        lcp_M, lcp_q = _contact_lcp(W, gaps / h + A @ v_free, self.mu[active], d)
 
         solution = lemke(lcp_M, lcp_q)
         normal, tangent, limit = np.zeros(nc), np.zeros((nc, model.dimension)), np.zeros(nl)
@@ -124,7 +146,7 @@ class Simulator:
         normal[active] = p[:na]
         edges = p[na : (d + 1) * na].reshape(d, na)
         tangent[active] = np.column_stack(model.tangential(edges))
-        limit[:] = p[(d + 1) * na : (d + 1) * na + nl] - p[(d + 1) * na + nl :]
+        limit[:] = p[(d + 1) * na : (d + 1) * na + nl] - p[(d + 1) * na + nl : (d + 1) * na + 2 * nl]
         return StepResult(self.problem.robot.integrate(q, h * v_next), v_next, normal, tangent, limit, solution)
 
 

@@ -1,7 +1,7 @@
 """The problem-file schema: frozen dataclasses, one per section.
 
 Sections whose shape depends on a ``kind`` (surfaces, costs, constraints, time step, initial
-guess) are kept as :class:`Raw` here and parsed by the module that owns the kind, so a new
+guess, passive elements) are kept as :class:`Raw` here and parsed by the module that owns the kind, so a new
 kind is one module. Units are SI; angles in radians.
 """
 
@@ -240,3 +240,4 @@ class ProblemSpec:
     complementarity: ComplementaritySpec = ComplementaritySpec()
     solver: SolverSpec = SolverSpec()
     initial_guess: Raw | None = None
+    passive: tuple[Raw, ...] = ()  # springs, dampers, tendons by kind (cto/passive/)

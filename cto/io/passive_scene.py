@@ -1,0 +1,125 @@
+"""``/scene/passive``: the passive elements of a result drawn as lines (the seed's Fig. 7 draws
+FastRunner's springs and tendons as thin lines).
+
+One entity per element (id its name, in ``world``) at every knot: a line between its two
+anchors (:meth:`cto.passive.base.Element.anchors`): a joint spring's between the centres of mass
+of the two bodies its joint connects (the joint's origin where one is the world), a spring's or
+a tendon's between its two points. Colours by kind; an element with force variables (a tendon)
+is drawn grey while they are all zero (≤ 1e-6 of their largest value) over the step ending at
+the knot (slack; knot 0 shows step 1). Metadata: ``kind`` and ``length`` (m, the distance between the anchors).
+
+The elements come from the record's problem text and URDF alone (entries that do not parse are
+left out: the scene must not fail on a text that is only a copy), the anchors from the link
+poses the scene already has.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+from tempfile import TemporaryDirectory
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+import yaml
+from foxglove import Context
+from foxglove.channels import SceneUpdateChannel
+from foxglove.messages import (
+    Color,
+    KeyValuePair,
+    LinePrimitive,
+    LinePrimitiveLineType,
+    Point3,
+    SceneEntity,
+    SceneUpdate,
+    Timestamp,
+)
+
+from cto.errors import CtoError, SpecError
+from cto.io.record import RunRecord
+from cto.passive import PASSIVE, Element, PointSpec
+from cto.passive.base import block_name, entry_name
+from cto.robot import Robot
+from cto.spec.load import SUFFIXES
+from cto.spec.parse import Raw, Where, parse, parse_dataclass
+from cto.spec.yaml12 import load_yaml
+
+PASSIVE_TOPIC = "/scene/passive"
+LINE_THICKNESS = 0.008  # m
+SLACK = 1e-6  # a force variable at most this fraction of its largest value is slack (the solver's zero is ~1e-11)
+KIND_COLORS = {
+    "joint_spring": (0.15, 0.65, 0.55, 1.0),
+    "spring": (0.15, 0.65, 0.55, 1.0),
+    "tendon": (0.85, 0.2, 0.45, 1.0),
+}
+_SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
+_OTHER_COLOR = (0.3, 0.3, 0.3, 1.0)
+
+
+def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.SE3]], times: list[int]) -> list[Any]:
+    """Every ``/scene/passive`` message (none for a problem without passive elements)."""
+    elements = elements_of(record)
+    if not elements:
+        return []
+    channel = SceneUpdateChannel(PASSIVE_TOPIC, context=ctx)
+    extras = record.result.extras
+    out = []
+    for k, ns in enumerate(times):
+        at = _Posed(poses, k)
+        entities = []
+        for e in elements:
+            a, b = (np.asarray(p, dtype=float) for p in e.anchors(at))
+            forces = [extras[block_name(e, var)] for var in e.variables if var.is_force and block_name(e, var) in extras]
+            slack = bool(forces) and all(np.all(f[:, max(k - 1, 0)] <= SLACK * np.max(f, initial=0.0)) for f in forces)
+            rgba = _SLACK_COLOR if slack else KIND_COLORS.get(e.kind, _OTHER_COLOR)
+            line = LinePrimitive(type=LinePrimitiveLineType.LineStrip, thickness=LINE_THICKNESS, scale_invariant=False,
+                                 points=[_point(a), _point(b)], color=Color(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3]))
+            entities.append(SceneEntity(
+                timestamp=Timestamp(sec=ns // 10**9, nsec=ns % 10**9), frame_id="world", id=e.name, lines=[line],
+                metadata=[KeyValuePair(key="kind", value=e.kind),
+                          KeyValuePair(key="length", value=f"{float(np.linalg.norm(a - b)):.6g}")],
+            ))
+        out.append((ns, channel, SceneUpdate(entities=entities)))
+    return out
+
+
+def elements_of(record: RunRecord) -> list[Element]:
+    """The passive elements of the record's problem, on its URDF; [] where the text has none or
+    they do not parse."""
+    syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
+    try:
+        data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
+        raws = parse(tuple[Raw, ...], data.get("passive", []), Where(record.problem_file).key("passive"))
+    except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, AttributeError, TypeError):
+        return []
+    if not raws:
+        return []
+    with TemporaryDirectory() as tmp:
+        urdf = Path(tmp) / Path(record.urdf_name).name
+        urdf.write_text(record.urdf_text, encoding="utf-8")
+        robot = Robot(urdf, record.result.floating_base)
+    elements: list[Element] = []
+    for i, raw in enumerate(raws):
+        try:
+            kind = PASSIVE.get(raw.kind)
+            params = parse_dataclass(kind.params, raw.params, raw.where)
+            elements += kind.build(params, robot, entry_name(params, raw.kind, i))
+        except (KeyError, CtoError):
+            continue
+    return elements
+
+
+class _Posed:
+    """Positions of body points at knot k from the scene's link poses (all an anchor needs)."""
+
+    def __init__(self, poses: dict[str, list[pin.SE3]], k: int) -> None:
+        self.poses, self.k = poses, k
+
+    def position(self, p: PointSpec) -> np.ndarray:
+        point = np.asarray(p.point, dtype=float)
+        return point if p.link is None or p.link not in self.poses else self.poses[p.link][self.k].act(point)
+
+
+def _point(p: np.ndarray) -> Point3:
+    return Point3(x=float(p[0]), y=float(p[1]), z=float(p[2]))

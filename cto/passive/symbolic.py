@@ -1,0 +1,73 @@
+"""The passive elements' CasADi terms for one interval of the transcription (eq. 7).
+
+Jacobians of body points come from cto's own kinematics: a velocity symbol w of its own, so
+J = ∂(material velocity)/∂w does not depend on the integrator's step velocity; the force then
+acts with the evaluation velocity v_e.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import casadi as ca
+import numpy as np
+
+from cto.friction import Pair, Variable
+from cto.passive.base import PointSpec, block_name
+from cto.robot import Robot
+from cto.symbolic import Kinematics
+
+if TYPE_CHECKING:
+    from cto.problem import Problem
+
+
+class SymbolicAt:
+    """An :class:`cto.passive.base.At` of CasADi expressions q (nq,), v (nv,)."""
+
+    def __init__(self, robot: Robot, q: ca.SX, v: ca.SX) -> None:
+        self.q, self.v, self.nv = q, v, robot.nv
+        self._w = ca.SX.sym("w_passive", robot.nv)
+        self._kin = Kinematics(robot, q, self._w)
+
+    def position(self, p: PointSpec) -> ca.SX:
+        if p.link is None:
+            return ca.SX(ca.DM(np.asarray(p.point, dtype=float)))
+        return self._kin.point_position(p.link, np.asarray(p.point, dtype=float))
+
+    def jacobian(self, p: PointSpec) -> ca.SX:
+        if p.link is None:
+            return ca.SX.zeros(3, self.nv)
+        return ca.jacobian(self._kin.material_velocity(p.link, self.position(p)), self._w)
+
+    def generalized(self, index: int, value: Any) -> ca.SX:
+        out = ca.SX.zeros(self.nv)
+        out[index] = value
+        return out
+
+    def zeros(self) -> ca.SX:
+        return ca.SX.zeros(self.nv)
+
+
+def symbols(problem: Problem) -> dict[str, ca.SX]:
+    """One symbol column (rows,) per element variable, by its block name."""
+    return {block_name(e, var): ca.SX.sym(block_name(e, var), var.rows) for e in problem.passive for var in e.variables}
+
+
+def variables(problem: Problem) -> list[tuple[str, Variable]]:
+    """(block name, variable) of every element variable, in :func:`symbols`' order."""
+    return [(block_name(e, var), var) for e in problem.passive for var in e.variables]
+
+
+def interval_terms(problem: Problem, q_eval: ca.SX, v_eval: ca.SX, syms: dict[str, ca.SX]) -> tuple[ca.SX, list[Pair]]:
+    """Σ τ_p (nv,) of every element at (q_e, v_e) and their complementarity pairs."""
+    tau = ca.SX.zeros(problem.robot.nv)
+    pairs: list[Pair] = []
+    if not problem.passive:
+        return tau, pairs
+    at = SymbolicAt(problem.robot, q_eval, v_eval)
+    for e in problem.passive:
+        x = {var.name: syms[block_name(e, var)] for var in e.variables}
+        f = e.forces(at, x)
+        tau += f.elastic + f.damping
+        pairs += e.pairs(at, x)
+    return tau, pairs

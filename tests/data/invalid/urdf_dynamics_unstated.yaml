@@ -1,0 +1,7 @@
+# the URDF's <dynamics> damping and friction would be ignored silently: refused
+name: cart
+robot: {urdf: damped_cart.urdf}
+environment: {}
+joint_limits: {source: "off"}
+horizon: {steps: 10, time_step: {kind: fixed, h: 0.02}}
+initial: {q: {x: 0.1}, v: {x: 0.0}}
