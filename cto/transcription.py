@@ -103,6 +103,7 @@ def transcribe(problem: Problem) -> Nlp:
         (comp.g, comp.lbg, comp.ubg),
         (phi0, 0.0, np.inf),
         (grid.g, grid.lbg, grid.ubg),
+        passive.closure_rows(problem, q),
         _boundary_rows(problem, q),
         *[(r.g, r.lbg, r.ubg) for r in constraint_rows],
         *[(r.g, r.lbg, r.ubg) for r in cost_rows],

@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from cto.contacts.conditions import NormalStep
-from cto.passive.terms import PassiveInterval, interval_terms
+from cto.passive.terms import PassiveInterval, closure_residual, interval_terms
 from cto.problem import Problem
 from cto.result import RESIDUAL_TOLERANCE, Residuals, Result
 
@@ -189,6 +189,7 @@ def verify(problem: Problem, result: Result, bounds_violation: float) -> Residua
         momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - iv.limits - tau_p)
         position = robot.difference(result.q[:, k - 1], result.q[:, k]) - iv.delta  # q_k ⊖ q_{k−1} − Δ (nv,)
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
+    worst_dyn = max(worst_dyn, closure_residual(m, problem, result.q))  # loops closed at every knot
     for j in robot.joints:  # every configuration is one: unit quaternions
         if j.rotation_slice is not None:
             norm = np.linalg.norm(result.q[j.rotation_slice], axis=0)

@@ -22,6 +22,25 @@ def brick_data() -> dict[str, Any]:
     return data
 
 
+@pytest.fixture(scope="module")
+def plans(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str, dict[str, Any]], Any]:
+    """``plans(key, data)``: the :class:`cto.pipeline.Plan` of problem data, solved once per test
+    module under ``key`` (several tests read the same plans)."""
+    from cto.pipeline import plan
+
+    folder = tmp_path_factory.mktemp("plans")
+    cache: dict[str, Any] = {}
+
+    def run(key: str, data: dict[str, Any]) -> Any:
+        if key not in cache:
+            path = folder / f"{key}.yaml"
+            path.write_text(yaml.safe_dump(data, sort_keys=False))
+            cache[key] = plan(path)
+        return cache[key]
+
+    return run
+
+
 @pytest.fixture
 def write_problem(tmp_path: Path) -> Callable[..., Path]:
     """Write a (modified) problem to ``tmp_path/name`` and return its path."""

@@ -37,7 +37,7 @@ from cto.io.passive_scene import PASSIVE_TOPIC
 from cto.passive import PASSIVE, NumericAt
 from cto.passive.symbolic import SymbolicAt
 from cto.physical import replay_ratios
-from cto.pipeline import Plan, plan
+from cto.pipeline import Plan
 from cto.problem import load
 from cto.sim.replay import replay
 from cto.verify import PinocchioModel, verify
@@ -74,22 +74,14 @@ def two_carts(passive: list[dict[str, Any]], h: float, steps: int, integrator: s
     }
 
 
-_CACHE: dict[str, Plan] = {}
-
-
 @pytest.fixture(scope="module")
-def solve(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str, dict[str, Any]], Plan]:
-    """Solve problem data once per module under ``key``."""
-    folder = tmp_path_factory.mktemp("springs")
+def solve(plans: Callable[[str, dict[str, Any]], Plan]) -> Callable[[str, dict[str, Any]], Plan]:
+    """``plans`` (conftest), each required to be solved: these plans are all physical."""
 
     def run(key: str, data: dict[str, Any]) -> Plan:
-        if key not in _CACHE:
-            path = folder / f"{key}.yaml"
-            path.write_text(yaml.safe_dump(data, sort_keys=False))
-            _CACHE[key] = plan(path)
-            r = _CACHE[key].result
-            assert r.status == "solved", (r.status, r.residuals, r.physical)
-        return _CACHE[key]
+        p = plans(key, data)
+        assert p.result.status == "solved", (p.result.status, p.result.residuals, p.result.physical)
+        return p
 
     return run
 
@@ -435,7 +427,8 @@ def test_every_kind_symbolic_equals_numeric_and_derives_from_its_energy(kind: st
         for _ in range(10):
             q = robot.integrate(robot.neutral(), rng.uniform(-1.5, 1.5, robot.nv))
             v = rng.uniform(-2.0, 2.0, robot.nv)
-            x = {var.name: float(rng.uniform(0.0, 20.0)) for var in e.variables}
+            x = {var.name: rng.uniform(0.0, 20.0, var.rows) if var.rows > 1 else float(rng.uniform(0.0, 20.0))
+                 for var in e.variables}
             at = NumericAt(m, q, v)
             num = e.forces(at, x)
             got = [np.array(o).ravel() for o in fn(q, v, *x.values())]
@@ -444,6 +437,16 @@ def test_every_kind_symbolic_equals_numeric_and_derives_from_its_energy(kind: st
             for g, pr in zip(got[2:], e.pairs(at, x)):
                 np.testing.assert_allclose(g, [pr.G, pr.H], atol=1e-9)
             assert num.damping @ v <= 1e-12  # a damper only takes energy out
+            if e.stepper == "bilateral":  # a constraint force Gᵀ λ, G = dg/dδ along q ⊕ δ e_j
+                G = np.vstack(e.closure(at)[1])
+                np.testing.assert_allclose(num.elastic, G.T @ np.atleast_1d(x["force"]), atol=1e-12)
+                for j in range(robot.nv):
+                    d = np.zeros(robot.nv)
+                    d[j] = 1e-6
+                    g_plus = np.array(e.closure(NumericAt(m, robot.integrate(q, d), v))[0])
+                    g_minus = np.array(e.closure(NumericAt(m, robot.integrate(q, -d), v))[0])
+                    np.testing.assert_allclose((g_plus - g_minus) / 2e-6, G[:, j], atol=1e-7)
+                continue
             # the elastic force with the law's variables is −dE/dδ along q ⊕ δ e_j (the power of τ is τ·v)
             law = e.forces(at, e.law(at)).elastic
             grad = np.zeros(robot.nv)

@@ -3,10 +3,11 @@ FastRunner's springs and tendons as thin lines).
 
 One entity per element (id its name, in ``world``) at every knot: a line between its two
 anchors (:meth:`cto.passive.base.Element.anchors`): a joint spring's between the centres of mass
-of the two bodies its joint connects (the joint's origin where one is the world), a spring's or
-a tendon's between its two points. Colours by kind; an element with force variables (a tendon)
-is drawn grey while they are all zero (≤ 1e-6 of their largest value) over the step ending at
-the knot (slack; knot 0 shows step 1). Metadata: ``kind`` and ``length`` (m, the distance between the anchors).
+of the two bodies its joint connects (the joint's origin where one is the world), a spring's, a
+tendon's or a loop closure's between its two points (a closed loop's line has length ~0). Colours
+by kind; an element with unilateral force variables (a tendon) is drawn grey while they are all
+zero (≤ 1e-6 of their largest value) over the step ending at the knot (slack; knot 0 shows step
+1). Metadata: ``kind`` and ``length`` (m, the distance between the anchors).
 
 The elements come from the record's problem text and URDF alone (entries that do not parse are
 left out: the scene must not fail on a text that is only a copy), the anchors from the link
@@ -52,6 +53,7 @@ KIND_COLORS = {
     "joint_spring": (0.15, 0.65, 0.55, 1.0),
     "spring": (0.15, 0.65, 0.55, 1.0),
     "tendon": (0.85, 0.2, 0.45, 1.0),
+    "loop_closure": (0.95, 0.85, 0.1, 1.0),
 }
 _SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
 _OTHER_COLOR = (0.3, 0.3, 0.3, 1.0)
@@ -70,7 +72,8 @@ def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.
         entities = []
         for e in elements:
             a, b = (np.asarray(p, dtype=float) for p in e.anchors(at))
-            forces = [extras[block_name(e, var)] for var in e.variables if var.is_force and block_name(e, var) in extras]
+            forces = [extras[block_name(e, var)] for var in e.variables
+                      if var.is_force and var.lower == 0 and block_name(e, var) in extras]
             slack = bool(forces) and all(np.all(f[:, max(k - 1, 0)] <= SLACK * np.max(f, initial=0.0)) for f in forces)
             rgba = _SLACK_COLOR if slack else KIND_COLORS.get(e.kind, _OTHER_COLOR)
             line = LinePrimitive(type=LinePrimitiveLineType.LineStrip, thickness=LINE_THICKNESS, scale_invariant=False,

@@ -7,11 +7,13 @@ midpoint: (q_{k−1} ⊕ Δ/2, v̄)):
     h [RNEA(q_e, v_e, (v_k − v_{k−1})/h) − B u − τ_contact − τ_limits − τ_p(q_e, v_e, x_k)] = 0,
 
 split into its conservative part τ_el (the spring; −∂E/∂q of the element's stored energy E(q),
-J) and its damping part τ_d (−c times a velocity, so τ_d·w ≤ 0). x_k are the element's own
+J; a loop closure's constraint force, which stores nothing, is booked there too) and its damping
+part τ_d (−c times a velocity, so τ_d·w ≤ 0). x_k are the element's own
 variables over interval k (a tendon's tension), which only the transcription creates, named
 ``<element>.<variable>`` (one NLP block (rows, N) each, and the same key in ``Result.extras``).
 Some elements add complementarity pairs (:class:`cto.friction.Pair`), which then go through
-the relaxation and the exact ε = 0 stage like every contact pair.
+the relaxation and the exact ε = 0 stage like every contact pair; a ``bilateral`` one (a loop
+closure) adds equalities g(q_k) = 0 at the knots (:func:`cto.passive.symbolic.closure_rows`).
 
 Every formula is written once against an :class:`At` (a configuration q (nq,), a velocity v
 (nv,), world positions and Jacobians of body points): :mod:`cto.passive.symbolic` gives one of
@@ -99,15 +101,17 @@ class Element(Protocol):
     transcription scales those by m g). ``x`` maps a variable's name to its value (a scalar
     where it has one row). ``law(at)``: the values an exact step gives the variables at ``at``
     (numeric; the replay's stepper applies the element with them). ``anchors(at)``: the two
-    world points (3,) between which the scene draws it. ``in_lcp``: the replay's stepper takes
-    the element as rows of its LCP (:meth:`lcp_row`, a tendon's complementarity) instead of
-    as a force of the free step.
+    world points (3,) between which the scene draws it. ``stepper``: how the replay's LCP
+    stepper (:mod:`cto.sim.step`) takes the element: ``applied`` a force of its free step (by
+    ``law``; springs, dampers), ``unilateral`` a row of its LCP (:meth:`lcp_row`, a tendon's
+    complementarity), ``bilateral`` a constraint of its velocity (:meth:`closure`, a loop
+    closure: its force has no law, the dynamics decide it).
     """
 
     name: str
     kind: str
     variables: tuple[Variable, ...]
-    in_lcp: bool
+    stepper: str
 
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces: ...
 
@@ -120,8 +124,13 @@ class Element(Protocol):
     def anchors(self, at: At) -> tuple[Any, Any]: ...
 
     def lcp_row(self, at: At) -> tuple[np.ndarray, float, float]:
-        """An ``in_lcp`` element in the stepper: (a (nv,), g (m), k (N/m)) of the row
+        """A ``unilateral`` element in the stepper: (a (nv,), g (m), k (N/m)) of the row
         0 ≤ p ⊥ p/(h² k) + g/h + a·v⁺ ≥ 0 whose impulse p (N s) acts as aᵀ p."""
+        ...
+
+    def closure(self, at: At) -> tuple[list[Any], Any]:
+        """A ``bilateral`` element: its position-level equalities g (n,) (m), zero at every
+        knot, and the rows of their Jacobian G (n × (nv,)), ġ = G v."""
         ...
 
 

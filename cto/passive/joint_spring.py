@@ -55,7 +55,7 @@ class JointSpring:
     ends: tuple[PointSpec, PointSpec]
     kind: str = "joint_spring"
     variables: tuple[Variable, ...] = ()
-    in_lcp: bool = False
+    stepper: str = "applied"
 
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces:
         deflection = at.q[self.index_q] - self.rest

@@ -48,7 +48,7 @@ class Spring:
     damping: float
     kind: str = "spring"
     variables: tuple[Variable, ...] = ()
-    in_lcp: bool = False
+    stepper: str = "applied"
 
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces:
         length, gradient = line(at, self.a, self.b)

@@ -58,6 +58,21 @@ def variables(problem: Problem) -> list[tuple[str, Variable]]:
     return [(block_name(e, var), var) for e in problem.passive for var in e.variables]
 
 
+def closure_rows(problem: Problem, q: ca.SX) -> tuple[ca.SX, float, float]:
+    """The ``bilateral`` elements' equalities g(q_k) = 0 (m) at knots 1..N of q (nq, N+1), and at
+    knot 0 unless the initial state gives every coordinate (then g(q_0) is a number, and a row
+    without variables would leave Ipopt a rank-deficient Jacobian)."""
+    robot = problem.robot
+    bilateral = [e for e in problem.passive if e.stepper == "bilateral"]
+    if not bilateral:
+        return ca.SX(0, 1), 0.0, 0.0
+    qs = ca.SX.sym("q", robot.nq)
+    at = SymbolicAt(robot, qs, ca.SX.zeros(robot.nv))
+    g = ca.Function("closure", [qs], [ca.vertcat(*[r for e in bilateral for r in e.closure(at)[0]])])
+    first = 1 if set(robot.coordinate_names) <= set(problem.initial.q) else 0
+    return ca.vec(g.map(q.shape[1] - first)(q[:, first:])), 0.0, 0.0
+
+
 def interval_terms(problem: Problem, q_eval: ca.SX, v_eval: ca.SX, syms: dict[str, ca.SX]) -> tuple[ca.SX, list[Pair]]:
     """Σ τ_p (nv,) of every element at (q_e, v_e) and their complementarity pairs."""
     tau = ca.SX.zeros(problem.robot.nv)

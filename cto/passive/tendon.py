@@ -55,7 +55,7 @@ class Tendon:
     rest_length: float
     kind: str = "tendon"
     variables: tuple[Variable, ...] = (TENSION,)
-    in_lcp: bool = True
+    stepper: str = "unilateral"
 
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces:
         _, gradient = line(at, self.a, self.b)

@@ -80,9 +80,9 @@ def stored_energy(m: PinocchioModel, problem: Problem, q: np.ndarray) -> float:
 def applied_force(
     m: PinocchioModel, problem: Problem, q: np.ndarray, v: np.ndarray, elements: Sequence[Element] | None = None
 ) -> np.ndarray:
-    """Σ τ_p (nv,) at (q, v) of ``elements`` (default: all) with their variables at their law
-    (a tendon's tension max(0, k (L − L₀)))."""
-    elements = problem.passive if elements is None else elements
+    """Σ τ_p (nv,) at (q, v) of ``elements`` (default: all but the ``bilateral`` ones, whose
+    force has no law) with their variables at their law (a tendon's tension max(0, k (L − L₀)))."""
+    elements = [e for e in problem.passive if e.stepper != "bilateral"] if elements is None else elements
     out = np.zeros(problem.robot.nv)
     if elements:
         at = NumericAt(m, q, v)
@@ -95,12 +95,12 @@ def applied_force(
 def linearization(
     m: PinocchioModel, problem: Problem, q: np.ndarray, v: np.ndarray, step: float = 1e-6
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """τ_p (nv,) of :func:`applied_force` at (q, v) of the elements that are not ``in_lcp``, and
+    """τ_p (nv,) of :func:`applied_force` at (q, v) of the ``applied`` elements, and
     its derivatives K = ∂τ_p/∂q (through q ⊕ δ e_j) and C = ∂τ_p/∂v (nv, nv), by central
     differences of step δ; all zero without such elements."""
     nv = problem.robot.nv
     K, C = np.zeros((nv, nv)), np.zeros((nv, nv))
-    free = [e for e in problem.passive if not e.in_lcp]
+    free = [e for e in problem.passive if e.stepper == "applied"]
     if not free:
         return np.zeros(nv), K, C
     plus = problem.robot.integrate
@@ -114,14 +114,45 @@ def linearization(
 
 
 def lcp_rows(m: PinocchioModel, problem: Problem, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The ``in_lcp`` elements' rows at q (:meth:`cto.passive.base.Element.lcp_row`): a (n, nv),
-    g (n,) m and k (n,) N/m."""
+    """The ``unilateral`` elements' rows at q (:meth:`cto.passive.base.Element.lcp_row`): a
+    (n, nv), g (n,) m and k (n,) N/m."""
     nv = problem.robot.nv
-    rows = [e.lcp_row(NumericAt(m, q, np.zeros(nv))) for e in problem.passive if e.in_lcp]
+    rows = [e.lcp_row(NumericAt(m, q, np.zeros(nv))) for e in problem.passive if e.stepper == "unilateral"]
     if not rows:
         return np.zeros((0, nv)), np.zeros(0), np.zeros(0)
     a, g, k = zip(*rows)
     return np.array(a), np.array(g), np.array(k)
+
+
+def closures(m: PinocchioModel, problem: Problem, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The ``bilateral`` elements' equalities at q (:meth:`cto.passive.base.Element.closure`):
+    G (n, nv) and g (n,) m, stacked."""
+    nv = problem.robot.nv
+    bilateral = [e for e in problem.passive if e.stepper == "bilateral"]
+    if not bilateral:
+        return np.zeros((0, nv)), np.zeros(0)
+    at = NumericAt(m, q, np.zeros(nv))
+    parts = [e.closure(at) for e in bilateral]
+    return np.vstack([G for _, G in parts]), np.concatenate([np.asarray(g, dtype=float) for g, _ in parts])
+
+
+def closure_curvature(m: PinocchioModel, problem: Problem, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """½ vᵀ ∇²g v (n,), m/s²: the second-order term of g(q ⊕ h v) = g + h G v + h² (½ vᵀ ∇²g v) + …,
+    by a central second difference along v (step 1e-4 m of the fastest coordinate)."""
+    speed = float(np.max(np.abs(v), initial=0.0))
+    if speed == 0.0 or not any(e.stepper == "bilateral" for e in problem.passive):
+        return np.zeros(len(closures(m, problem, q)[1]))
+    eps = 1e-4 / speed
+    plus = closures(m, problem, problem.robot.integrate(q, eps * v))[1]
+    minus = closures(m, problem, problem.robot.integrate(q, -eps * v))[1]
+    return (plus - 2 * closures(m, problem, q)[1] + minus) / (2 * eps**2)
+
+
+def closure_residual(m: PinocchioModel, problem: Problem, q: np.ndarray) -> float:
+    """max |g(q_k)| over the knots q (nq, K) of every ``bilateral`` element, m (0 without any)."""
+    if not any(e.stepper == "bilateral" for e in problem.passive):
+        return 0.0
+    return max(float(np.max(np.abs(closures(m, problem, qk)[1]), initial=0.0)) for qk in q.T)
 
 
 def extras(problem: Problem, blocks: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -131,6 +162,8 @@ def extras(problem: Problem, blocks: Mapping[str, np.ndarray]) -> dict[str, np.n
 
 
 def event_forces(problem: Problem, result: Result) -> list[np.ndarray]:
-    """The elements' force variables (rows, N) of ``result`` (a tendon's tension): where one
-    becomes or stops being loaded, the step is an event like a touch-down."""
-    return [result.extras[block_name(e, var)] for e in problem.passive for var in e.variables if var.is_force]
+    """The elements' unilateral force variables (rows, N) of ``result`` (a tendon's tension, ≥ 0):
+    where one becomes or stops being loaded, the step is an event like a touch-down."""
+    return [
+        result.extras[block_name(e, var)] for e in problem.passive for var in e.variables if var.is_force and var.lower == 0
+    ]

@@ -4,7 +4,8 @@ Given (q, v) at the start of a step of length h and the input u held over it, th
 its end solves, with everything but the passive elements evaluated at q (semi-implicit, velocity
 level):
 
-    M(q) (v⁺ − v) = h (B u − c(q, v) + τ_p(q⁺, v⁺)) + N̂ᵀ p_n + Dᵀ p_d + Lᵀ p_l − ∇Lᵀ p_t   (impulses p, N s)
+    M(q) (v⁺ − v) = h (B u − c(q, v) + τ_p(q⁺, v⁺)) + N̂ᵀ p_n + Dᵀ p_d + Lᵀ p_l − ∇Lᵀ p_t + Gᵀ p_g   (impulses p, N s)
+    G v⁺ = −g(q)/h − h ½ vᵀ ∇²g v                     loop closures (bilateral: p_g is free in sign)
     0 ≤ p_n ⊥ φ(q)/h + N̂ v⁺ ≥ 0                      normal: the linearised gap stays open
     0 ≤ p_d ⊥ γ E + D v⁺ ≥ 0                          friction along each of the cone's d edges
     0 ≤ γ   ⊥ μ p_n − Eᵀ p_d ≥ 0                       γ (m/s): the sliding speed
@@ -22,10 +23,16 @@ Lemke's method. M comes from pinocchio's CRBA, c = RNEA(q, v, 0) (gravity and Co
 Passive elements (:mod:`cto.passive`). A tendon is the compliant unilateral row above (L and ∇L
 at q, L⁺ ≈ L + h ∇L·v⁺, p_t = h T: the planner's pair 0 ≤ T − k (L⁺ − L₀) ⊥ T ≥ 0 divided by
 h k; :meth:`cto.passive.tendon.Tendon.lcp_row`), so a cable that goes taut within a step does so
-here too. Springs and dampers give τ_p (:func:`cto.passive.terms.applied_force`), applied in the
-free step linearly implicitly, τ_p(q⁺, v⁺) ≈ τ_p(q, v) + K h v⁺ + C (v⁺ − v) with K = ∂τ_p/∂q
-and C = ∂τ_p/∂v at the start (central differences), i.e. with the effective mass M − h C − h² K
-in place of M everywhere above: on a linear spring this is backward Euler itself, so a plan's
+here too. A loop closure's equalities g (:mod:`cto.passive.loop_closure`, Jacobian G) are
+eliminated: v_free already satisfies that row (g(q + h v⁺) = 0 to O(h³), as the planner's
+g(q_k) = 0 at every knot; the curvature term by a second difference along v), and every impulse
+acts through the
+projected inverse P = M⁻¹ − M⁻¹ Gᵀ (G M⁻¹ Gᵀ)⁺ G M⁻¹ in place of M⁻¹, which keeps it (so the LCP
+is over the contacts of the closed mechanism). Springs and dampers give τ_p
+(:func:`cto.passive.terms.applied_force`), applied in the free step linearly implicitly,
+τ_p(q⁺, v⁺) ≈ τ_p(q, v) + K h v⁺ + C (v⁺ − v) with K = ∂τ_p/∂q and C = ∂τ_p/∂v at the start
+(central differences), i.e. with the effective mass M − h C − h² K in place of M everywhere
+above: on a linear spring this is backward Euler itself, so a plan's
 springs are checked to round-off instead of to the O(h² k v) by which an explicit spring would
 differ (a ratio of about h ω / 5 % per step, ω² = k/m: every plan with a stiff spring would be
 flagged).
@@ -37,12 +44,14 @@ anyway.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
-from cto.passive.terms import lcp_rows, linearization
+from cto.passive.terms import closure_curvature, closures, lcp_rows, linearization
 from cto.problem import Problem
 from cto.sim.lcp import LcpSolution, lemke
 from cto.verify import PinocchioModel
@@ -114,7 +123,12 @@ class Simulator:
         # passive elements, linearly implicit: τ_p(q⁺, v⁺) ≈ τ_p + K h v⁺ + C (v⁺ − v)
         tau_p, K, C = linearization(m, self.problem, q, v)
         M = M - h * C - h * h * K
-        v_free = v + np.linalg.solve(M, h * (self.B @ np.asarray(u, dtype=float) - c + tau_p + h * K @ v))
+        # loop closures: G v⁺ = −g(q)/h − h ½ vᵀ∇²g v, through the projected inverse (solve) and the
+        # correction (lift)
+        G_c, g_c = closures(m, self.problem, q)
+        target = -g_c / h - h * closure_curvature(m, self.problem, q, v)
+        solve, lift = _projected(M, G_c)
+        v_free = v + solve(h * (self.B @ np.asarray(u, dtype=float) - c + tau_p + h * K @ v)) - lift(G_c @ v - target)
 
         tendons, slack, stiffness = lcp_rows(m, self.problem, q)
         model = self.problem.friction
@@ -132,7 +146,7 @@ class Simulator:
         A = np.vstack([normal_rows[active], *[edge_rows[j, active] for j in range(d)], self.L, tendons])
         qj = q[self.limit_coordinates]
         gaps = np.concatenate([phi[active], np.zeros(d * na), qj - self.lower, self.upper - qj, slack])
-        W = A @ np.linalg.solve(M, A.T)
+        W = A @ solve(A.T)
         W[len(A) - len(slack) :, len(A) - len(slack) :] += np.diag(1.0 / (h * h * stiffness))  # compliance
         lcp_M, lcp_q = _contact_lcp(W, gaps / h + A @ v_free, self.mu[active], d)
 
@@ -142,12 +156,28 @@ class Simulator:
             nan = np.full(nv, np.nan)
             return StepResult(nan, nan, normal, tangent, limit, solution)
         p = solution.z[: len(A)]
-        v_next = v_free + np.linalg.solve(M, A.T @ p)
+        v_next = v_free + solve(A.T @ p)
         normal[active] = p[:na]
         edges = p[na : (d + 1) * na].reshape(d, na)
         tangent[active] = np.column_stack(model.tangential(edges))
         limit[:] = p[(d + 1) * na : (d + 1) * na + nl] - p[(d + 1) * na + nl : (d + 1) * na + 2 * nl]
         return StepResult(self.problem.robot.integrate(q, h * v_next), v_next, normal, tangent, limit, solution)
+
+
+def _projected(M: np.ndarray, G: np.ndarray) -> tuple[Callable[[np.ndarray], np.ndarray], Callable[[np.ndarray], Any]]:
+    """For constraints G v = r (G (n, nv)): X ↦ P X with P = M⁻¹ − M⁻¹ Gᵀ S⁺ G M⁻¹ (S = G M⁻¹ Gᵀ;
+    G P = 0: an impulse through P keeps G v), and r ↦ M⁻¹ Gᵀ S⁺ r, the velocity change that
+    corrects G v by r; M⁻¹ and 0 without constraints."""
+    if not len(G):
+        return (lambda X: np.linalg.solve(M, X)), (lambda r: 0.0)
+    MiGt = np.linalg.solve(M, G.T)
+    S_inv = np.linalg.pinv(G @ MiGt)
+
+    def solve(X: np.ndarray) -> np.ndarray:
+        Y = np.linalg.solve(M, X)
+        return Y - MiGt @ (S_inv @ (G @ Y))
+
+    return solve, lambda r: MiGt @ (S_inv @ r)
 
 
 def _contact_lcp(W: np.ndarray, b: np.ndarray, mu: np.ndarray, d: int) -> tuple[np.ndarray, np.ndarray]:
