@@ -35,7 +35,8 @@ KeyPath = tuple  # a key path into the data: keys and list indices
 def _absolute(data: dict[str, Any], folder: Path) -> dict[str, Any]:
     """The file paths of a problem made absolute, so a mutant loads from anywhere."""
     data = copy.deepcopy(data)
-    data["robot"]["urdf"] = str((folder / data["robot"]["urdf"]).resolve())
+    if isinstance(data["robot"]["urdf"], str):  # a package's file ({package, path}) is found from anywhere
+        data["robot"]["urdf"] = str((folder / data["robot"]["urdf"]).resolve())
     guess = data.get("initial_guess") or {}
     if "file" in guess:
         guess["file"] = str((folder / guess["file"]).resolve())
