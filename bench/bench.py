@@ -56,18 +56,20 @@ def bench(path: Path, repeat: int) -> dict[str, str]:
     }
 
 
+def markdown_table(rows: list[dict[str, str]]) -> str:
+    """A Markdown table of rows with the same keys (the header)."""
+    header = list(rows[0])
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    return "\n".join(lines + ["| " + " | ".join(row[h] for h in header) + " |" for row in rows])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("problems", nargs="*", type=Path, help="problem files (default: all of problems/)")
     parser.add_argument("--repeat", type=int, default=3, help="runs per problem (median time)")
     args = parser.parse_args()
     paths = args.problems or sorted(p for p in (ROOT / "problems").iterdir() if p.suffix in (".yaml", ".toml"))
-    rows = [bench(p, args.repeat) for p in paths]
-    header = list(rows[0])
-    print("| " + " | ".join(header) + " |")
-    print("|" + "|".join("---" for _ in header) + "|")
-    for row in rows:
-        print("| " + " | ".join(row[h] for h in header) + " |")
+    print(markdown_table([bench(p, args.repeat) for p in paths]))
 
 
 if __name__ == "__main__":

@@ -209,6 +209,7 @@ def check(
 ) -> None:
     """Validate a problem file against its robot and build its NLP, without solving."""
     from cto.problem import load
+    from cto.refine import check_levels
     from cto.report import problem_summary
     from cto.size import check_size, max_memory, max_variables
     from cto.transcription import transcribe
@@ -217,6 +218,7 @@ def check(
         compiled = load(problem)
         check_size(compiled, max_variables(max_vars), max_memory(max_mem))
         nlp = transcribe(compiled)
+        check_levels(compiled, nlp)
     except CtoError as e:
         raise _fail(e, debug) from None
     out.print(problem_summary(compiled, nlp))

@@ -33,13 +33,16 @@ class Rows:
 
 class Form(Protocol):
     """A relaxation. ``exact_at``: the parameter value whose stage is solved with the active set
-    fixed (see :mod:`cto.solve`), with the form's rows released."""
+    fixed (see :mod:`cto.solve`), with the form's rows released. ``refine_schedule``: the
+    default schedule of a grid started from a coarser grid's optimum (:mod:`cto.refine`);
+    None: the last value of the problem's schedule."""
 
     name: str
     parameter: str
     default_schedule: tuple[float, ...]
     exact_at: float | None
     rows_per_pair: int  # constraint rows per pair (each reads α and H), for the size estimate
+    refine_schedule: tuple[float, ...] | None
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows: ...
 
@@ -62,6 +65,9 @@ class Relaxed:
     default_schedule: tuple[float, ...] = (1e-2, 1e-3, 0.0)
     exact_at: float | None = 0.0
     rows_per_pair: int = 1
+    # from an exact coarse optimum: one small ε to place the switches between the coarse
+    # knots, then the exact stage (measured on the brick, bench/scaling.py)
+    refine_schedule: tuple[float, ...] | None = (1e-4, 0.0)
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:
         g = ca.vec(alpha * H) - p
@@ -92,6 +98,7 @@ class Penalty:
     default_schedule: tuple[float, ...] = (1.0, 10.0, 100.0, 1000.0)
     exact_at: float | None = None
     rows_per_pair: int = 0
+    refine_schedule: tuple[float, ...] | None = None
 
     def rows(self, alpha: ca.SX, H: ca.SX, p: ca.SX) -> Rows:
         return Rows(g=ca.SX(0, 1), lbg=np.zeros(0), ubg=np.zeros(0), objective=p * ca.sum1(ca.vec(alpha * H)))

@@ -22,6 +22,7 @@ from cto.modes import Timeline, timeline
 from cto.nlp import Nlp
 from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
+from cto.refine import solve_refined
 from cto.result import Result
 from cto.solve import OnEvent, Solver, extract
 from cto.transcription import transcribe
@@ -62,14 +63,19 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     """Solve a problem file (or a compiled problem) and check the physics of the answer."""
     problem = path if isinstance(path, Problem) else load(path)
     nlp = transcribe(problem)
-    solver = Solver(nlp, problem.ipopt, on_event)
-    x, stages, log = solver.solve(problem.schedule, nlp.x0)
+    x0 = nlp.x0
+    if problem.refine is None:
+        solver = Solver(nlp, problem.ipopt, on_event)
+        x, stages, log = solver.solve(problem.schedule, x0)
+    else:
+        refined = solve_refined(problem, nlp, on_event)
+        nlp, solver, x, stages, log = refined.nlp, refined.solver, refined.x, refined.stages, refined.log
     result = extract(problem, nlp, x, stages, status="pending")
-    guess = nlp.layout.unpack(nlp.x0)
+    guess = nlp.layout.unpack(x0)
     result.extras |= {
         "com": problem.robot.centre_of_mass(result.q),
         "guess_com": problem.robot.centre_of_mass(guess["q"]),
-        "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(nlp.x0)).ravel())]),
+        "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(x0)).ravel())]),
     }
     check_physics(problem, nlp, x, result)
     modes = timeline(result)

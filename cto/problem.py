@@ -7,6 +7,7 @@ returns is trusted by the transcription.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +30,7 @@ from cto.passive.terms import compile_passive
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot
 from cto.spec import ProblemFile, Where, load_problem, parse_dataclass
-from cto.spec.model import Actuator, ContactSpec, FrictionSpec, PackageFile, StateSpec
+from cto.spec.model import Actuator, ContactSpec, FrictionSpec, PackageFile, RefineSpec, StateSpec
 from cto.timesteps import TIME_STEPS, TimeStepBuild
 
 
@@ -58,6 +59,15 @@ class NamedCost:
 
 
 @dataclass(frozen=True)
+class Refinement:
+    """Mesh refinement (:mod:`cto.refine`): the coarser levels' steps, increasing, each fewer
+    than the problem's, and the relaxation schedule of every level after the first."""
+
+    steps: tuple[int, ...]
+    schedule: tuple[float, ...]
+
+
+@dataclass(frozen=True)
 class Problem:
     file: ProblemFile
     robot: Robot
@@ -80,6 +90,7 @@ class Problem:
     guess: tuple[Kind[GuessBuild], Any]
     ipopt: dict[str, Any]
     passive: tuple[Element, ...] = ()  # springs, dampers, tendons (cto/passive/)
+    refine: Refinement | None = None
 
     @property
     def name(self) -> str:
@@ -172,6 +183,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     else:
         guess = parse_kind(GUESSES, spec.initial_guess, ctx)
     check_ipopt_options(spec.solver.ipopt, root.key("solver").key("ipopt"))
+    refine = _refinement(spec.solver.refine, spec.horizon.steps, form, schedule, root.key("solver").key("refine"))
 
     return Problem(
         file=pf,
@@ -195,6 +207,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         guess=guess,
         ipopt=dict(spec.solver.ipopt),
         passive=passive,
+        refine=refine,
     )
 
 
@@ -220,6 +233,23 @@ def _friction_model(spec: FrictionSpec, where: Where) -> Cone:
             "the planar model has its two edges ±t in the x–z plane; directions applies to model: polyhedral"
         )
     return model
+
+
+def _refinement(spec: RefineSpec | None, steps: int, form: Form, schedule: tuple[float, ...], where: Where) -> Refinement | None:
+    if spec is None:
+        return None
+    at = where.key("steps")
+    for i, (a, b) in enumerate(pairwise(spec.steps)):
+        if b <= a:
+            raise at.index(i + 1).error(f"the levels must increase, got {b} after {a}")
+    if spec.steps[-1] >= steps:
+        raise at.index(len(spec.steps) - 1).error(
+            f"a level must have fewer steps than horizon.steps ({steps}), got {spec.steps[-1]}"
+        )
+    default = form.refine_schedule if form.refine_schedule is not None else schedule[-1:]
+    fine = default if spec.schedule is None else spec.schedule
+    form.check_schedule(fine, where.key("schedule"))
+    return Refinement(spec.steps, tuple(float(s) for s in fine))
 
 
 def _unique(names: list[str], where: Where, what: str, hint: str = "") -> None:

@@ -26,6 +26,11 @@ from cto.result import Result, StageStats
 IPOPT_DEFAULTS: dict[str, Any] = {
     "linear_solver": "mumps",
     "mumps_permuting_scaling": 0,
+    # AMF ordering: MUMPS's automatic choice takes METIS for larger KKT systems (the brick past
+    # N = 80, the walker past N = 30), whose factors are 25-30 % larger there and grow faster
+    # than N; AMF's grow linearly (bench/scaling.py). It is what the automatic choice already
+    # picks for every shipped problem.
+    "mumps_pivot_order": 2,
     "mu_strategy": "adaptive",
     "bound_relax_factor": 1e-10,
     "tol": 1e-8,
@@ -44,6 +49,12 @@ IPOPT_WARM: dict[str, Any] = {
     "warm_start_mult_bound_push": 1e-6,
 }
 SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
+# An exact stage whose fixed active set is right took 7-223 iterations on the shipped problems
+# and the brick up to N = 160; a wrong one (read off a relaxed optimum that spreads a stick-slide
+# switch over several intervals: the brick at N >= 80, the step-up and gap walkers) has no
+# multipliers and ran the whole max_iter = 3000 before the relaxed fallback, which starts from the
+# same point whatever the attempt did (bench/scaling.py, README "Scaling in N").
+ACTIVE_SET_MAX_ITER = 500
 
 
 @dataclass(frozen=True)
@@ -85,7 +96,7 @@ OnEvent = Callable[[Event], None]
 class _Progress(ca.Callback):
     """Ipopt's intermediate callback: reports each iteration as an :class:`Iteration` event."""
 
-    def __init__(self, nlp: Nlp, report: Callable[[np.ndarray, float, np.ndarray], None]) -> None:
+    def __init__(self, nlp: Nlp, report: Callable[[np.ndarray, float, np.ndarray], bool]) -> None:
         ca.Callback.__init__(self)
         self._n = {"x": nlp.x.shape[0], "g": nlp.g.shape[0], "p": 1}
         self._report = report
@@ -111,8 +122,8 @@ class _Progress(ca.Callback):
     def eval(self, arg: list[ca.DM]) -> list[ca.DM]:
         names = [ca.nlpsol_out(i) for i in range(ca.nlpsol_n_out())]
         values = dict(zip(names, arg))
-        self._report(np.array(values["x"]).ravel(), float(values["f"]), np.array(values["g"]).ravel())
-        return [ca.DM(0)]
+        stop = self._report(np.array(values["x"]).ravel(), float(values["f"]), np.array(values["g"]).ravel())
+        return [ca.DM(1 if stop else 0)]  # non-zero: Ipopt stops with User_Requested_Stop
 
 
 class Solver:
@@ -125,6 +136,7 @@ class Solver:
         self._stage = 0
         self._parameter = 0.0
         self._iteration = 0
+        self._limit: int | None = None  # iterations of the current stage before it is stopped
         self._trace: list[float] = []
         problem = {"x": nlp.x, "p": nlp.p, "f": nlp.f, "g": nlp.g}
         self._callback = _Progress(nlp, self._report)
@@ -137,23 +149,30 @@ class Solver:
         self.cold = ca.nlpsol("cto_cold", "ipopt", problem, {**common, "ipopt": self.options})
         self.warm = ca.nlpsol("cto_warm", "ipopt", problem, {**common, "ipopt": {**IPOPT_WARM, **self.options}})
 
-    def _report(self, x: np.ndarray, f: float, g: np.ndarray) -> None:
+    def _report(self, x: np.ndarray, f: float, g: np.ndarray) -> bool:
         nlp = self.nlp
         inf_pr = float(np.max(np.maximum(nlp.lbg - g, 0) + np.maximum(g - nlp.ubg, 0), initial=0.0))
         comp = float(np.max(np.abs(np.array(nlp.complementarity(x))), initial=0.0))
         self._trace.append(comp)
         self._emit(Iteration(self._stage, self._iteration, self._parameter, f, inf_pr, comp))
         self._iteration += 1
+        return self._limit is not None and self._iteration > self._limit
 
-    def solve(self, schedule: tuple[float, ...], x0: np.ndarray) -> tuple[np.ndarray, list[StageStats], list[dict[str, float]]]:
+    def solve(
+        self, schedule: tuple[float, ...], x0: np.ndarray, warm: bool = False
+    ) -> tuple[np.ndarray, list[StageStats], list[dict[str, float]]]:
         """Run the schedule from ``x0``; returns the last iterate, stage stats and per-iteration log.
 
         The stage at the form's ``exact_at`` parameter (ε = 0 for ``relaxed``) is first tried
         with the active set of the previous stage fixed: each pair's smaller side is bounded to
         0, which makes complementarity exact and the NLP regular (at ε = 0 the relaxed NLP has
         no multipliers and Ipopt spends its iterations chasing dual infeasibility). If that
-        fails, the stage is solved as the plain relaxed NLP from the same start. Without any
-        pair (a contact-free problem without joint limits) there is no active set to fix.
+        fails, or runs past :data:`ACTIVE_SET_MAX_ITER`, the stage is solved as the plain relaxed
+        NLP from the same start. Without any pair (a contact-free problem without joint limits)
+        there is no active set to fix.
+
+        ``warm``: ``x0`` is already near a solution (a coarser grid's optimum, :mod:`cto.refine`),
+        so the first stage too uses the warm Ipopt options and may be the exact stage.
         """
         nlp = self.nlp
         start = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
@@ -161,25 +180,34 @@ class Solver:
         log: list[dict[str, float]] = []
         for i, p in enumerate(schedule):
             self._emit(StageStarted(i, len(schedule), p))
-            if i > 0 and nlp.form.exact_at is not None and p == nlp.form.exact_at and nlp.pair_index.size:
+            if (i > 0 or warm) and nlp.form.exact_at is not None and p == nlp.form.exact_at and nlp.pair_index.size:
                 ubx, ubg = self._fix_active_set(start.x)
-                end, stage = self._run(i, p, start, ubx, ubg, "active set", log)
+                end, stage = self._run(i, p, start, ubx, ubg, "active set", log, warm, ACTIVE_SET_MAX_ITER)
                 if not stage.success or stage.complementarity > 1e-9:
                     stages.append(stage)
-                    end, stage = self._run(i, p, start, nlp.ubx, nlp.ubg, "relaxed", log)
+                    end, stage = self._run(i, p, start, nlp.ubx, nlp.ubg, "relaxed", log, warm)
             else:
-                end, stage = self._run(i, p, start, nlp.ubx, nlp.ubg, "relaxed", log)
+                end, stage = self._run(i, p, start, nlp.ubx, nlp.ubg, "relaxed", log, warm)
             stages.append(stage)
             start = end
             self._emit(StageFinished(i, stage))
         return start.x, stages, log
 
     def _run(
-        self, i: int, p: float, start: _Start, ubx: np.ndarray, ubg: np.ndarray, method: str, log: list
+        self,
+        i: int,
+        p: float,
+        start: _Start,
+        ubx: np.ndarray,
+        ubg: np.ndarray,
+        method: str,
+        log: list,
+        warm: bool = False,
+        limit: int | None = None,
     ) -> tuple[_Start, StageStats]:
         nlp = self.nlp
-        self._stage, self._parameter, self._iteration, self._trace = i, p, 0, []
-        solver = self.cold if i == 0 else self.warm
+        self._stage, self._parameter, self._iteration, self._trace, self._limit = i, p, 0, [], limit
+        solver = self.warm if i > 0 or warm else self.cold
         t0 = time.perf_counter()
         sol = solver(x0=start.x, p=p, lbx=nlp.lbx, ubx=ubx, lbg=nlp.lbg, ubg=ubg, lam_x0=start.lam_x, lam_g0=start.lam_g)
         wall = time.perf_counter() - t0

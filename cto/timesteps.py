@@ -41,7 +41,7 @@ TIME_STEPS: Registry[Kind[TimeStepBuild]] = Registry("time-step kind")
 class FixedParams:
     """A fixed step ``h`` (s)."""
 
-    h: float = field(metadata=check(exclusive_minimum=0.0))
+    h: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
 
 
 def fixed(layout: Layout, N: int, p: FixedParams) -> TimeGrid:
@@ -52,9 +52,9 @@ def fixed(layout: Layout, N: int, p: FixedParams) -> TimeGrid:
 class FreeCommonParams:
     """One free step length for all steps, h_min ≤ h ≤ h_max (s), started at ``guess``."""
 
-    h_min: float = field(metadata=check(exclusive_minimum=0.0))
-    h_max: float = field(metadata=check(exclusive_minimum=0.0))
-    guess: float = field(metadata=check(exclusive_minimum=0.0))
+    h_min: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
+    h_max: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
+    guess: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
 
 
 def free_common(layout: Layout, N: int, p: FreeCommonParams) -> TimeGrid:

@@ -20,7 +20,7 @@ class ComHeightParams:
 
     min: float | None = None
     max: float | None = None
-    knots: tuple[int, ...] | None = field(default=None, metadata=check(minimum=0, non_empty=True))
+    knots: tuple[int, ...] | None = field(default=None, metadata=check(minimum=0, non_empty=True, knot=True))
 
 
 def com_height(x: Vars, p: ComHeightParams) -> ConstraintRows:

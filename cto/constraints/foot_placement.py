@@ -11,7 +11,7 @@ from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.kinds import Context, Kind
 from cto.nlp import Vars
 from cto.registry import not_one_of_message
-from cto.spec.parse import Where
+from cto.spec.parse import Where, check
 
 INF = float("inf")
 
@@ -21,7 +21,7 @@ class FootPlacementParams:
     """``contact`` at knots ``knots`` (default: the last) has x in ``x`` (m, world)."""
 
     contact: str
-    knots: tuple[int, ...] = ()
+    knots: tuple[int, ...] = field(default=(), metadata=check(knot=True))
     x: tuple[float, float] = field(default=(-INF, INF))
     z: tuple[float, float] = field(default=(-INF, INF))
 

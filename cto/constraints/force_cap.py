@@ -25,7 +25,7 @@ class ForceCapParams:
 
     contacts: tuple[str, ...] = field(metadata=check(non_empty=True))
     cap: float = field(metadata=check(exclusive_minimum=0.0))
-    knots: tuple[int, ...] | None = field(default=None, metadata=check(minimum=1, non_empty=True))
+    knots: tuple[int, ...] | None = field(default=None, metadata=check(minimum=1, non_empty=True, knot=True))
 
 
 def force_cap(x: Vars, p: ForceCapParams) -> ConstraintRows:

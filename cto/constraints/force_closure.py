@@ -68,7 +68,7 @@ class ForceClosureParams:
 
     object: str
     contacts: tuple[str, ...] = field(metadata=check(non_empty=True))
-    window: tuple[int, int] = field(metadata=check(minimum=1))
+    window: tuple[int, int] = field(metadata=check(minimum=1, knot=True))
     disturbance: float = field(metadata=check(exclusive_minimum=0.0))
     torque_arm: float = field(metadata=check(exclusive_minimum=0.0))
 

@@ -24,7 +24,7 @@ from cto.symbolic.configuration import coordinate_residuals
 class WaypointParams:
     """State at knot ``knot`` (0..N), or at time ``time`` (s; fixed time steps only: the knot at that time)."""
 
-    knot: int | None = field(default=None, metadata=check(minimum=0))
+    knot: int | None = field(default=None, metadata=check(minimum=0, knot=True))
     time: float | None = field(default=None, metadata=check(minimum=0.0))
     q: dict[str, float | PoseSpec] = field(default_factory=dict)
     v: dict[str, float | TwistSpec] = field(default_factory=dict)

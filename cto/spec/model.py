@@ -214,10 +214,24 @@ class ComplementaritySpec:
 
 
 @dataclass(frozen=True, kw_only=True)
+class RefineSpec:
+    """Mesh refinement: solve the problem on ``steps`` steps (coarser grids over the same
+    horizon, increasing, each fewer than ``horizon.steps``) first, each level's optimum the warm
+    start of the next (see cto/refine.py). ``schedule``: the relaxation schedule of every level
+    after the first (default: the form's, e.g. [1e-4, 0] for ``relaxed``); the first level
+    runs the whole ``complementarity.schedule``."""
+
+    steps: tuple[int, ...] = field(metadata=check(minimum=2, non_empty=True))
+    schedule: tuple[float, ...] | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
 class SolverSpec:
-    """Ipopt options passed through unchanged (they override cto's tuned defaults)."""
+    """Ipopt options passed through unchanged (they override cto's tuned defaults), and mesh
+    refinement."""
 
     ipopt: dict[str, Any] = field(default_factory=dict)
+    refine: RefineSpec | None = None
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -46,14 +46,23 @@ def check(
     exclusive_minimum: float | None = None,
     non_empty: bool = False,
     doc: str = "",
+    knot: bool = False,
+    per_step: bool = False,
 ) -> dict[str, Any]:
-    """Field metadata: bounds on a number (or on each number of a sequence), non-empty sequences."""
+    """Field metadata: bounds on a number (or on each number of a sequence), non-empty sequences.
+
+    What the value means on the time grid, for the coarser grids of mesh refinement
+    (:mod:`cto.refine`): ``knot``, a knot index (or a list of them); ``per_step``, a duration
+    per time step (s), which grows with the steps.
+    """
     return {
         "minimum": minimum,
         "maximum": maximum,
         "exclusive_minimum": exclusive_minimum,
         "non_empty": non_empty,
         "doc": doc,
+        "knot": knot,
+        "per_step": per_step,
     }
 
 
