@@ -50,8 +50,8 @@ problem takes. Fitted on six shipped problems at N from 20 to 4000:
 
 It is within a factor 2.2 of the measured peak on the shipped problems but one: high for the
 brick (1.8 at N = 2000); low for a contact on a surface carried by a link, the finger at
-N = 250 by 2.5 (283 MB estimated, 704 MB measured with MUMPS's AMF ordering: its ellipse's
-unrolled Newton steps make long expressions for their sparsity).
+N = 250 by 2.1 to 2.5 (283 MB estimated, 601 to 704 MB measured between runs of the same
+versions: its ellipse's unrolled Newton steps make long expressions for their sparsity).
 """
 
 from __future__ import annotations
