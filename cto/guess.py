@@ -3,7 +3,9 @@
 A guess gives physical arrays for some variable blocks (q, v, u, contact variables) and may
 give the step lengths (key :data:`STEP_LENGTHS`, (N,) s), which set the time-step variables;
 every other block starts at its default (zero forces, zero inputs, the time-step kind's
-guess). Complementarity slacks are set from the guess by the transcription so the slack
+guess). Every kind also takes ``passive``: a named start for a passive element's variables
+over every interval, one of those the element declares (``Element.guesses``: a clutch's
+``engaged`` or ``free``, c = 1 or 0), over what the kind gives (a result's engagements). Complementarity slacks are set from the guess by the transcription so the slack
 equalities hold at the start.
 """
 
@@ -19,7 +21,8 @@ import numpy as np
 from cto.configuration import IDENTITY, interpolate_quaternion, resolve_q, resolve_v, rotations
 from cto.errors import CtoError
 from cto.kinds import Context, Kind, check_coordinates
-from cto.registry import Registry
+from cto.passive.base import Element, block_name
+from cto.registry import Registry, not_one_of_message
 from cto.robot import Robot
 from cto.spec.model import PoseSpec, StateSpec, TwistSpec
 from cto.spec.parse import Where, check
@@ -39,11 +42,49 @@ class GuessInput:
     initial: StateSpec
     final: StateSpec
     robot: Robot
+    passive: tuple[Element, ...] = ()
 
 
 GuessBuild = Callable[[GuessInput, Any], dict[str, np.ndarray]]
 STEP_LENGTHS = "time_steps"  # a guess's step lengths (N,), s: not a block, they set the time-step variables
 GUESSES: Registry[Kind[GuessBuild]] = Registry("initial-guess kind")
+
+
+@dataclass(frozen=True, kw_only=True)
+class GuessParams:
+    """The keys of every guess kind: ``passive``, element name → one of its named guesses."""
+
+    passive: dict[str, str] = field(default_factory=dict)
+
+
+def guess_values(kind: Kind[GuessBuild], x: GuessInput, p: GuessParams) -> dict[str, np.ndarray]:
+    """What ``kind`` guesses, with the named starts of ``p.passive`` over it: each element's
+    variables (rows, N) constant at the values its named guess declares."""
+    values = kind.build(x, p)
+    elements = {e.name: e for e in x.passive}
+    for name, state in p.passive.items():
+        e = elements[name]
+        for var in e.variables:
+            if var.name in e.guesses[state]:
+                values[block_name(e, var)] = np.full((var.rows, x.steps), e.guesses[state][var.name])
+    return values
+
+
+def validate_passive(p: GuessParams, ctx: Context, where: Where) -> None:
+    """Each name of ``passive`` an element with named guesses, each value one of them."""
+    elements = {e.name: e for e in ctx.passive}
+    named = [name for name, e in elements.items() if e.guesses]
+    for name, state in p.passive.items():
+        at = where.key("passive").key(name)
+        if name not in elements:
+            raise at.error(not_one_of_message(name, "passive element with a named guess", named))
+        e = elements[name]
+        if not e.guesses:
+            raise at.error(
+                f"{name!r} is a {e.kind}: it takes no named guess (elements that do: {', '.join(named) or 'none'})"
+            )
+        if state not in e.guesses:
+            raise at.error(f"must be one of {', '.join(e.guesses)} (the guesses of a {e.kind}), got {state!r}")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -57,7 +98,7 @@ class KeyState:
 
 
 @dataclass(frozen=True, kw_only=True)
-class InterpolateParams:
+class InterpolateParams(GuessParams):
     """Piecewise-linear interpolation through ``states`` (default: initial at 0, final at N).
 
     A coordinate given in no key state keeps its initial value (or 0; a quaternion the
@@ -109,6 +150,7 @@ def _through(states: list[tuple[int, Mapping[str, float]]], name: str, default: 
 
 
 def validate_interpolate(p: InterpolateParams, ctx: Context, where: Where) -> None:
+    validate_passive(p, ctx, where)
     for i, s in enumerate(p.states):
         at = where.key("states").index(i)
         if s.knot > ctx.steps:
@@ -118,7 +160,7 @@ def validate_interpolate(p: InterpolateParams, ctx: Context, where: Where) -> No
 
 
 @dataclass(frozen=True, kw_only=True)
-class ResultParams:
+class ResultParams(GuessParams):
     """Start from a previous result file (MCAP written by ``cto solve``) of the same shape:
     its states, inputs, contact and joint-stop forces and its step lengths (a free time step
     starts where the result's ended; without them a gait is started off its own dynamics).
@@ -163,6 +205,7 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
 
 
 def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:
+    validate_passive(p, ctx, where)
     check_coordinates(p.shift, ctx.robot, where.key("shift"))
     check_coordinates(p.ramp, ctx.robot, where.key("ramp"))
     if p.ramp_knots is not None and not 0 <= p.ramp_knots[0] < p.ramp_knots[1] <= ctx.steps:

@@ -9,12 +9,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 from cto.errors import SpecError
 from cto.registry import Registry, not_one_of_message
 from cto.robot import Robot
 from cto.spec.parse import Raw, Where, parse_dataclass
+
+if TYPE_CHECKING:
+    from cto.passive.base import Element
 
 B = TypeVar("B")
 
@@ -28,6 +31,7 @@ class Context:
     contacts: list[str]
     steps: int
     gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)  # m/s²
+    passive: tuple[Element, ...] = ()  # the resolved passive elements (empty while they are being resolved)
 
 
 @dataclass(frozen=True)

@@ -63,6 +63,9 @@ class Model:
     max_sliding_speed: float
     limits: tuple[JointLimit, ...]
     passive: tuple[Element, ...] = ()  # springs, dampers, tendons (cto/passive/)
+    # (element, predecessor): the element's state before knot 0 is the predecessor's over interval
+    # N, a half gait closed on its mirror (the symmetric constraint's passive_pairs); else initial()
+    wrap: tuple[tuple[str, str], ...] = ()
 
     @property
     def name(self) -> str:
@@ -76,9 +79,17 @@ class Model:
     def contact_names(self) -> list[str]:
         return [c.spec.name for c in self.contacts]
 
+    def predecessor(self, element: Element) -> Element | None:
+        """The element whose variables over interval N precede ``element``'s interval 1 across the
+        wrap of a mirrored half gait (:attr:`wrap`), or None."""
+        name = dict(self.wrap).get(element.name)
+        return None if name is None else next(e for e in self.passive if e.name == name)
+
     def context(self, steps: int) -> Context:
         """What a kind is validated against, on a grid of ``steps`` intervals."""
-        return Context(self.robot, self.actuator_names, self.contact_names, steps, self.file.spec.environment.gravity)
+        return Context(
+            self.robot, self.actuator_names, self.contact_names, steps, self.file.spec.environment.gravity, self.passive
+        )
 
 
 def build_model(pf: ProblemFile) -> Model:

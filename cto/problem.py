@@ -88,6 +88,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         costs.append(NamedCost(params.name or raw.kind, kind, params))
     unique([c.name for c in costs], root.key("costs"), "cost name", " (set 'name' to tell them apart)")
     constraints = tuple(parse_kind(CONSTRAINTS, raw, ctx) for raw in spec.constraints)
+    wrap = _wrap(constraints, root.key("constraints"))
     time_step = parse_kind(TIME_STEPS, spec.horizon.time_step, ctx)
     if spec.initial_guess is None:
         guess = (GUESSES.get("interpolate"), InterpolateParams())
@@ -97,7 +98,8 @@ def compile_problem(pf: ProblemFile) -> Problem:
     refine = _refinement(spec.solver.refine, spec.horizon.steps, form, schedule, root.key("solver").key("refine"))
 
     return Problem(
-        **{f.name: getattr(model, f.name) for f in fields(Model)},
+        **{f.name: getattr(model, f.name) for f in fields(Model) if f.name != "wrap"},
+        wrap=wrap,
         steps=spec.horizon.steps,
         time_step=time_step,
         costs=tuple(costs),
@@ -111,6 +113,23 @@ def compile_problem(pf: ProblemFile) -> Problem:
         refine=refine,
         warm_start=spec.solver.warm_start,
     )
+
+
+def _wrap(constraints: tuple[tuple[Kind[ConstraintBuild], Any], ...], where: Where) -> tuple[tuple[str, str], ...]:
+    """``Model.wrap``: the (element, predecessor) pairs of every constraint that closes a half gait
+    on its mirror (its parameters' ``passive_wrap()``, the symmetric kind's ``passive_pairs``); an
+    element given two predecessors is an error at the second constraint."""
+    out: dict[str, str] = {}
+    for i, (_, params) in enumerate(constraints):
+        for element, before in getattr(params, "passive_wrap", tuple)():
+            if element in out:
+                raise (
+                    where.index(i)
+                    .key("passive_pairs")
+                    .error(f"{element!r} is already mirrored by an earlier constraint")
+                )
+            out[element] = before
+    return tuple(out.items())
 
 
 def _refinement(

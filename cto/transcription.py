@@ -378,7 +378,7 @@ def _at(where: Where, build: Callable[..., T], *args: Any) -> T:
 def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray, time_steps: ca.Function) -> np.ndarray:
     """The scaled start vector of the guess kind's blocks; ``time_steps`` in its answer (N,)
     set the time-step variables (:func:`set_time_steps`), other blocks keep their defaults."""
-    from cto.guess import STEP_LENGTHS, GuessInput
+    from cto.guess import STEP_LENGTHS, GuessInput, guess_values
 
     kind, params = problem.guess
     where = problem.file.where().key("initial_guess")
@@ -391,8 +391,9 @@ def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray, time_s
         initial=problem.initial,
         final=problem.final,
         robot=problem.robot,
+        passive=problem.passive,
     )
-    values = _at(where, kind.build, given, params)  # e.g. a result file that does not fit
+    values = _at(where, guess_values, kind, given, params)  # e.g. a result file that does not fit
     steps = values.pop(STEP_LENGTHS, None)
     for var in problem.friction.variables:  # a result holds a variable's entries stacked
         if var.name in values and var.rows > 1:

@@ -10,6 +10,19 @@ plane flips y, qx, qz of the base's pose (R ↦ S R S with S = diag(1, −1, 1) 
 quaternion (qx, qy, qz, qw) to (−qx, qy, −qz, qw)) and vy, wx, wz of its twist. A quaternion,
 mapped onto itself by P, is mirrored through difference: the rotation vector from P q_0 to q_N
 (3 rows, rad) is 0, whichever sign either quaternion has.
+``passive_pairs`` mirrors the state that switched passive elements carry across knots (a
+clutch's engagement c, :mod:`cto.passive.clutch`): the half before this one is this one
+mirrored, so over the interval before knot 0 element A had the engagement that its partner B
+has over interval N, and eq. (42) holds at the wrap like at every knot,
+
+    l_A(q_0) (c_A,1 − c_B,N) = 0        (and the same with A, B swapped)
+
+(knot 0 of this half is knot N of the one before, where its A was this half's B; with q_N = P q_0
+the same condition reads l_B(q_N) (c_A,1 − c_B,N) = 0 at this half's end). A pair [A, A] is an
+element the mirror maps onto itself (its wrap is c_A,N → c_A,1). The rows join the clutch's own
+switch rows (:func:`cto.passive.symbolic.switch_rows`, through ``Model.wrap``), so they relax
+along ε and the energy audit and verify book the wrap as knot 0's switch. A paired element has no
+``initial``: its state before knot 0 is its partner's.
 Coordinates that advance over a step (base x position) are ``exclude``d; their advance is the
 ``stride`` kind's job. Eq. (39) states this on the CoM and pitch; on a planar floating base with
 identical legs from one hip point it is the same condition written on the base coordinates.
@@ -25,6 +38,7 @@ import numpy as np
 from cto.constraints.base import CONSTRAINTS, ConstraintRows, equal
 from cto.kinds import Context, Kind, check_coordinates, check_joints, check_velocities
 from cto.nlp import Vars
+from cto.registry import not_one_of_message
 from cto.robot import Robot
 from cto.spec.model import CoordinateNames
 from cto.spec.parse import Where
@@ -52,6 +66,11 @@ class SymmetricParams:
     pairs: tuple[tuple[str, str], ...] = ()
     flip: tuple[str, ...] = ()
     exclude: CoordinateNames = field(default_factory=CoordinateNames)  # coordinates left out of the symmetry
+    passive_pairs: tuple[tuple[str, str], ...] = ()  # switched passive elements the mirror swaps (clutches)
+
+    def passive_wrap(self) -> tuple[tuple[str, str], ...]:
+        """(element, predecessor) of ``Model.wrap``: each of a pair precedes the other."""
+        return tuple(dict([*self.passive_pairs, *((b, a) for a, b in self.passive_pairs)]).items())
 
 
 def mirror_map(
@@ -133,6 +152,7 @@ def validate(p: SymmetricParams, ctx: Context, where: Where) -> None:
         raise where.error("a symmetric constraint needs 'pairs' (joints the mirror swaps) or 'flip' (signs it changes)")
     mirror = mirror_map(robot.coordinate_names, p.pairs, p.flip, where, robot.velocity_names)
     mirror_map(robot.velocity_names, p.pairs, p.flip, where, robot.coordinate_names)
+    _check_passive_pairs(p.passive_pairs, ctx, where.key("passive_pairs"))
     check_coordinates(p.exclude.q, robot, where.key("exclude").key("q"))
     check_velocities(p.exclude.v, robot, where.key("exclude").key("v"))
     for j in robot.joints:
@@ -152,6 +172,35 @@ def validate(p: SymmetricParams, ctx: Context, where: Where) -> None:
                 .key("q")
                 .error(f"the orientation of {j.name!r} is one rotation: exclude all of {', '.join(names)} or none")
             )
+
+
+def _check_passive_pairs(pairs: tuple[tuple[str, str], ...], ctx: Context, where: Where) -> None:
+    """Each name a switched element, named once, of the same kind as its partner, without an
+    ``initial`` (its state before knot 0 is its partner's)."""
+    elements = {e.name: e for e in ctx.passive}
+    switched = [name for name, e in elements.items() if e.switched]
+    seen: dict[str, str] = {}
+    for i, pair in enumerate(pairs):
+        at = where.index(i)
+        for k, name in enumerate(pair):
+            if name not in elements:
+                raise at.index(k).error(not_one_of_message(name, "switched passive element", switched))
+            e = elements[name]
+            if not e.switched:
+                raise at.index(k).error(
+                    f"{name!r} is a {e.kind}: it carries no state across knots to mirror (switched elements: {', '.join(switched)})"
+                )
+            if e.initial() is not None:
+                raise at.index(k).error(
+                    f"{name!r} has an initial state; mirrored, its state before knot 0 is its partner's: drop its 'initial'"
+                )
+        a, b = (elements[name] for name in pair)
+        if (a.kind, a.variables) != (b.kind, b.variables):
+            raise at.error(f"{a.name!r} is a {a.kind} and {b.name!r} a {b.kind}: the mirror swaps elements of one kind")
+        for k, name in enumerate(dict.fromkeys(pair)):
+            if name in seen:
+                raise at.index(k).error(f"{name!r} appears twice in passive_pairs (first at {seen[name]})")
+            seen[name] = at.index(k).key_path
 
 
 CONSTRAINTS.register("symmetric")(Kind(SymmetricParams, symmetric, validate))

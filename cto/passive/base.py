@@ -33,6 +33,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
@@ -115,6 +116,8 @@ class Element(Protocol):
     kind: str
     variables: tuple[Variable, ...]
     stepper: str
+    switched: bool  # its variables carry a state across knots (:meth:`switches`): a mirror may pair it
+    guesses: Mapping[str, Mapping[str, float]]  # named starts of its variables (``initial_guess.passive``)
 
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces: ...
 
@@ -164,7 +167,10 @@ class Switch:
 
 class Unswitched:
     """What an element that never switches answers: no switch products, no initial state, no
-    mode row."""
+    mode row, no named guess."""
+
+    switched = False
+    guesses: Mapping[str, Mapping[str, float]] = MappingProxyType({})
 
     def switches(self, at: At, before: Mapping[str, Any], after: Mapping[str, Any]) -> list[Switch]:
         return []

@@ -46,7 +46,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from types import MappingProxyType
+from typing import Any, ClassVar, Literal
 
 from cto.friction import Pair, Variable
 from cto.kinds import Context
@@ -93,6 +94,10 @@ class Clutch:
     kind: str = "clutch"
     variables: tuple[Variable, ...] = (ENGAGEMENT,)
     stepper: str = "applied"
+    switched: ClassVar[bool] = True
+    guesses: ClassVar[Mapping[str, Mapping[str, float]]] = MappingProxyType(
+        {state: {"engagement": c} for state, c in INITIAL.items()}  # initial_guess.passive: {<name>: engaged}
+    )
 
     def deflection(self, at: At) -> Any:
         """l (rad or m): the spring's deflection from rest."""

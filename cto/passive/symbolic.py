@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from cto.friction import Pair, Variable
-from cto.passive.base import PointSpec, block_name
+from cto.passive.base import Element, PointSpec, block_name
 from cto.robot import Robot
 from cto.symbolic import Kinematics
 
@@ -92,7 +92,8 @@ def switch_rows(problem: Problem, q: ca.SX, blocks: dict[str, ca.SX], scale: dic
     """The switch products of every element (:class:`cto.passive.base.Switch`, a clutch's
     l(q_k) (c_{k+1} − c_k) = 0) at knots 1..N−1 of q (nq, N+1) between the intervals whose
     variables are columns k−1 and k of ``blocks`` (by block name, (rows, N) each), and at knot 0
-    for the elements with an initial state: the rows l Δ / ℓ (ℓ = ``scale`` of the deflection's
+    for the elements with an initial state or a mirror predecessor (the wrap of a half gait,
+    :func:`_before_first`): the rows l Δ / ℓ (ℓ = ``scale`` of the deflection's
     unit) and the changes Δ, one per row. Both (0, 1) without any."""
     N = q.shape[1] - 1
     robot = problem.robot
@@ -125,12 +126,24 @@ def switch_rows(problem: Problem, q: ca.SX, blocks: dict[str, ca.SX], scale: dic
             r, d = fn.map(N - 1)(q[:, 1:N], *[b[:, : N - 1] for b in x], *[b[:, 1:] for b in x])
             rows.append(ca.vec(r))
             changes.append(ca.vec(d))
-        initial = e.initial()
-        if initial is not None:
-            r, d = fn(q0, *[initial[var.name] for var in e.variables], *[b[:, 0] for b in x])
-            keep = [i for i in range(r.shape[0]) if ca.depends_on(r[i], ca.vertcat(*[b[:, 0] for b in x]))]
+        before = _before_first(problem, e, blocks, N)
+        if before is not None:
+            r, d = fn(q0, *before, *[b[:, 0] for b in x])
+            free = ca.vertcat(*[b[:, 0] for b in x], *[b for b in before if isinstance(b, ca.SX)])
+            keep = [i for i in range(r.shape[0]) if ca.depends_on(r[i], free)]
             rows += [r[i] for i in keep]  # a given q_0 at rest (l = 0) leaves no row: it may switch there
             changes += [d[i] for i in keep]
     if not rows:
         return ca.SX(0, 1), ca.SX(0, 1)
     return ca.vertcat(*rows), ca.vertcat(*changes)
+
+
+def _before_first(problem: Problem, e: Element, blocks: dict[str, ca.SX], N: int) -> list[Any] | None:
+    """An element's variables before interval 1, one per variable: its mirror predecessor's
+    column N−1 (interval N: ``problem.wrap``, the half before this one is this one mirrored), its
+    initial state (numbers), or None (the plan chooses interval 1's freely)."""
+    predecessor = problem.predecessor(e)
+    if predecessor is not None:
+        return [blocks[block_name(predecessor, var)][:, N - 1] for var in e.variables]
+    initial = e.initial()
+    return None if initial is None else [initial[var.name] for var in e.variables]

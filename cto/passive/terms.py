@@ -86,7 +86,8 @@ def step_energy(m: PinocchioModel, problem: Model, result: Result, k: int) -> fl
 def switch_energy(m: PinocchioModel, problem: Model, result: Result) -> np.ndarray:
     """(N,) the stored energy (J) that the elements gain by switching at knots 0..N−1: at knot k,
     E(q_k) with interval k+1's variables less E(q_k) with interval k's (at knot 0, with the
-    elements' initial state; 0 where there is none). A clutch that switches at rest gains 0."""
+    elements' initial state or, on a mirrored half gait, their predecessor's over interval N: the
+    wrap; 0 where there is neither). A clutch that switches at rest gains 0."""
     out = np.zeros(result.N)
     for k, at, e, before, after in _across_knots(m, problem, result):
         out[k] += float(e.energy(at, after) - e.energy(at, before))
@@ -106,15 +107,23 @@ def switch_residual(m: PinocchioModel, problem: Model, result: Result) -> float:
 
 def _across_knots(m: PinocchioModel, problem: Model, result: Result) -> Iterator[tuple[int, NumericAt, Element, dict, dict]]:
     """(k, the knot q_k, element, its variables before and after knot k) for knots 0..N−1 of the
-    elements with variables (before knot 0: the element's initial state, where it has one)."""
+    elements with variables (before knot 0: the element's initial state, or its mirror
+    predecessor's over interval N (``problem.wrap``), where it has one)."""
     held = [e for e in problem.passive if e.variables]
     nv = problem.robot.nv
     for k in range(result.N if held else 0):
         at = NumericAt(m, result.q[:, k], np.zeros(nv))
         for e in held:
-            before = e.initial() if k == 0 else values_of(e, result.extras, k - 1)
+            before = _before_first(problem, e, result) if k == 0 else values_of(e, result.extras, k - 1)
             if before is not None:
                 yield k, at, e, before, values_of(e, result.extras, k)
+
+
+def _before_first(problem: Model, e: Element, result: Result) -> dict | None:
+    """An element's variables before interval 1: its predecessor's over interval N where the
+    half gait wraps onto its mirror (the half before is this one mirrored), else its initial state."""
+    predecessor = problem.predecessor(e)
+    return e.initial() if predecessor is None else values_of(predecessor, result.extras, result.N - 1)
 
 
 def modes(problem: Model, result: Result) -> dict[str, list[str]]:
