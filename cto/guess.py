@@ -5,8 +5,9 @@ give the step lengths (key :data:`STEP_LENGTHS`, (N,) s), which set the time-ste
 every other block starts at its default (zero forces, zero inputs, the time-step kind's
 guess). Every kind also takes ``passive``: a named start for a passive element's variables
 over every interval, one of those the element declares (``Element.guesses``: a clutch's
-``engaged`` or ``free``, c = 1 or 0), over what the kind gives (a result's engagements). Complementarity slacks are set from the guess by the transcription so the slack
-equalities hold at the start.
+``engaged`` or ``free``, c = 1 or 0), over what the kind gives (a result's engagements).
+Complementarity slacks are set from the guess by the transcription so the slack equalities
+hold at the start.
 """
 
 from __future__ import annotations

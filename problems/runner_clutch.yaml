@@ -2,15 +2,13 @@
 # (seed eqs. 41-42: "an active clutch that connects a large suspensory spring to the knee joint
 # during stance and then disconnects the spring during swing"): the same 800 N m/rad spring about
 # 0.7 rad, times an engagement c in {0, 1} per step, which may switch only at a knot where the knee
-# is at 0.7 rad. `initial: free` on both sides is c_0, so eq. (42) holds at knot 0 too (the switch
-# at the half gait's wrap is checked against the mirror in tests/test_runner.py).
-# The guess is runner.yaml's 3 m/s optimum with both clutches engaged throughout (a feasible plan
-# of this problem): guesses/runner_engaged.mcap, remade with `cto solve runner.yaml -o R.mcap` and
-# then, in Python, rec = cto.io.read_record(R); rec.result.extras[f"knee_clutch_{side}.engagement"]
-# = numpy.ones((1, 30)) for side in left, right; cto.io.write_record(guesses/runner_engaged.mcap, rec).
-# The engagement's default guess is 0 (free): from runner.yaml's standing guess (3330 iterations)
-# or its optimum without the engagement (3651), a free stance knee cannot hold the runner and the
-# solve did not converge.
+# is at 0.7 rad. The half gait wraps onto its mirror, clutches included (symmetric.passive_pairs):
+# the left clutch's engagement before step 1 is the right's over step 30 and the other way round,
+# so eq. (42) holds at the wrap (knot 0) too, with no `initial` on either clutch.
+# The guess is runner.yaml's standing guess with both clutches engaged throughout
+# (initial_guess.passive). With the engagement's default guess 0 (free) a free stance knee cannot
+# hold the runner and the solve did not converge (3330 iterations from this standing guess, measured
+# with `initial: free` before the clutches were mirrored).
 name: runner_clutch
 description: The FastRunner-like runner of runner.yaml with its knee springs on clutches (eqs. 41-42), periodic run at 3 m/s.
 
@@ -38,8 +36,8 @@ joint_limits:                          # 16 stops: knee [0.5, 2.4], mtp [-2.2, -
   joints: [knee_left, mtp_left, toe_mid_left, toe_tip_left, knee_right, mtp_right, toe_mid_right, toe_tip_right]
 
 passive:
-  - {kind: clutch, name: knee_clutch_left,  joint: knee_left,  stiffness: 800.0, rest: 0.7, initial: free}
-  - {kind: clutch, name: knee_clutch_right, joint: knee_right, stiffness: 800.0, rest: 0.7, initial: free}
+  - {kind: clutch, name: knee_clutch_left,  joint: knee_left,  stiffness: 800.0, rest: 0.7}
+  - {kind: clutch, name: knee_clutch_right, joint: knee_right, stiffness: 800.0, rest: 0.7}
   - {kind: joint_spring, name: mtp_spring_left,      joint: mtp_left,      stiffness: 30.0, rest: -1.9, damping: 0.2}
   - {kind: joint_spring, name: mtp_spring_right,     joint: mtp_right,     stiffness: 30.0, rest: -1.9, damping: 0.2}
   - {kind: joint_spring, name: toe_mid_spring_left,  joint: toe_mid_left,  stiffness: 10.0, rest: 0.0, damping: 0.2}
@@ -67,6 +65,7 @@ constraints:
     pairs: [[hip_left, hip_right], [knee_left, knee_right], [ankle_left, ankle_right], [rod_left, rod_right],
             [mtp_left, mtp_right], [toe_mid_left, toe_mid_right], [toe_tip_left, toe_tip_right]]
     exclude: {q: [base_x]}
+    passive_pairs: [[knee_clutch_left, knee_clutch_right]]
   - {kind: stride, joint: base_x, min: 0.3}
   - {kind: com_velocity, min: 3.0}
 
@@ -81,6 +80,17 @@ complementarity:
 solver:
   ipopt: {max_iter: 1500}
 
-initial_guess:                         # runner.yaml's optimum, clutches engaged (above)
-  kind: result
-  file: guesses/runner_engaged.mcap
+initial_guess:                         # runner.yaml's: standing on legs at 0.7 rad, toes flat 2 cm up, at 3 m/s; clutches engaged
+  kind: interpolate
+  passive: {knee_clutch_left: engaged, knee_clutch_right: engaged}
+  states:
+    - knot: 0
+      q: {base_x: 0.0, base_z: 1.28, base_pitch: 0.0,
+          hip_left: -0.15, knee_left: 0.7, rod_left: 0.7, ankle_left: -0.7, mtp_left: -1.4208, toe_mid_left: 0.0, toe_tip_left: 0.0,
+          hip_right: -0.55, knee_right: 0.7, rod_right: 0.7, ankle_right: -0.7, mtp_right: -1.0208, toe_mid_right: 0.0, toe_tip_right: 0.0}
+      v: {base_x: 3.0}
+    - knot: 30
+      q: {base_x: 0.72, base_z: 1.28, base_pitch: 0.0,
+          hip_left: -0.55, knee_left: 0.7, rod_left: 0.7, ankle_left: -0.7, mtp_left: -1.0208, toe_mid_left: 0.0, toe_tip_left: 0.0,
+          hip_right: -0.15, knee_right: 0.7, rod_right: 0.7, ankle_right: -0.7, mtp_right: -1.4208, toe_mid_right: 0.0, toe_tip_right: 0.0}
+      v: {base_x: 3.0}

@@ -18,6 +18,7 @@ import pytest
 import yaml
 from conftest import PROBLEMS, ROBOTS, ROOT
 
+from cto.energy import energy_steps
 from cto.io import write_record
 from cto.pipeline import Plan, plan
 from cto.problem import compile_problem
@@ -154,25 +155,32 @@ def clutched() -> Plan:
 
 
 def test_the_clutched_knee_holds_in_stance_and_switches_only_at_rest(clutched: Plan) -> None:
-    """problems/runner_clutch.yaml: the knee springs on clutches (eqs. 41-42). Solved and physical;
-    each engagement binary; engaged wherever that foot is loaded; every switch at a knot where the
-    knee is at the spring's rest, so switching stores ½ k l² = 0 (hand: l = q_knee − 0.7). The
-    wrap included: the step before a side's first is the other side's last (the mirror), whatever
-    ``initial`` says."""
-    r = clutched.result
+    """problems/runner_clutch.yaml: the knee springs on clutches (eqs. 41-42), from the standing
+    guess with both engaged. Solved and physical; each engagement binary; engaged wherever that
+    foot is loaded; every switch at a knot where the knee is at the spring's rest, so switching
+    stores ½ k l² = 0 (hand: l = q_knee − 0.7). The wrap included, through the mirror
+    (symmetric.passive_pairs): the step before a side's first is the other side's last, and the
+    audit's switching energy at knot 0 is ½ k l(q_0)² (c_1 − c_other,N) from the arrays."""
+    r, problem = clutched.result, clutched.problem
     assert r.status == "solved", (r.residuals, r.physical)
     assert all(c["ok"] for c in r.physical)
+    assert dict(problem.wrap) == {"knee_clutch_left": "knee_clutch_right", "knee_clutch_right": "knee_clutch_left"}
+    assert all(e.initial() is None for e in problem.passive if e.switched)
     loaded = r.normal_force > 1.0  # (contacts, N)
     c = {side: np.asarray(r.extras[f"knee_clutch_{side}.engagement"])[0] for side in ("left", "right")}
+    wrap = energy_steps(problem, r).switching[0]
+    hand_wrap = 0.0
     for side, other in (("left", "right"), ("right", "left")):
         e = c[side]
         assert np.all((np.abs(e) <= 1e-6) | (np.abs(e - 1) <= 1e-6)), e
-        e = np.round(e)
         foot = np.any([loaded[i] for i, name in enumerate(r.contact_names) if name.endswith(side)], axis=0)
-        assert np.all(e[foot] == 1), (side, e, foot)
-        before = np.concatenate([[np.round(c[other][-1])], e[:-1]])  # the step before each step
+        assert np.all(np.round(e)[foot] == 1), (side, e, foot)
+        before = np.concatenate([[c[other][-1]], e[:-1]])  # the step before each step
         l = r.q[r.joint(f"knee_{side}"), :-1] - 0.7  # rad, at the knot where step k begins
-        switched = np.flatnonzero(e != before)
-        assert switched.size >= 1, (side, e)  # it engages or lets go: the clutch is used
-        for k in switched:
+        hand_wrap += (e[0] - before[0]) * 0.5 * 800.0 * l[0] ** 2
+        gait = np.round(np.concatenate([e, c[other]]))  # the full gait: the next half is the mirror
+        assert 0 in gait and 1 in gait, (side, gait)  # it engages and lets go: the clutch is used
+        for k in np.flatnonzero(np.round(e) != np.round(before)):
             assert 0.5 * 800.0 * l[k] ** 2 <= 1e-6, (side, k, l[k])  # J
+    assert wrap == pytest.approx(hand_wrap, abs=1e-12)
+    assert abs(wrap) <= 1e-6
