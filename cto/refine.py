@@ -42,6 +42,7 @@ import numpy as np
 
 from cto.configuration import rotations
 from cto.errors import CtoError, SpecError
+from cto.guess import GuessParams
 from cto.kinds import Kind
 from cto.nlp import Nlp, set_time_steps, time_step_columns
 from cto.problem import Problem
@@ -220,8 +221,9 @@ def _time_step_blocks(nlp: Nlp) -> list[str]:
 
 
 @dataclass(frozen=True)
-class GivenParams:
-    """A guess of physical block values, used as they are (the slacks are recomputed)."""
+class GivenParams(GuessParams):
+    """A guess of physical block values, used as they are (the slacks are recomputed; no named
+    passive starts: the blocks hold the elements' variables)."""
 
     blocks: dict[str, np.ndarray]
 

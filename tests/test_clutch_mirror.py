@@ -30,7 +30,7 @@ from cto.transcription import transcribe
 
 
 def two_carts(steps: int, passive_pairs: list[list[str]], initial: dict[str, Any] | None = None) -> dict[str, Any]:
-    """Two carts, a clutch on each (rest 0 on xa, 0.1 on xb), the mirror swapping the carts."""
+    """Two carts, a clutch on each (both about x = 0.1), the mirror swapping the carts."""
     return {
         "name": "clutch_two_carts",
         "robot": {
@@ -42,7 +42,7 @@ def two_carts(steps: int, passive_pairs: list[list[str]], initial: dict[str, Any
         "horizon": {"steps": steps, "time_step": {"kind": "fixed", "h": H}},
         "initial": initial or {},
         "passive": [
-            {"kind": "clutch", "name": "clutch_a", "joint": "xa", "stiffness": K, "rest": 0.0},
+            {"kind": "clutch", "name": "clutch_a", "joint": "xa", "stiffness": K, "rest": 0.1},
             {"kind": "clutch", "name": "clutch_b", "joint": "xb", "stiffness": K, "rest": 0.1},
             {"kind": "joint_spring", "name": "plain", "joint": "xa", "stiffness": K},
         ],
@@ -65,7 +65,7 @@ def test_the_wrap_rows_take_each_clutchs_state_before_knot_0_from_its_partner(tm
     nlp = transcribe(load(written(tmp_path, two_carts(N, [["clutch_a", "clutch_b"]]))))
     x = np.random.default_rng(7).uniform(-1, 1, nlp.layout.size)
     vals = nlp.layout.unpack(x)
-    la, lb = vals["q"][0], vals["q"][1] - 0.1
+    la, lb = vals["q"][0] - 0.1, vals["q"][1] - 0.1
     ca_, cb = vals["clutch_a.engagement"][0], vals["clutch_b.engagement"][0]
     rows = np.array(ca.Function("g", [nlp.x, nlp.p], [nlp.g])(x, 0.0)).ravel()[nlp.switch_rows]
     changes = [*np.diff(ca_), ca_[0] - cb[N - 1], *np.diff(cb), cb[0] - ca_[N - 1]]
@@ -233,6 +233,16 @@ def test_bad_passive_pairs_are_refused_at_their_key_path(
     assert message in e.value.message
 
 
+def test_the_mirror_must_take_one_clutchs_spring_onto_the_others(tmp_path: Path) -> None:
+    """Rests 0 on xa and 0.1 on xb: at rest on different knots, so the wrap would be wrong."""
+    data = two_carts(4, [["clutch_a", "clutch_b"]])
+    data["passive"][0]["rest"] = 0.0
+    with pytest.raises(SpecError) as e:
+        load(written(tmp_path, data))
+    assert e.value.key_path == "constraints[0].passive_pairs[0]"
+    assert "the mirror does not take 'clutch_b' onto 'clutch_a'" in e.value.message
+
+
 def test_a_paired_clutch_may_not_also_have_an_initial_state(tmp_path: Path) -> None:
     data = two_carts(4, [["clutch_a", "clutch_b"]])
     data["passive"][1]["initial"] = "free"
@@ -245,7 +255,7 @@ def test_a_paired_clutch_may_not_also_have_an_initial_state(tmp_path: Path) -> N
 def test_two_constraints_may_not_both_mirror_one_clutch(tmp_path: Path) -> None:
     data = two_carts(4, [["clutch_a", "clutch_b"]])
     data["constraints"].append(
-        {"kind": "symmetric", "pairs": [["xa", "xb"]], "passive_pairs": [["clutch_a", "clutch_a"]]}
+        {"kind": "symmetric", "pairs": [["xa", "xb"]], "passive_pairs": [["clutch_b", "clutch_a"]]}
     )
     with pytest.raises(SpecError) as e:
         load(written(tmp_path, data))

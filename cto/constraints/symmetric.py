@@ -22,7 +22,8 @@ the same condition reads l_B(q_N) (c_A,1 − c_B,N) = 0 at this half's end). A p
 element the mirror maps onto itself (its wrap is c_A,N → c_A,1). The rows join the clutch's own
 switch rows (:func:`cto.passive.symbolic.switch_rows`, through ``Model.wrap``), so they relax
 along ε and the energy audit and verify book the wrap as knot 0's switch. A paired element has no
-``initial``: its state before knot 0 is its partner's.
+``initial`` (its state before knot 0 is its partner's), and the mirror must take its partner's
+spring onto its own (|l_A(P q)| = |l_B(q)| at sample configurations).
 Coordinates that advance over a step (base x position) are ``exclude``d; their advance is the
 ``stride`` kind's job. Eq. (39) states this on the CoM and pitch; on a planar floating base with
 identical legs from one hip point it is the same condition written on the base coordinates.
@@ -38,6 +39,8 @@ import numpy as np
 from cto.constraints.base import CONSTRAINTS, ConstraintRows, equal
 from cto.kinds import Context, Kind, check_coordinates, check_joints, check_velocities
 from cto.nlp import Vars
+from cto.passive.base import Element
+from cto.passive.symbolic import SymbolicAt
 from cto.registry import not_one_of_message
 from cto.robot import Robot
 from cto.spec.model import CoordinateNames
@@ -152,7 +155,7 @@ def validate(p: SymmetricParams, ctx: Context, where: Where) -> None:
         raise where.error("a symmetric constraint needs 'pairs' (joints the mirror swaps) or 'flip' (signs it changes)")
     mirror = mirror_map(robot.coordinate_names, p.pairs, p.flip, where, robot.velocity_names)
     mirror_map(robot.velocity_names, p.pairs, p.flip, where, robot.coordinate_names)
-    _check_passive_pairs(p.passive_pairs, ctx, where.key("passive_pairs"))
+    _check_passive_pairs(p.passive_pairs, ctx, mirror, where.key("passive_pairs"))
     check_coordinates(p.exclude.q, robot, where.key("exclude").key("q"))
     check_velocities(p.exclude.v, robot, where.key("exclude").key("v"))
     for j in robot.joints:
@@ -174,9 +177,10 @@ def validate(p: SymmetricParams, ctx: Context, where: Where) -> None:
             )
 
 
-def _check_passive_pairs(pairs: tuple[tuple[str, str], ...], ctx: Context, where: Where) -> None:
+def _check_passive_pairs(pairs: tuple[tuple[str, str], ...], ctx: Context, mirror: Mirror, where: Where) -> None:
     """Each name a switched element, named once, of the same kind as its partner, without an
-    ``initial`` (its state before knot 0 is its partner's)."""
+    ``initial`` (its state before knot 0 is its partner's), and the mirror maps the partner's
+    rest onto its own (:func:`_check_mirrored`)."""
     elements = {e.name: e for e in ctx.passive}
     switched = [name for name, e in elements.items() if e.switched]
     seen: dict[str, str] = {}
@@ -201,6 +205,28 @@ def _check_passive_pairs(pairs: tuple[tuple[str, str], ...], ctx: Context, where
             if name in seen:
                 raise at.index(k).error(f"{name!r} appears twice in passive_pairs (first at {seen[name]})")
             seen[name] = at.index(k).key_path
+        _check_mirrored(a, b, ctx.robot, mirror, at)
+
+
+def _check_mirrored(a: Element, b: Element, robot: Robot, mirror: Mirror, where: Where) -> None:
+    """|l_a(P q)| = |l_b(q)| (1e-9) for the deflections l of the two elements' switches at three
+    sample configurations q (the neutral one moved by a fixed random twist): the mirror takes
+    b's spring onto a's (its joint pair, its rest), so the two are at rest on the same knots."""
+    qs = ca.SX.sym("q", robot.nq)
+    at = SymbolicAt(robot, qs, ca.SX.zeros(robot.nv))
+    before, after = ({var.name: value for var in e.variables} for e, value in ((a, 0.0), (a, 1.0)))
+    deflections = [ca.vertcat(*[s.deflection for s in e.switches(at, before, after)]) for e in (a, b)]
+    l_a, l_b = (ca.Function("l", [qs], [d]) for d in deflections)
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        q = robot.integrate(robot.neutral(), rng.normal(0.0, 0.3, robot.nv))
+        la, lb = np.abs(np.array(l_a(mirror.apply(q)))).ravel(), np.abs(np.array(l_b(q))).ravel()
+        if not np.allclose(la, lb, rtol=0.0, atol=1e-9):
+            raise where.error(
+                f"the mirror does not take {b.name!r} onto {a.name!r}: at a sample configuration q, "
+                f"|l| of {a.name!r} at the mirrored q is {la[0]:.4g}, of {b.name!r} at q {lb[0]:.4g} "
+                "(pair the elements whose joints the mirror swaps, with equal rests)"
+            )
 
 
 CONSTRAINTS.register("symmetric")(Kind(SymmetricParams, symmetric, validate))

@@ -17,7 +17,10 @@ intervals and l is taken at the knot where the step with c_k ends and the step w
 begins, which is where the stored energy c ½ k l² would jump by (c_{k+1} − c_k) ½ k l(q_k)²:
 so (42) says exactly that switching stores and releases nothing. ``initial`` (``engaged`` or
 ``free``) is the engagement c_0 before the first interval, and (42) then holds at knot 0 too;
-left out, the plan chooses c_1.
+on a mirrored half gait c_0 is instead the mirror partner's c_N (``symmetric``'s
+``passive_pairs``, :mod:`cto.constraints.symmetric`); with neither, the plan chooses c_1. A
+guess of any kind may start c at 1 or 0 over every interval (``initial_guess.passive:
+{<name>: engaged}`` or ``free``, :attr:`Clutch.guesses`).
 
 Relaxation, along the problem's ε schedule like every pair. (41) is the pair 0 ≤ c ⊥ 1 − c ≥ 0
 with both factors scaled by σ = 5 (the transcription's 'engagement' unit): c (1 − c) ≤ 25 ε,
