@@ -14,9 +14,19 @@
 # k / (L_shank sin(knee))^2 = 6.4 kN/m at 0.7 rad (at 1.2 rad, 2.3 kN/m, a first try collapsed
 # the stance leg and the feet dragged). The knee spring is a plain joint_spring: FastRunner
 # clutches it (eqs. 41-42, engaged in stance only), which a clutch kind can put on this entry.
-# The mtp spring's rest, -1.9 rad, holds the toes up, pointing forward and above the horizontal
-# in swing (with the rest at the flat-foot stance angle, -1.07, the hanging toes dragged and the
-# solve did not converge: 2469 and 4311 iterations); the toe joints are damped (0.2 N m s/rad),
+# The toe springs shape the foot so that stance loads the toes and swing clears them: at rest the
+# mtp joint (-1.3 rad) points the first toe segment 0.15-0.2 rad below the horizontal when the
+# tarsus leans as at touch-down and toe-off (-0.1 rad from vertical) and above it when the tarsus
+# leans back at mid-stance (-0.44 rad), so the foot lands on toe_mid, stands on the mtp ball and
+# rolls back onto toe_mid at toe-off (the floor holding toe_mid up against the mtp spring); the
+# two distal joints curl up at rest (-0.3 rad each), so the tip stays >= 2 cm above the floor and
+# does not drag in swing. Measured (cto solve, load ~5 on 2 cores): the first build's rests,
+# mtp -1.9 and toes 0, hold the whole foot up (each stance on the mtp ball only, 628 iterations);
+# mtp -1.6, toes 0: solved (641), the toes 4-8 mm above the floor through stance, never loaded;
+# mtp -1.5, toes 0 (k 30 or 100): the toes land flat for 2-3 steps, the exact stage fails and the
+# relaxed one ends inaccurate (1472, 1864); mtp -1.3, toes 0: the foot rolls ball -> toe_mid ->
+# tip, but the swinging tip skims at 0-1 mm and it does not converge (2303); a tip curled down
+# (+0.25) with mtp -1.6: solved (500), the toes never loaded. The toe joints are damped (0.2 N m s/rad),
 # which damps the light segments' fast modes. The small effort term regularises the bang-bang hip
 # torques that eq. (37) alone gives (on runner_point without it, and with h up to 12 ms, the hip
 # torque jumped 0 -> 79 N m in one step and the replay flagged three steps at a ratio of 5.9).
@@ -49,12 +59,12 @@ joint_limits:                          # 16 stops: knee [0.5, 2.4], mtp [-2.2, -
 passive:
   - {kind: joint_spring, name: knee_spring_left,  joint: knee_left,  stiffness: 800.0, rest: 0.7}
   - {kind: joint_spring, name: knee_spring_right, joint: knee_right, stiffness: 800.0, rest: 0.7}
-  - {kind: joint_spring, name: mtp_spring_left,      joint: mtp_left,      stiffness: 30.0, rest: -1.9, damping: 0.2}
-  - {kind: joint_spring, name: mtp_spring_right,     joint: mtp_right,     stiffness: 30.0, rest: -1.9, damping: 0.2}
-  - {kind: joint_spring, name: toe_mid_spring_left,  joint: toe_mid_left,  stiffness: 10.0, rest: 0.0, damping: 0.2}
-  - {kind: joint_spring, name: toe_mid_spring_right, joint: toe_mid_right, stiffness: 10.0, rest: 0.0, damping: 0.2}
-  - {kind: joint_spring, name: toe_tip_spring_left,  joint: toe_tip_left,  stiffness: 10.0, rest: 0.0, damping: 0.2}
-  - {kind: joint_spring, name: toe_tip_spring_right, joint: toe_tip_right, stiffness: 10.0, rest: 0.0, damping: 0.2}
+  - {kind: joint_spring, name: mtp_spring_left,      joint: mtp_left,      stiffness: 30.0, rest: -1.3, damping: 0.2}
+  - {kind: joint_spring, name: mtp_spring_right,     joint: mtp_right,     stiffness: 30.0, rest: -1.3, damping: 0.2}
+  - {kind: joint_spring, name: toe_mid_spring_left,  joint: toe_mid_left,  stiffness: 10.0, rest: -0.3, damping: 0.2}
+  - {kind: joint_spring, name: toe_mid_spring_right, joint: toe_mid_right, stiffness: 10.0, rest: -0.3, damping: 0.2}
+  - {kind: joint_spring, name: toe_tip_spring_left,  joint: toe_tip_left,  stiffness: 10.0, rest: -0.3, damping: 0.2}
+  - {kind: joint_spring, name: toe_tip_spring_right, joint: toe_tip_right, stiffness: 10.0, rest: -0.3, damping: 0.2}
   - {kind: tendon, name: strap_left,  a: {link: shank_left,  point: [0, 0, -0.05]}, b: {link: tarsus_left,  point: [0, 0, 0.06]},
      stiffness: 20000.0, rest_length: 0.47}
   - {kind: tendon, name: strap_right, a: {link: shank_right, point: [0, 0, -0.05]}, b: {link: tarsus_right, point: [0, 0, 0.06]},

@@ -112,6 +112,36 @@ def test_the_half_gait_ends_in_its_mirror(run: Plan) -> None:
         assert foot.any() and not foot.all(), side
 
 
+TOE_POINTS = {  # contact → (joint whose frame carries it, point in that frame, m): problems/runner.yaml
+    "toe2": ("toe_mid", np.zeros(3)),
+    "toe3": ("toe_tip", np.array([0.0, 0.0, -0.04])),
+}
+
+
+def test_the_toes_carry_load_on_the_floor(run: Plan) -> None:
+    """Each foot's toe segments take part in stance: on each side a toe contact (toe2 at the
+    toe_mid joint, toe3 at the tip) pushes with at least 5 % of the weight, and wherever a toe
+    contact pushes (> 1 N) pinocchio puts that point on the floor (z = 0 to 1e-6 m, from the
+    planned q at the knot where the interval's force acts); no toe point is below the floor."""
+    r = run.result
+    model = pin.buildModelFromUrdf(str(ROBOTS / "runner.urdf"))
+    data = model.createData()
+    weight = run.problem.robot.total_mass * G
+    for side in ("left", "right"):
+        peak = 0.0
+        for contact, (joint, point) in TOE_POINTS.items():
+            i = r.contact_names.index(f"{contact}_{side}")
+            z = np.empty(r.N + 1)
+            for k in range(r.N + 1):
+                pin.forwardKinematics(model, data, r.q[:, k])
+                z[k] = data.oMi[model.getJointId(f"{joint}_{side}")].act(point)[2]
+            assert z.min() >= -1e-6, (contact, side, z.min())
+            pushing = r.normal_force[i] > 1.0  # (N,), interval k acts at knot k
+            assert np.all(np.abs(z[1:][pushing]) <= 1e-6), (contact, side, z[1:][pushing])
+            peak = max(peak, float(r.normal_force[i].max()))
+        assert peak >= 0.05 * weight, (side, peak)
+
+
 def test_stops_push_only_on_the_stop_and_the_four_bar_stays_closed(run: Plan) -> None:
     r = run.result
     for i, joint in enumerate(r.limit_names):
