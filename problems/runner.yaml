@@ -26,7 +26,10 @@
 # mtp -1.5, toes 0 (k 30 or 100): the toes land flat for 2-3 steps, the exact stage fails and the
 # relaxed one ends inaccurate (1472, 1864); mtp -1.3, toes 0: the foot rolls ball -> toe_mid ->
 # tip, but the swinging tip skims at 0-1 mm and it does not converge (2303); a tip curled down
-# (+0.25) with mtp -1.6: solved (500), the toes never loaded. The toe joints are damped (0.2 N m s/rad),
+# (+0.25) with mtp -1.6: solved (500), the toes never loaded; mtp -1.3 with the toes curled only
+# -0.15: solved (900, objective 0.276), the tip touches without load; mtp -1.4 with these curled
+# toes: 1322 iterations in the first stage alone (stopped). The toe tip never carries load here.
+# The toe joints are damped (0.2 N m s/rad),
 # which damps the light segments' fast modes. The small effort term regularises the bang-bang hip
 # torques that eq. (37) alone gives (on runner_point without it, and with h up to 12 ms, the hip
 # torque jumped 0 -> 79 N m in one step and the replay flagged three steps at a ratio of 5.9).
