@@ -21,6 +21,7 @@ import foxglove
 import numpy as np
 import pinocchio as pin
 import pytest
+import yaml
 from conftest import PROBLEMS
 from mcap.decoder import DecoderFactory as _DecoderFactory
 from mcap.reader import make_reader
@@ -268,6 +269,22 @@ def test_replay_file_has_both_robots_at_the_resampled_rate(
         (metadata,) = [m.metadata for m in make_reader(f).iter_metadata() if m.name == "cto.replay"]
     assert float(metadata["max_position_ratio"]) == pytest.approx(np.max(brick_replay.position_ratio))
     assert float(metadata["max_ratio"]) == pytest.approx(np.max(brick_replay.velocity_ratio))
+
+
+def test_a_record_whose_states_and_guess_come_from_result_files_replays(
+    brick: tuple[Problem, RunRecord], brick_replay: Replay
+) -> None:
+    """Boundary states and guesses taken from result files (the runner's terrain variants) name
+    them relative to the problem's folder, which a record does not keep: `cto replay` must not
+    look for them, and the physics it rebuilds is the same."""
+    problem, record = brick
+    data = yaml.safe_load(record.problem_text)
+    data["initial"] = {"result": {"file": "guesses/not_beside_the_record.mcap", "knot": 0}}
+    data["final"] = {"result": {"file": "guesses/not_beside_the_record.mcap", "knot": -1}}
+    data["initial_guess"] = {"kind": "result", "file": "guesses/not_beside_the_record.mcap"}
+    moved = dataclasses.replace(record, problem_text=yaml.safe_dump(data))
+    again = replay(recorded_model(moved), record.result)
+    np.testing.assert_array_equal(again.velocity_ratio, brick_replay.velocity_ratio)
 
 
 def test_link_carried_surface_is_drawn_on_both_robots(tmp_path: Path) -> None:

@@ -271,7 +271,9 @@ def _deviation(simulated: np.ndarray, planned: np.ndarray, missing: float) -> np
 def recorded_model(record: RunRecord) -> Model:
     """The physics a record was solved with, built from its stored problem and URDF texts (the
     URDF path of the problem text is pointed at the stored URDF, which already holds the robot's
-    ``objects``); no CasADi, no kinds."""
+    ``objects``); no CasADi, no kinds. The boundary states and the guess are left out: they are
+    no physics, and a state or guess taken from a result file names it relative to the original
+    problem's folder, which the record does not keep."""
     with TemporaryDirectory() as tmp:
         folder = Path(tmp)
         urdf = folder / Path(record.urdf_name).name
@@ -279,6 +281,8 @@ def recorded_model(record: RunRecord) -> Model:
         path = folder / Path(record.problem_file).name
         path.write_text(record.problem_text)
         _, data = read_data(path)
+        for key in ("initial", "final", "initial_guess") if isinstance(data, dict) else ():
+            data.pop(key, None)
         if isinstance(data, dict) and isinstance(data.get("robot"), dict):
             data["robot"]["urdf"] = str(urdf)
             data["robot"].pop("objects", None)
