@@ -128,31 +128,36 @@ class ResultParams:
     knot 0 to the one given at knot N (e.g. ``{base_z: 0.2}``: a flat gait as the guess of one
     up a 20 cm step), or only between the two knots ``ramp_knots`` (constant outside: a flight
     phase that climbs while both stances stay on their floors).
+
+    ``resample: true`` lets the result have another number of steps N′: every array is
+    interpolated linearly in the normalised time s = (t − t_0)/T onto N equal steps of the
+    result's duration T (knot arrays at s = k/N, interval arrays at their ends s = k/N,
+    k = 1..N; each step T/N), and ``ramp_knots`` count the new knots. Coordinates are
+    interpolated as numbers, so a robot with a quaternion in q is refused.
     """
 
     file: Path
     shift: dict[str, float] = field(default_factory=dict)
     ramp: dict[str, float] = field(default_factory=dict)
     ramp_knots: tuple[int, int] | None = None
+    resample: bool = False
 
 
 def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
     from cto.io import read_record  # result files are read only when this kind is used
 
     result = read_record(p.file).result
-    same = (result.joint_names, result.actuator_names, result.contact_names, result.N)
-    if same != (x.joint_names, x.actuator_names, x.contact_names, x.steps):
+    same = (result.joint_names, result.actuator_names, result.contact_names)
+    if same != (x.joint_names, x.actuator_names, x.contact_names):
         raise CtoError(
             f"{p.file.name}: result does not match the problem (joints, actuators, contacts or number of steps differ)"
         )
-    q = result.q.copy()
-    for j, dq in p.shift.items():
-        q[x.joint_names.index(j)] += dq
-    first, last = p.ramp_knots or (0, result.N)
-    for j, dq in p.ramp.items():
-        q[x.joint_names.index(j)] += dq * np.interp(np.arange(result.N + 1), [first, last], [0.0, 1.0])
-    return {
-        "q": q,
+    if result.N != x.steps and not p.resample:
+        raise CtoError(
+            f"{p.file.name}: result has {result.N} steps, the problem {x.steps} (resample: true interpolates it onto them)"
+        )
+    arrays = {
+        "q": result.q,
         "v": result.v,
         "u": result.u,
         "limit_lower": result.limit_lower,
@@ -160,6 +165,34 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
         STEP_LENGTHS: np.diff(result.t),
         **result.extras,  # the friction model's variables by name
     }
+    if p.resample:
+        arrays = _resampled(arrays, result.t, x.steps)
+    q = arrays["q"].copy()
+    for j, dq in p.shift.items():
+        q[x.joint_names.index(j)] += dq
+    first, last = p.ramp_knots or (0, x.steps)
+    for j, dq in p.ramp.items():
+        q[x.joint_names.index(j)] += dq * np.interp(np.arange(x.steps + 1), [first, last], [0.0, 1.0])
+    return arrays | {"q": q}
+
+
+def _resampled(arrays: dict[str, np.ndarray], t: np.ndarray, steps: int) -> dict[str, np.ndarray]:
+    """``arrays`` of a result at times ``t`` (N′+1,) on ``steps`` equal steps of its duration:
+    knot arrays (last axis N′+1) at s = k/N, interval arrays (last axis N′, the value of the
+    interval ending at t[k+1]) at s = k/N, k = 1..N; the step lengths T/N."""
+    s = (t - t[0]) / (t[-1] - t[0])
+    knots = np.linspace(0.0, 1.0, steps + 1)
+
+    def along(a: np.ndarray, at: np.ndarray, new: np.ndarray) -> np.ndarray:
+        flat = a.reshape(-1, a.shape[-1])
+        return np.array([np.interp(new, at, row) for row in flat]).reshape(*a.shape[:-1], len(new))
+
+    out = {}
+    for name, a in arrays.items():
+        knot_array = a.shape[-1] == len(t)
+        out[name] = along(a, s, knots) if knot_array else along(a, s[1:], knots[1:])
+    out[STEP_LENGTHS] = np.full(steps, (t[-1] - t[0]) / steps)
+    return out
 
 
 def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:
@@ -167,6 +200,8 @@ def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:
     check_coordinates(p.ramp, ctx.robot, where.key("ramp"))
     if p.ramp_knots is not None and not 0 <= p.ramp_knots[0] < p.ramp_knots[1] <= ctx.steps:
         raise where.key("ramp_knots").error(f"must be two knots 0 <= a < b <= {ctx.steps}, got {list(p.ramp_knots)}")
+    if p.resample and ctx.robot.nq != ctx.robot.nv:
+        raise where.key("resample").error("interpolates coordinates as numbers: not for a robot with a quaternion in q")
 
 
 GUESSES.register("interpolate")(Kind(InterpolateParams, interpolate, validate_interpolate))

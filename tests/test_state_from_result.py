@@ -15,6 +15,7 @@ from conftest import PROBLEMS, ROBOTS
 from typer.testing import CliRunner
 
 from cto.cli import app
+from cto.errors import CtoError
 from cto.io import read_record
 from cto.problem import load
 from cto.transcription import transcribe
@@ -91,3 +92,25 @@ def test_the_shipped_gaits_were_written_by_the_shipped_problems(guess: str, prob
     assert record.problem_file == f"{problem}.yaml"
     assert record.problem_text == (PROBLEMS / f"{problem}.yaml").read_text()
     assert record.result.status == "solved"
+
+
+def test_a_resampled_result_guess_is_the_result_interpolated_in_time(write_problem: Callable) -> None:
+    """The nominal (N' = 30 equal steps) as the guess of 45: knot k lies at the nominal's knot
+    2k/3 and the interval ending there at the nominal's interval ending at 2k/3 (clamped to the
+    first before it ends), each step a 45th of the duration; without resample it is refused."""
+    nominal = read_record(NOMINAL).result
+    data = runner_data(initial_guess={"kind": "result", "file": str(NOMINAL), "resample": True})
+    data["horizon"]["steps"] = 45
+    nlp = transcribe(load(write_problem(data)))
+    guess = nlp.layout.unpack(nlp.x0)
+    np.testing.assert_allclose(np.array(nlp.time_steps(nlp.x0)).ravel(), (nominal.t[-1] - nominal.t[0]) / 45)
+    q, u = nominal.q, nominal.u
+    np.testing.assert_allclose(guess["q"][:, 3], q[:, 2], atol=1e-12)
+    np.testing.assert_allclose(guess["q"][:, 1], q[:, 0] + 2 / 3 * (q[:, 1] - q[:, 0]), atol=1e-12)
+    np.testing.assert_allclose(guess["q"][:, 45], q[:, 30], atol=1e-12)
+    np.testing.assert_allclose(guess["u"][:, 2], u[:, 1], atol=1e-12)  # the interval ending at knot 3 = nominal 2
+    np.testing.assert_allclose(guess["u"][:, 0], u[:, 0], atol=1e-12)
+    np.testing.assert_allclose(guess["u"][:, 1], u[:, 0] + (u[:, 1] - u[:, 0]) / 3, atol=1e-12)
+    del data["initial_guess"]["resample"]
+    with pytest.raises(CtoError, match="result has 30 steps, the problem 45"):
+        transcribe(load(write_problem(data)))

@@ -132,3 +132,4 @@ weight_string.yaml: 'error: weight_string.yaml: costs[0].weight: expected a numb
 wrong_suffix.json: 'error: wrong_suffix.json: unknown file type ''.json'' (expected .yaml, .yml or .toml)'
 yaml_syntax.yaml: 'error: yaml_syntax.yaml: invalid YAML at line 9: expected '','' or '']'', but got '':'''
 yaml_tab_indent.yaml: 'error: yaml_tab_indent.yaml: invalid YAML at line 17: found character ''\t'' that cannot start any token'
+guess_result_resample_quaternion.yaml: 'error: guess_result_resample_quaternion.yaml: initial_guess.resample: interpolates coordinates as numbers: not for a robot with a quaternion in q'
