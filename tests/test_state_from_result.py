@@ -114,3 +114,23 @@ def test_a_resampled_result_guess_is_the_result_interpolated_in_time(write_probl
     del data["initial_guess"]["resample"]
     with pytest.raises(CtoError, match="result has 30 steps, the problem 45"):
         transcribe(load(write_problem(data)))
+
+
+def test_the_step_downs_guess_is_its_coarse_plan() -> None:
+    """guesses/runner_step_down_coarse.mcap is runner_step_down.yaml as shipped now with the three
+    changes its header names (60 steps, h ≤ 12 ms, the flat stride lowered over its flight as the
+    guess): a plan that converges but fails the replay, kept as the 80-step problem's guess."""
+    text = (PROBLEMS / "runner_step_down.yaml").read_text()
+    guess = text[text.index("initial_guess:") :]
+    coarse = (
+        text.replace("steps: 80", "steps: 60")
+        .replace("h_max: 0.008", "h_max: 0.012")
+        .replace(
+            guess,
+            "initial_guess:\n  kind: result\n  file: guesses/runner_stride.mcap\n"
+            "  ramp: {base_z: -0.2}\n  ramp_knots: [25, 39]\n",
+        )
+    )
+    record = read_record(PROBLEMS / "guesses" / "runner_step_down_coarse.mcap")
+    assert record.problem_text == coarse
+    assert record.result.N == 60 and record.result.status == "solved_unphysical"
