@@ -26,7 +26,7 @@ friction_negative.yaml: 'error: friction_negative.yaml: contacts[0].friction: mu
 gravity_nan.yaml: 'error: gravity_nan.yaml: environment.gravity[2]: expected a finite number, got nan'
 gravity_two_items.yaml: 'error: gravity_two_items.yaml: environment.gravity: expected a list of 3 items, got 2'
 guess_missing_result.yaml: 'error: guess_missing_result.yaml: initial_guess.file: file ''nothing.mcap'' not found (paths are relative to the folder of guess_missing_result.yaml)'
-guess_result_other_actuators.yaml: 'error: guess_result_other_actuators.yaml: initial_guess: walker_step.mcap: result does not match the problem (joints, actuators, contacts or number of steps differ)'
+guess_result_other_actuators.yaml: 'error: guess_result_other_actuators.yaml: initial_guess: walker_step.mcap: result does not match the problem (joints, actuators or contacts differ)'
 guess_result_other_limits.yaml: 'error: guess_result_other_limits.yaml: initial_guess: the guess''s ''limit_lower'' has shape (6, 30), the problem''s is (0, 30) (a result must come from the same joints, actuators, contacts and joint limits)'
 h_negative.yaml: 'error: h_negative.yaml: horizon.time_step.h: must be > 0, got -0.1'
 impossible_override.yaml: 'error: impossible_override.yaml: joint_limits.override.x: impossible bounds for ''x'': lower 1 ≥ upper -1'
