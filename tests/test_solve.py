@@ -194,5 +194,5 @@ def test_a_result_of_another_shape_is_rejected(tmp_path: Path, write_problem: Ca
     data = brick_data()
     data["horizon"]["steps"] = 10
     data["initial_guess"] = {"kind": "result", "file": str(tmp_path / "brick.mcap")}
-    with pytest.raises(CtoError, match="does not match the problem"):
+    with pytest.raises(CtoError, match="steps, the problem 10 .resample: true"):
         plan(write_problem(data))
