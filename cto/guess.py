@@ -149,9 +149,7 @@ def from_result(x: GuessInput, p: ResultParams) -> dict[str, np.ndarray]:
     result = read_record(p.file).result
     same = (result.joint_names, result.actuator_names, result.contact_names)
     if same != (x.joint_names, x.actuator_names, x.contact_names):
-        raise CtoError(
-            f"{p.file.name}: result does not match the problem (joints, actuators or contacts differ)"
-        )
+        raise CtoError(f"{p.file.name}: result does not match the problem (joints, actuators or contacts differ)")
     if result.N != x.steps and not p.resample:
         raise CtoError(
             f"{p.file.name}: result has {result.N} steps, the problem {x.steps} (resample: true interpolates it onto them)"

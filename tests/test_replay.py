@@ -277,7 +277,7 @@ def test_a_record_whose_states_and_guess_come_from_result_files_replays(
     """Boundary states and guesses taken from result files (the runner's terrain variants) name
     them relative to the problem's folder, which a record does not keep: `cto replay` must not
     look for them, and the physics it rebuilds is the same."""
-    problem, record = brick
+    record = brick[1]
     data = yaml.safe_load(record.problem_text)
     data["initial"] = {"result": {"file": "guesses/not_beside_the_record.mcap", "knot": 0}}
     data["final"] = {"result": {"file": "guesses/not_beside_the_record.mcap", "knot": -1}}
