@@ -29,7 +29,7 @@ guess_missing_result.yaml: 'error: guess_missing_result.yaml: initial_guess.file
 guess_passive_bad_value.yaml: 'error: guess_passive_bad_value.yaml: initial_guess.passive.clutch: must be one of free, engaged (the guesses of a clutch), got ''on'''
 guess_passive_not_clutch.yaml: 'error: guess_passive_not_clutch.yaml: initial_guess.passive.spring: ''spring'' is a joint_spring: it takes no named guess (elements that do: clutch)'
 guess_passive_unknown.yaml: 'error: guess_passive_unknown.yaml: initial_guess.passive.clucth: ''clucth'' is not a passive element with a named guess (did you mean ''clutch''? known: clutch)'
-guess_result_other_actuators.yaml: 'error: guess_result_other_actuators.yaml: initial_guess: walker_step.mcap: result does not match the problem (joints, actuators, contacts or number of steps differ)'
+guess_result_other_actuators.yaml: 'error: guess_result_other_actuators.yaml: initial_guess: walker_step.mcap: result does not match the problem (joints, actuators or contacts differ)'
 guess_result_other_limits.yaml: 'error: guess_result_other_limits.yaml: initial_guess: the guess''s ''limit_lower'' has shape (6, 30), the problem''s is (0, 30) (a result must come from the same joints, actuators, contacts and joint limits)'
 h_negative.yaml: 'error: h_negative.yaml: horizon.time_step.h: must be > 0, got -0.1'
 impossible_override.yaml: 'error: impossible_override.yaml: joint_limits.override.x: impossible bounds for ''x'': lower 1 ≥ upper -1'
@@ -138,3 +138,4 @@ weight_string.yaml: 'error: weight_string.yaml: costs[0].weight: expected a numb
 wrong_suffix.json: 'error: wrong_suffix.json: unknown file type ''.json'' (expected .yaml, .yml or .toml)'
 yaml_syntax.yaml: 'error: yaml_syntax.yaml: invalid YAML at line 9: expected '','' or '']'', but got '':'''
 yaml_tab_indent.yaml: 'error: yaml_tab_indent.yaml: invalid YAML at line 17: found character ''\t'' that cannot start any token'
+guess_result_resample_quaternion.yaml: 'error: guess_result_resample_quaternion.yaml: initial_guess.resample: interpolates coordinates as numbers: not for a robot with a quaternion in q'
