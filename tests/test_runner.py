@@ -17,6 +17,7 @@ import pinocchio as pin
 import pytest
 import yaml
 from conftest import PROBLEMS, ROBOTS, ROOT
+from running import G, ballistic_accelerations
 
 from cto.io import write_record
 from cto.pipeline import Plan, plan
@@ -24,7 +25,6 @@ from cto.problem import compile_problem
 from cto.spec.load import load_problem, read_data
 
 pytestmark = pytest.mark.slow
-G = 9.81
 PAIRS = [
     ("hip_left", "hip_right"),
     ("knee_left", "knee_right"),
@@ -75,21 +75,12 @@ def test_it_flies_on_a_ballistic_arc(run: Plan) -> None:
     (pinocchio's centre of mass of the planned knots) is gravity alone, to 5 % of g (a first-order
     scheme: the CoM is a nonlinear function of q, so its second difference is not the momentum's)."""
     r = run.result
-    model = pin.buildModelFromUrdf(str(ROBOTS / "runner.urdf"))
-    data = model.createData()
-    com = np.array([pin.centerOfMass(model, data, r.q[:, k]) for k in range(r.q.shape[1])])
     weight = run.problem.robot.total_mass * G
-    free = np.all(r.normal_force < 1e-6 * weight, axis=0)  # (N,), interval k+1 at index k
-    assert free.sum() >= 5, free
-    h = np.diff(r.t)
-    checked = 0
-    for k in range(1, r.N):
-        if free[k - 1] and free[k]:  # knots k-1, k, k+1: the velocities of intervals k and k+1
-            acc = ((com[k + 1] - com[k]) / h[k] - (com[k] - com[k - 1]) / h[k - 1]) / h[k]
-            assert abs(acc[2] + G) <= 0.05 * G, (k, acc)
-            assert abs(acc[0]) <= 0.05 * G, (k, acc)
-            checked += 1
-    assert checked >= 4
+    flight = ballistic_accelerations(r, ROBOTS / "runner.urdf", weight)
+    for k, acc in flight:
+        assert abs(acc[2] + G) <= 0.05 * G, (k, acc)
+        assert abs(acc[0]) <= 0.05 * G, (k, acc)
+    assert len(flight) >= 4
 
 
 def test_the_half_gait_ends_in_its_mirror(run: Plan) -> None:

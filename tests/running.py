@@ -1,0 +1,30 @@
+"""Checks of a running gait from a result's arrays, shared by the runner tests: hand physics and
+pinocchio, never the solver's own rows."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from cto.result import Result
+
+G = 9.81  # m/s²
+
+
+def ballistic_accelerations(r: Result, urdf: Path, weight: float) -> list[tuple[int, np.ndarray]]:
+    """The CoM's second difference (m/s², (3,)) at every knot k whose two neighbouring intervals
+    carry no normal force (< 1e-6 of ``weight``, N): the flight phase's knots, where it must be
+    gravity alone. The CoM is pinocchio's of the planned q (a first-order scheme: a nonlinear
+    function of q, so its second difference is not the momentum's: compare to a few % of g)."""
+    model = pin.buildModelFromUrdf(str(urdf))
+    data = model.createData()
+    com = np.array([pin.centerOfMass(model, data, r.q[:, k]) for k in range(r.q.shape[1])])
+    free = np.all(r.normal_force < 1e-6 * weight, axis=0)  # (N,), interval k+1 at index k
+    h = np.diff(r.t)
+    out = []
+    for k in range(1, r.N):
+        if free[k - 1] and free[k]:  # knots k-1, k, k+1: the velocities of intervals k and k+1
+            out.append((k, ((com[k + 1] - com[k]) / h[k] - (com[k] - com[k - 1]) / h[k - 1]) / h[k]))
+    return out
