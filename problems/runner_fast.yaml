@@ -6,7 +6,7 @@
 # 12 ms instead (N = 30) fails the replay (6 m/s: h 10.2 ms, one-step ratio 2.6). With N = 50
 # steps of h <= 8 ms (the same accuracy, a half gait up to 0.40 s) the 7 m/s gait is found from
 # the standing guess slid forward at 7 m/s: 2.65 m in 0.379 s (h 7.6 ms, off its bound), flight
-# 66 % of the steps, CoT 0.175; the swinging foot drags behind the hip at 50-65 N for 10 steps
+# 66 % of the steps, CoT 0.175; the swinging foot drags behind the hip at up to 65 N for 10 steps
 # of the other's stance (the passive knee does not fold it clear). A hip is on its 150 N m bound
 # for 11 of the 100 hip-steps; from this result 7.5 and 8 m/s are infeasible in every stage, and
 # with the hips at 300 N m (another robot: not this file) 8 and 8.5 m/s solve (short sliding
