@@ -9,8 +9,8 @@
 # 66 % of the steps, CoT 0.175; the swinging foot drags behind the hip at up to 65 N for 10 steps
 # of the other's stance (the passive knee does not fold it clear). A hip is on its 150 N m bound
 # for 11 of the 100 hip-steps; from this result 7.5 and 8 m/s are infeasible in every stage, and
-# with the hips at 300 N m (another robot: not this file) 8 and 8.5 m/s solve (short sliding
-# gaits): the hip torque is the next limit (README, runner section, "Speed").
+# with the hips at 300 N m (another robot: not this file) 8 and 8.5 m/s solve, at 450 N m 9 m/s
+# (sweeps/runner_fast_speed.yaml): the hip torque is the next limit (README, runner section).
 name: runner_fast
 description: runner_point's toe-less runner at 7 m/s, a half gait of 50 steps (up to 0.40 s).
 
