@@ -11,6 +11,7 @@
 # for 11 of the 100 hip-steps; from this result 7.5 and 8 m/s are infeasible in every stage, and
 # with the hips at 300 N m (another robot: not this file) 8 and 8.5 m/s solve, at 450 N m 9 m/s
 # (sweeps/runner_fast_speed.yaml): the hip torque is the next limit (README, runner section).
+# `cto replay` flags one step, the touch-down (ratio 1.4; the verdict leaves event steps out).
 name: runner_fast
 description: runner_point's toe-less runner at 7 m/s, a half gait of 50 steps (up to 0.40 s).
 
