@@ -627,8 +627,11 @@ def replay(
     Prints the deviation per step and writes the planned and the simulated robot overlaid (frames
     plan/... and sim/...). A step is flagged when its one-step position or velocity error (in the
     kinetic-energy norm) exceeds what a 5 % error of the actuator bounds and of the weight would
-    cause over the step (ratio > 1); the rollout is shown but does not decide. Exit status: 0
-    consistent, 1 a step flagged, 2 missing or bad result file.
+    cause over the step (ratio > 1); the rollout is shown but does not decide. A flagged step next
+    to a contact change (a touch-down, a lift-off, a stop or tendon taking load) is marked
+    '(event)': the two schemes may put the event in neighbouring steps there, and the solve's
+    physical verdict leaves such steps out. Exit status: 0 consistent, 1 a step flagged (at an
+    event or not), 2 missing or bad result file.
     """
     import math
 
@@ -663,7 +666,7 @@ def replay(
         return Text(show(x), style="" if x <= RATIO_LIMIT else "bold red")
 
     for k in range(N):
-        flag = bool(checked.flagged[k])
+        flag = "flagged (event)" if checked.at_event[k] else "flagged"
         table.add_row(
             str(k + 1),
             f"{checked.t[k + 1]:.3f}",
@@ -673,12 +676,14 @@ def replay(
             ratio(checked.velocity_ratio[k]),
             show(checked.rollout_position[k + 1]),
             show(checked.rollout_velocity[k + 1]),
-            Text("flagged", style="red") if flag else "",
+            Text(flag, style="red") if checked.flagged[k] else "",
         )
     out.print(table)
     summary = checked.check()
     flagged = ", ".join(map(str, summary.flagged))
-    verdict = "[green]consistent[/]" if summary.consistent else f"[red]flagged[/] (steps {flagged})"
+    events = summary.flagged_at_events
+    at_events = f"; at an event: {', '.join(map(str, events))}" if events else ""
+    verdict = "[green]consistent[/]" if summary.consistent else f"[red]flagged[/] (steps {flagged}{at_events})"
     out.print(
         f"{verdict}: max one-step ratio position {summary.max_position_ratio:.2g}, velocity "
         f"{summary.max_velocity_ratio:.2g} (limit {RATIO_LIMIT:g}); rollout {summary.rollout_steps}/{N} steps, "

@@ -45,9 +45,8 @@ import numpy as np
 
 from cto.energy import EnergyAudit
 from cto.model import Model
-from cto.passive.terms import event_forces
 from cto.result import Result
-from cto.sim.replay import one_step
+from cto.sim.replay import event_steps, one_step
 
 LEAK_OF_REFERENCE = 1e-4  # of m |g| · 1 m
 STANDARD_GRAVITY = 9.81  # m/s²: the least |g| of E_ref, so that without gravity round-off is no leak
@@ -97,20 +96,11 @@ def energy_tolerance(mass: float, gravity: np.ndarray, audit: EnergyAudit) -> fl
 def replay_ratios(problem: Model, result: Result) -> tuple[float, float]:
     """The largest ratio_q and ratio_v of the module docstring (∞ where a step's LCP failed)."""
     one = one_step(problem, result)
-    forces = [result.normal_force, result.limit_lower, result.limit_upper, *event_forces(problem, result)]
-    loaded = np.vstack(forces) > 1e-6 * _weight(problem)
-    change = np.any(loaded[:, 1:] != loaded[:, :-1], axis=0)  # (N−1,): between intervals k and k+1
-    near_event = np.zeros(result.N, dtype=bool)
-    near_event[1:] |= change
-    near_event[:-1] |= change
+    near_event = event_steps(problem, result)
     scale = one.change + one.reference
     ratio_q = (one.position_error / (result.h * scale))[~near_event]
     ratio_v = (one.velocity_error / scale)[~near_event]
     return float(np.max(ratio_q, initial=0.0)), float(np.max(ratio_v, initial=0.0))
-
-
-def _weight(problem: Model) -> float:
-    return problem.robot.total_mass * float(np.linalg.norm(problem.gravity))
 
 
 def verdict(mass: float, gravity: np.ndarray, audit: EnergyAudit, replay_ratios: tuple[float, float] | None = None) -> Verdict:

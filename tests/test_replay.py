@@ -44,7 +44,7 @@ from cto.modes import timeline
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.result import Result, StageStats
-from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, recorded_model, replay
+from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, event_steps, recorded_model, replay
 from cto.sim.step import Simulator
 
 runner = CliRunner()
@@ -208,6 +208,26 @@ def test_replay_check_sums_up_the_verdict(brick: tuple[Problem, RunRecord], bric
     assert jumped.max_position_ratio > 1000 and jumped.max_velocity_ratio < 1e-6
     with pytest.raises(dataclasses.FrozenInstanceError):
         jumped.flagged = ()  # type: ignore[misc]
+
+
+def test_flagged_steps_next_to_a_contact_change_are_marked_at_an_event(brick: tuple[Problem, RunRecord]) -> None:
+    """The brick slides loaded throughout: no events. Its planned normal force zeroed from step 6
+    on (a lift-off between steps 5 and 6, by hand) marks exactly steps 5 and 6; a position jump
+    at knot 5 flags the steps into and out of it, both at that event, and a jump at knot 12
+    flags steps 12 and 13, away from it."""
+    problem, record = brick
+    assert not event_steps(problem, record.result).any()
+    lifted = copy.deepcopy(record.result)
+    lifted.normal_force[:, 5:] = 0.0
+    assert list(np.flatnonzero(event_steps(problem, lifted)) + 1) == [5, 6]
+    jumped = copy.deepcopy(lifted)
+    jumped.q[0, 5] += 4.8
+    check = replay(problem, jumped).check()
+    assert check.flagged == (5, 6) and check.flagged_at_events == (5, 6) and not check.consistent
+    jumped.q[0, 5] -= 4.8
+    jumped.q[0, 12] += 4.8
+    check = replay(problem, jumped).check()
+    assert check.flagged == (12, 13) and check.flagged_at_events == ()
 
 
 def test_open_loop_rollout_of_the_brick_matches_the_plan(brick_replay: Replay) -> None:

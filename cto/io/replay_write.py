@@ -15,7 +15,7 @@ and the live server (:mod:`cto.io.serve`), which stamps them with its own clock.
 | `/replay/deviation` | `cto.ReplayDeviation` (json) | `k`, `t`; `one_step` {position, velocity, ratio, position_ratio} of the step ending at knot k (`ratio` is the velocity ratio of :mod:`cto.sim.replay`); `rollout` {position, velocity} at knot k; `flagged`. Errors are ∞-norms (m or rad, m/s or rad/s), left out where the simulator has no state (a failed LCP); all 0 at k = 0 | every knot |
 
 Metadata ``cto.replay`` (strings): problem_name, problem_sha256, rate, consistent, flagged
-(JSON list of steps), max_ratio (velocity), max_position_ratio, ratio_limit (of both),
+(JSON list of steps), flagged_at_events (those of them next to an event), max_ratio (velocity), max_position_ratio, ratio_limit (of both),
 force_fraction, rollout_steps. Log times are trajectory time in ns and every message timestamp
 equals its log time.
 """
@@ -224,6 +224,7 @@ def _metadata(record: RunRecord, replay: Replay, rate: float) -> dict[str, str]:
         "rate": repr(float(rate)),
         "consistent": json.dumps(check.consistent),
         "flagged": json.dumps(list(check.flagged)),
+        "flagged_at_events": json.dumps(list(check.flagged_at_events)),
         "max_ratio": repr(check.max_velocity_ratio),
         "max_position_ratio": repr(check.max_position_ratio),
         "ratio_limit": repr(RATIO_LIMIT),

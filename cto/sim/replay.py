@@ -70,7 +70,7 @@ import numpy as np
 
 from cto.io.record import RunRecord
 from cto.model import Model, build_model
-from cto.passive.terms import applied_force, planned
+from cto.passive.terms import applied_force, event_forces, planned
 from cto.result import RESIDUAL_TOLERANCE, Result
 from cto.sim.step import Simulator
 from cto.spec import load_problem
@@ -78,6 +78,7 @@ from cto.spec.load import read_data
 
 FORCE_FRACTION = 0.05  # of each actuator's effort bound and of the gravity load: the reference force error
 RATIO_LIMIT = 1.0  # a step whose position or velocity ratio exceeds this is flagged
+EVENT_LOAD = 1e-6  # of the weight m |g|: a force above it is loaded (see event_steps)
 
 
 @dataclass(frozen=True)
@@ -86,6 +87,7 @@ class ReplayCheck:
 
     max_position_ratio, max_velocity_ratio: the largest one-step ratios (∞ where an LCP failed,
     0 without steps); flagged: the steps k = 1..N (ending at knot k) either ratio flags;
+    flagged_at_events: those of them next to an event (:func:`event_steps`);
     rollout_position, rollout_velocity: ∞-norm errors of the open-loop rollout at knot N (m or
     rad, m/s or rad/s), NaN when it stopped early; rollout_steps: the steps it completed.
     """
@@ -93,6 +95,7 @@ class ReplayCheck:
     max_position_ratio: float
     max_velocity_ratio: float
     flagged: tuple[int, ...]
+    flagged_at_events: tuple[int, ...]
     rollout_position: float
     rollout_velocity: float
     rollout_steps: int
@@ -112,7 +115,8 @@ class Replay:
     ``joint_names``: q's rows. Errors are ∞-norms over joints (m or rad, m/s or rad/s; a
     configuration's through q_plan ⊖ q_sim, a quaternion's as an angle): one_step_position/_velocity (N,), ∞ where the step's LCP failed,
     and rollout_position/_velocity (N+1,), NaN after the rollout stopped. position_ratio,
-    velocity_ratio (N,): see the module docstring.
+    velocity_ratio (N,): see the module docstring. at_event (N,) bool: the steps next to an event
+    (:func:`event_steps`).
     """
 
     t: np.ndarray
@@ -127,6 +131,7 @@ class Replay:
     velocity_ratio: np.ndarray
     rollout_position: np.ndarray
     rollout_velocity: np.ndarray
+    at_event: np.ndarray
 
     @property
     def flagged(self) -> np.ndarray:
@@ -148,6 +153,7 @@ class Replay:
             max_position_ratio=float(np.max(self.position_ratio, initial=0.0)),
             max_velocity_ratio=float(np.max(self.velocity_ratio, initial=0.0)),
             flagged=tuple(int(k) + 1 for k in np.flatnonzero(self.flagged)),
+            flagged_at_events=tuple(int(k) + 1 for k in np.flatnonzero(self.flagged & self.at_event)),
             rollout_position=float(self.rollout_position[-1]),
             rollout_velocity=float(self.rollout_velocity[-1]),
             rollout_steps=self.rollout_steps,
@@ -172,7 +178,24 @@ def replay(problem: Model, result: Result) -> Replay:
         velocity_ratio=one.velocity_error / one.reference,
         rollout_position=_position_deviation(problem, roll_q, result.q, missing=np.nan),
         rollout_velocity=_deviation(roll_v, result.v, missing=np.nan),
+        at_event=event_steps(problem, result),
     )
+
+
+def event_steps(problem: Model, result: Result) -> np.ndarray:
+    """(N,) bool: the steps next to an event, a change of the set of loaded contacts, stops and
+    unilateral passive forces (a touch-down, a lift-off, a tendon going taut) between two
+    consecutive steps; both steps are marked. Loaded: a force above EVENT_LOAD m |g|. There two
+    first-order schemes may put the event in neighbouring steps, so a step's disagreement can
+    be the event's timing rather than a physical inconsistency."""
+    forces = [result.normal_force, result.limit_lower, result.limit_upper, *event_forces(problem, result)]
+    weight = problem.robot.total_mass * float(np.linalg.norm(problem.gravity))
+    loaded = np.vstack(forces) > EVENT_LOAD * weight
+    change = np.any(loaded[:, 1:] != loaded[:, :-1], axis=0)  # (N−1,): between steps k and k+1
+    near = np.zeros(result.N, dtype=bool)
+    near[1:] |= change
+    near[:-1] |= change
+    return near
 
 
 @dataclass(frozen=True)
