@@ -1,10 +1,14 @@
-"""problems/runner_step_down.yaml (slow): the runner_point runner over two steps down a 20 cm
-step, from the nominal gait's start state to the same state 20 cm lower (seed §4.4, Figs. 9–10).
+"""problems/runner_step_down.yaml and runner_ledge.yaml (slow): the runner_point runner over two
+steps down a 20 cm step, from the nominal gait's start state to the same state 20 cm lower (seed
+§4.4, Figs. 9–10), and over a 12 cm gap where the flat stride's second foothold falls (Fig. 10).
 Checked from the arrays against the terrain by hand (the upper floor z = 0 for x ≤ 0.65 m, the
 lower floor z = −0.2 m beyond): both boundary states are the nominal's knot 0 (the final one
 shifted down, its base_x free), every foot that carries weight stands on a floor top, no foot
 is ever inside a block, both floors carry the runner, the floor does no work, and the physical
-verdict (replay included) holds."""
+verdict (replay included) holds. The gap (floor z = 0 for x ≤ 1.12 m and x ≥ 1.24 m): the flat
+stride's own second foothold is in it, the plan's boundary states are the nominal's, every loaded
+foot stands on a block top away from the gap, the second step lands beyond it, no foot is inside
+a block, the floor does no work."""
 
 from __future__ import annotations
 
@@ -36,8 +40,9 @@ def test_the_terrain_is_the_one_checked_here(run: Plan) -> None:
     assert [(b[1], b[2]) for b in blocks] == [(RISER, 0.0), (10.0, -DROP)] and blocks[1][0] == RISER
 
 
-def test_it_is_solved_and_physical(run: Plan) -> None:
-    r = run.result
+@pytest.mark.parametrize("which", ["run", "ledge"])
+def test_it_is_solved_and_physical(which: str, request: pytest.FixtureRequest) -> None:
+    r = request.getfixturevalue(which).result
     assert r.status == "solved", (r.residuals, r.physical)
     assert all(c["ok"] for c in r.physical)
 
@@ -75,8 +80,65 @@ def test_loaded_feet_stand_on_a_floor_top_and_no_foot_is_ever_inside_the_terrain
     assert k_upper.max() < k_lower.min()  # and steps down once, never back up
 
 
-def test_the_floor_does_no_work(run: Plan) -> None:
-    e = run.result.energy
+def assert_no_floor_work(e: dict[str, float]) -> None:
+    """Normal and friction work of the floor beyond 1e-6 of the actuators' gross work (J)."""
     gross = e["actuator_positive"] - e["actuator_negative"]
     assert e["contact_normal_excess"] <= 1e-6 * gross
     assert e["friction_positive"] <= 1e-6 * gross
+
+
+def test_the_floor_does_no_work(run: Plan) -> None:
+    assert_no_floor_work(run.result.energy)
+
+
+GAP = (1.12, 1.24)  # m: runner_ledge's floor ends at GAP[0] and starts again at GAP[1], top z = 0
+
+
+@pytest.fixture(scope="module")
+def ledge() -> Plan:
+    return plan(PROBLEMS / "runner_ledge.yaml")
+
+
+def loaded(r, weight: float) -> np.ndarray:
+    """(nc, N) mask of the intervals whose normal force carries more than 5 % of the weight."""
+    return r.normal_force > 0.05 * weight
+
+
+def test_the_gap_is_the_one_checked_here_and_holds_the_flat_strides_second_foothold(ledge: Plan) -> None:
+    (surface,) = yaml.safe_load(ledge.problem.file.text)["environment"]["surfaces"]
+    blocks = sorted((b["x"][0], b["x"][1], b["top"]) for b in surface["blocks"])
+    assert [(b[1], b[2]) for b in blocks] == [(GAP[0], 0.0), (10.0, 0.0)] and blocks[1][0] == GAP[1]
+    flat = read_record(PROBLEMS / "guesses" / "runner_stride.mcap").result
+    weight = ledge.problem.robot.total_mass * 9.81
+    i = flat.contact_names.index("foot_left")
+    second = loaded(flat, weight)[i] & (np.arange(flat.normal_force.shape[1]) >= flat.normal_force.shape[1] // 2)
+    x = flat.contact_point[i, 0, 1:][second]
+    assert second.any() and np.all((x > GAP[0]) & (x < GAP[1]))  # the nominal would stand over the gap
+
+
+def test_the_ledge_starts_and_ends_in_the_nominal_gaits_start_state(ledge: Plan) -> None:
+    r, nominal = ledge.result, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
+    assert r.joint_names == nominal.joint_names
+    keep = np.arange(len(r.joint_names)) != r.joint("base_x")
+    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
+    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
+    np.testing.assert_allclose(r.q[keep, -1], nominal.q[keep, 0], atol=1e-9)
+    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)
+
+
+def test_loaded_feet_stand_on_a_block_top_and_the_second_step_lands_beyond_the_gap(ledge: Plan) -> None:
+    r = ledge.result
+    px, pz = r.contact_point[:, 0, :], r.contact_point[:, 2, :]  # (nc, N+1)
+    solid = (px <= GAP[0] + 1e-6) | (px >= GAP[1] - 1e-6)
+    assert not np.any(solid & (pz < -1e-6))  # no foot inside either block at any knot
+    on = loaded(r, ledge.problem.robot.total_mass * 9.81)
+    x_on, z_on = px[:, 1:][on], pz[:, 1:][on]
+    np.testing.assert_allclose(z_on, 0.0, atol=1e-6)  # on a block top
+    assert np.all((x_on < GAP[0] - 0.02) | (x_on > GAP[1] + 0.02))  # not over the gap nor on an edge
+    i = r.contact_names.index("foot_left")
+    second = on[i] & (np.arange(on.shape[1]) >= on.shape[1] // 2)
+    assert second.any() and np.all(px[i, 1:][second] > GAP[1] + 0.02)  # the stride changed: beyond it
+
+
+def test_the_floor_does_no_work_on_the_ledge(ledge: Plan) -> None:
+    assert_no_floor_work(ledge.result.energy)
