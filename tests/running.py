@@ -28,3 +28,17 @@ def ballistic_accelerations(r: Result, urdf: Path, weight: float) -> list[tuple[
         if free[k - 1] and free[k]:  # knots k-1, k, k+1: the velocities of intervals k and k+1
             out.append((k, ((com[k + 1] - com[k]) / h[k] - (com[k] - com[k - 1]) / h[k - 1]) / h[k]))
     return out
+
+
+def assert_solved_and_physical(r: Result) -> None:
+    """Ipopt's status is solved and every check of the physical verdict (energy audit, replay) holds."""
+    assert r.status == "solved", (r.residuals, r.physical)
+    assert all(c["ok"] for c in r.physical), r.physical
+
+
+def assert_no_floor_work(energy: dict[str, float]) -> None:
+    """The audit's normal work of the floor beyond the relaxation and its positive friction work
+    are within 1e-6 of the actuators' gross work (J)."""
+    gross = energy["actuator_positive"] - energy["actuator_negative"]
+    assert energy["contact_normal_excess"] <= 1e-6 * gross
+    assert energy["friction_positive"] <= 1e-6 * gross

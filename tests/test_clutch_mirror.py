@@ -227,29 +227,33 @@ def test_paired_the_twins_switch_at_the_wrap_only_where_the_spring_is_at_rest(tm
 def test_bad_passive_pairs_are_refused_at_their_key_path(
     entry: list[list[str]], key_path: str, message: str, tmp_path: Path
 ) -> None:
+    error = refused(tmp_path, two_carts(4, entry))
+    assert error.key_path == key_path, error
+    assert message in error.message
+
+
+def refused(tmp_path: Path, data: dict) -> SpecError:
+    """The one-line error that loading ``data`` as a problem file raises."""
     with pytest.raises(SpecError) as e:
-        load(written(tmp_path, two_carts(4, entry)))
-    assert e.value.key_path == key_path, e.value
-    assert message in e.value.message
+        load(written(tmp_path, data))
+    return e.value
 
 
 def test_the_mirror_must_take_one_clutchs_spring_onto_the_others(tmp_path: Path) -> None:
     """Rests 0 on xa and 0.1 on xb: at rest on different knots, so the wrap would be wrong."""
     data = two_carts(4, [["clutch_a", "clutch_b"]])
     data["passive"][0]["rest"] = 0.0
-    with pytest.raises(SpecError) as e:
-        load(written(tmp_path, data))
-    assert e.value.key_path == "constraints[0].passive_pairs[0]"
-    assert "the mirror does not take 'clutch_b' onto 'clutch_a'" in e.value.message
+    error = refused(tmp_path, data)
+    assert error.key_path == "constraints[0].passive_pairs[0]"
+    assert "the mirror does not take 'clutch_b' onto 'clutch_a'" in error.message
 
 
 def test_a_paired_clutch_may_not_also_have_an_initial_state(tmp_path: Path) -> None:
     data = two_carts(4, [["clutch_a", "clutch_b"]])
     data["passive"][1]["initial"] = "free"
-    with pytest.raises(SpecError) as e:
-        load(written(tmp_path, data))
-    assert e.value.key_path == "constraints[0].passive_pairs[0][1]"
-    assert "drop its 'initial'" in e.value.message
+    error = refused(tmp_path, data)
+    assert error.key_path == "constraints[0].passive_pairs[0][1]"
+    assert "drop its 'initial'" in error.message
 
 
 def test_two_constraints_may_not_both_mirror_one_clutch(tmp_path: Path) -> None:
@@ -257,7 +261,6 @@ def test_two_constraints_may_not_both_mirror_one_clutch(tmp_path: Path) -> None:
     data["constraints"].append(
         {"kind": "symmetric", "pairs": [["xa", "xb"]], "passive_pairs": [["clutch_b", "clutch_a"]]}
     )
-    with pytest.raises(SpecError) as e:
-        load(written(tmp_path, data))
-    assert e.value.key_path == "constraints[1].passive_pairs"
-    assert "already mirrored" in e.value.message
+    error = refused(tmp_path, data)
+    assert error.key_path == "constraints[1].passive_pairs"
+    assert "already mirrored" in error.message

@@ -17,7 +17,7 @@ import pinocchio as pin
 import pytest
 import yaml
 from conftest import PROBLEMS, ROBOTS, ROOT
-from running import G, ballistic_accelerations
+from running import G, assert_no_floor_work, assert_solved_and_physical, ballistic_accelerations
 
 from cto.energy import energy_steps
 from cto.io import write_record
@@ -67,8 +67,7 @@ def run(request: pytest.FixtureRequest) -> Plan:
 
 def test_the_runner_is_solved_and_physical(run: Plan) -> None:
     r = run.result
-    assert r.status == "solved", (r.residuals, r.physical)
-    assert all(c["ok"] for c in r.physical)
+    assert_solved_and_physical(r)
 
 
 def test_it_flies_on_a_ballistic_arc(run: Plan) -> None:
@@ -164,10 +163,7 @@ def test_the_strap_pulls_only_while_stretched_and_the_floor_does_no_work(run: Pl
             stretch = np.linalg.norm(a - b) - 0.47
             assert tension[k] >= -1e-6
             assert tension[k] == pytest.approx(max(0.0, 20000.0 * stretch), abs=1e-4)
-    e = r.energy
-    gross = e["actuator_positive"] - e["actuator_negative"]
-    assert e["contact_normal_excess"] <= 1e-6 * gross
-    assert e["friction_positive"] <= 1e-6 * gross
+    assert_no_floor_work(r.energy)
 
 
 @pytest.fixture(scope="module")
@@ -183,8 +179,7 @@ def test_the_clutched_knee_holds_in_stance_and_switches_only_at_rest(clutched: P
     (symmetric.passive_pairs): the step before a side's first is the other side's last, and the
     audit's switching energy at knot 0 is ½ k l(q_0)² (c_1 − c_other,N) from the arrays."""
     r, problem = clutched.result, clutched.problem
-    assert r.status == "solved", (r.residuals, r.physical)
-    assert all(c["ok"] for c in r.physical)
+    assert_solved_and_physical(r)
     assert dict(problem.wrap) == {"knee_clutch_left": "knee_clutch_right", "knee_clutch_right": "knee_clutch_left"}
     assert all(e.initial() is None for e in problem.passive if e.switched)
     loaded = r.normal_force > 1.0  # (contacts, N)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import PROBLEMS, ROBOTS
-from running import G, ballistic_accelerations
+from running import G, assert_solved_and_physical, ballistic_accelerations
 
 from cto.batch import load_sweep, warm_start_rounds
 from cto.io import write_record
@@ -57,8 +57,7 @@ def run(request: pytest.FixtureRequest) -> Plan:
 
 def test_it_is_solved_physical_and_the_replay_agrees(run: Plan) -> None:
     r = run.result
-    assert r.status == "solved", (r.residuals, r.physical)
-    assert all(c["ok"] for c in r.physical)
+    assert_solved_and_physical(r)
     ratios = {c["name"]: c["value"] for c in r.physical if c["name"].startswith("replay one-step")}
     assert len(ratios) == 2 and all(v <= 1.0 for v in ratios.values()), ratios
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import PROBLEMS
+from running import assert_no_floor_work, assert_solved_and_physical
 
 from cto.io import read_record
 from cto.pipeline import Plan, plan
@@ -28,8 +29,7 @@ def run(request: pytest.FixtureRequest) -> Plan:
 
 def test_it_is_solved_and_physical(run: Plan) -> None:
     r = run.result
-    assert r.status == "solved", (r.residuals, r.physical)
-    assert all(c["ok"] for c in r.physical)
+    assert_solved_and_physical(r)
 
 
 def test_it_starts_and_ends_in_the_nominal_gaits_start(run: Plan) -> None:
@@ -51,10 +51,7 @@ def test_both_feet_step_on_the_floor_never_into_it_and_it_does_no_work(run: Plan
         loaded = r.normal_force[i] > 0.05 * weight
         assert loaded.any() and not loaded.all(), name
     assert np.all(r.contact_point[:, 2, :] >= -1e-6)  # z of every foot at every knot (floor at z = 0)
-    e = r.energy
-    gross = e["actuator_positive"] - e["actuator_negative"]
-    assert e["contact_normal_excess"] <= 1e-6 * gross
-    assert e["friction_positive"] <= 1e-6 * gross
+    assert_no_floor_work(r.energy)
 
 
 def test_the_long_stride_stands_on_its_forced_foothold() -> None:

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import yaml
 from conftest import PROBLEMS
+from running import assert_no_floor_work, assert_solved_and_physical
 
 from cto.io import read_record
 from cto.pipeline import Plan, plan
@@ -43,8 +44,7 @@ def test_the_terrain_is_the_one_checked_here(run: Plan) -> None:
 @pytest.mark.parametrize("which", ["run", "ledge"])
 def test_it_is_solved_and_physical(which: str, request: pytest.FixtureRequest) -> None:
     r = request.getfixturevalue(which).result
-    assert r.status == "solved", (r.residuals, r.physical)
-    assert all(c["ok"] for c in r.physical)
+    assert_solved_and_physical(r)
 
 
 def test_it_starts_in_the_nominal_gaits_start_and_ends_in_it_20_cm_lower(run: Plan) -> None:
@@ -78,13 +78,6 @@ def test_loaded_feet_stand_on_a_floor_top_and_no_foot_is_ever_inside_the_terrain
     k_upper = np.flatnonzero(np.any(loaded & (px[:, 1:] <= RISER), axis=0))
     k_lower = np.flatnonzero(np.any(loaded & (px[:, 1:] > RISER), axis=0))
     assert k_upper.max() < k_lower.min()  # and steps down once, never back up
-
-
-def assert_no_floor_work(e: dict[str, float]) -> None:
-    """Normal and friction work of the floor beyond 1e-6 of the actuators' gross work (J)."""
-    gross = e["actuator_positive"] - e["actuator_negative"]
-    assert e["contact_normal_excess"] <= 1e-6 * gross
-    assert e["friction_positive"] <= 1e-6 * gross
 
 
 def test_the_floor_does_no_work(run: Plan) -> None:
