@@ -1,11 +1,13 @@
-"""problems/runner_step_down.yaml and runner_ledge.yaml (slow): the runner_point runner over two
-steps down a 20 cm step, from the nominal gait's start state to the same state 20 cm lower (seed
-§4.4, Figs. 9–10), and over a 12 cm gap where the flat stride's second foothold falls (Fig. 10).
+"""problems/runner_step_down.yaml, runner_step_up.yaml and runner_ledge.yaml (slow): the
+runner_point runner over two steps down and up a 20 cm step, from the nominal gait's start state
+to the same state 20 cm lower or higher (seed §4.4, Figs. 9–10), and over a 12 cm gap where the
+flat stride's second foothold falls (Fig. 10).
 Checked from the arrays against the terrain by hand (the upper floor z = 0 for x ≤ 0.65 m, the
 lower floor z = −0.2 m beyond): both boundary states are the nominal's knot 0 (the final one
 shifted down, its base_x free), every foot that carries weight stands on a floor top, no foot
 is ever inside a block, both floors carry the runner, the floor does no work, and the physical
-verdict (replay included) holds. The gap (floor z = 0 for x ≤ 1.12 m and x ≥ 1.24 m): the flat
+verdict (replay included) holds; the climb's books pay the step's m g Δz by hand, and it leaps
+(pinocchio's CoM rises over its longest flight). The gap (floor z = 0 for x ≤ 1.12 m and x ≥ 1.24 m): the flat
 stride's own second foothold is in it, the plan's boundary states are the nominal's, every loaded
 foot stands on a block top away from the gap, the second step lands beyond it, no foot is inside
 a block, the floor does no work."""
@@ -13,10 +15,11 @@ a block, the floor does no work."""
 from __future__ import annotations
 
 import numpy as np
+import pinocchio as pin
 import pytest
 import yaml
-from conftest import PROBLEMS
-from running import assert_no_floor_work, assert_solved_and_physical
+from conftest import PROBLEMS, ROBOTS
+from running import G, assert_no_floor_work, assert_solved_and_physical
 
 from cto.io import read_record
 from cto.pipeline import Plan, plan
@@ -41,7 +44,7 @@ def test_the_terrain_is_the_one_checked_here(run: Plan) -> None:
     assert [(b[1], b[2]) for b in blocks] == [(RISER, 0.0), (10.0, -DROP)] and blocks[1][0] == RISER
 
 
-@pytest.mark.parametrize("which", ["run", "ledge"])
+@pytest.mark.parametrize("which", ["run", "up", "ledge"])
 def test_it_is_solved_and_physical(which: str, request: pytest.FixtureRequest) -> None:
     r = request.getfixturevalue(which).result
     assert_solved_and_physical(r)
@@ -135,3 +138,79 @@ def test_loaded_feet_stand_on_a_block_top_and_the_second_step_lands_beyond_the_g
 
 def test_the_floor_does_no_work_on_the_ledge(ledge: Plan) -> None:
     assert_no_floor_work(ledge.result.energy)
+
+
+UP_RISER, RISE = 1.1, 0.2  # m: runner_step_up's lower floor (z = 0) ends at the riser, the upper one is RISE higher
+
+
+@pytest.fixture(scope="module")
+def up() -> Plan:
+    return plan(PROBLEMS / "runner_step_up.yaml")
+
+
+def test_the_step_up_is_the_one_checked_here(up: Plan) -> None:
+    (surface,) = yaml.safe_load(up.problem.file.text)["environment"]["surfaces"]
+    blocks = sorted((b["x"][0], b["x"][1], b["top"]) for b in surface["blocks"])
+    assert [(b[1], b[2]) for b in blocks] == [(UP_RISER, 0.0), (10.0, RISE)] and blocks[1][0] == UP_RISER
+
+
+def test_the_climb_starts_in_the_nominal_gaits_start_and_ends_in_it_20_cm_higher(up: Plan) -> None:
+    r, nominal = up.result, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
+    assert r.joint_names == nominal.joint_names
+    end = nominal.q[:, 0].copy()
+    end[r.joint("base_z")] += RISE
+    keep = np.arange(len(r.joint_names)) != r.joint("base_x")
+    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
+    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
+    np.testing.assert_allclose(r.q[keep, -1], end[keep], atol=1e-9)
+    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)
+
+
+def test_the_climb_stands_on_floor_tops_and_never_inside_the_step(up: Plan) -> None:
+    r = up.result
+    px, pz = r.contact_point[:, 0, :], r.contact_point[:, 2, :]  # (nc, N+1)
+    assert not np.any((px > UP_RISER + 1e-6) & (pz < RISE - 1e-6))  # inside the upper block
+    assert np.all(pz >= -1e-6)  # nor below the lower floor
+    on = loaded(r, up.problem.robot.total_mass * G)
+    x_on, z_on = px[:, 1:][on], pz[:, 1:][on]
+    np.testing.assert_allclose(z_on, np.where(x_on < UP_RISER, 0.0, RISE), atol=1e-6)
+    assert np.all(np.abs(x_on - UP_RISER) > 0.02)  # on a floor, not on the step's edge
+    k_lower = np.flatnonzero(np.any(on & (px[:, 1:] < UP_RISER), axis=0))
+    k_upper = np.flatnonzero(np.any(on & (px[:, 1:] > UP_RISER), axis=0))
+    assert k_lower.size and k_upper.size and k_lower.max() < k_upper.min()  # steps up once, never back down
+    for i, name in enumerate(r.contact_names):  # both feet get onto the upper floor
+        assert np.any(on[i] & (px[i, 1:] > UP_RISER)), name
+    # no knot on the riser's face next to its corner, where the path to a top knot would cut it
+    assert np.all(np.hypot(px - UP_RISER, pz - RISE)[:, 1:] >= 0.03 - 1e-6)
+
+
+def test_the_climb_pays_for_its_height_and_leaps_onto_the_step(up: Plan) -> None:
+    r, energy = up.result, up.result.energy
+    m = up.problem.robot.total_mass
+    # the end state is the start shifted 0.2 m up at the same speed: ΔPE = m g Δz, ΔKE = 0
+    assert energy["potential_change"] == pytest.approx(m * G * RISE, rel=1e-6)
+    assert abs(energy["kinetic_change"]) <= 1e-6 * m * G * RISE
+    # what the hips put in net pays the height; the rest goes to friction, impacts and the scheme
+    assert energy["actuator_positive"] + energy["actuator_negative"] >= m * G * RISE
+    peak = np.max(np.abs(r.u))  # N m
+    assert 150.0 < peak <= 200.0 + 1e-6  # within its hips' bound, and beyond runner_point's
+    # a leap: the longest run of intervals with both feet unloaded after the first stance, over
+    # which pinocchio's CoM of the planned q rises by more than half the step
+    model = pin.buildModelFromUrdf(str(ROBOTS / "runner_point.urdf"))
+    data = model.createData()
+    com_z = np.array([pin.centerOfMass(model, data, r.q[:, k])[2] for k in range(r.N + 1)])
+    free = np.all(r.normal_force < 1e-6 * m * G, axis=0)  # (N,), interval k+1 at index k
+    first_stance = np.flatnonzero(~free)[0]
+    runs, start = [], None
+    for k in range(first_stance, r.N + 1):
+        if k < r.N and free[k]:
+            start = k if start is None else start
+        elif start is not None:
+            runs.append((start, k))  # knots start..k: intervals start+1..k unloaded
+            start = None
+    a, b = max(runs, key=lambda ab: ab[1] - ab[0])
+    assert b - a >= 10 and com_z[b] - com_z[a] > RISE / 2, (a, b, com_z[b] - com_z[a])
+
+
+def test_the_floor_does_no_work_on_the_climb(up: Plan) -> None:
+    assert_no_floor_work(up.result.energy)

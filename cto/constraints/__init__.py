@@ -3,6 +3,7 @@
 from cto.constraints import (  # noqa: F401  (registration)
     com_height,
     com_velocity,
+    edge_clearance,
     foot_placement,
     force_cap,
     force_closure,
