@@ -104,7 +104,7 @@ toml_unknown_key.toml: 'error: toml_unknown_key.toml: contacts[0].surfce: unknow
 top_level_list.yaml: 'error: top_level_list.yaml: expected a mapping, got a list'
 transport_without_gravity.yaml: 'error: transport_without_gravity.yaml: costs[0]: cost_of_transport divides by m g d: it needs gravity (environment.gravity is zero)'
 unknown_actuated_joint.yaml: 'error: unknown_actuated_joint.yaml: robot.actuators[0].joint: ''xx'' is not a joint of brick (did you mean ''x''? joints: x, z, theta)'
-unknown_constraint_kind.yaml: 'error: unknown_constraint_kind.yaml: constraints[0].kind: unknown constraint kind ''waypont'' (did you mean ''waypoint''? known: com_height, com_velocity, foot_placement, force_cap, force_closure, joint_velocity, periodic, stride, symmetric, waypoint)'
+unknown_constraint_kind.yaml: 'error: unknown_constraint_kind.yaml: constraints[0].kind: unknown constraint kind ''waypont'' (did you mean ''waypoint''? known: com_height, com_velocity, edge_clearance, foot_placement, force_cap, force_closure, joint_velocity, periodic, stride, symmetric, waypoint)'
 unknown_contact_condition.yaml: 'error: unknown_contact_condition.yaml: dynamics.contact_condition: unknown contact condition ''positon'' (did you mean ''position''? known: discrete_gradient, position, velocity)'
 unknown_contact_in_constraint.yaml: 'error: unknown_contact_in_constraint.yaml: constraints[0].contact: ''lefft'' is not a contact (did you mean ''left''? known: left, right)'
 unknown_contact_key.yaml: 'error: unknown_contact_key.yaml: contacts[1].frction: unknown key (did you mean ''friction''? allowed: name, link, point, radius, surface, friction)'
