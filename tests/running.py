@@ -42,3 +42,16 @@ def assert_no_floor_work(energy: dict[str, float]) -> None:
     gross = energy["actuator_positive"] - energy["actuator_negative"]
     assert energy["contact_normal_excess"] <= 1e-6 * gross
     assert energy["friction_positive"] <= 1e-6 * gross
+
+
+def assert_nominal_boundary_states(r: Result, nominal: Result, rise: float = 0.0) -> None:
+    """q and v at knot 0 are ``nominal``'s knot 0, and at knot N the same state ``rise`` (m)
+    higher, all but the final base_x (the stride's advance, free), to 1e-9."""
+    assert r.joint_names == nominal.joint_names
+    end = nominal.q[:, 0].copy()
+    end[r.joint("base_z")] += rise
+    keep = np.arange(len(r.joint_names)) != r.joint("base_x")
+    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
+    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
+    np.testing.assert_allclose(r.q[keep, -1], end[keep], atol=1e-9)
+    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)

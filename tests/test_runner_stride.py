@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from conftest import PROBLEMS
-from running import assert_no_floor_work, assert_solved_and_physical
+from running import assert_no_floor_work, assert_nominal_boundary_states, assert_solved_and_physical
 
 from cto.io import read_record
 from cto.pipeline import Plan, plan
@@ -33,14 +33,9 @@ def test_it_is_solved_and_physical(run: Plan) -> None:
 
 
 def test_it_starts_and_ends_in_the_nominal_gaits_start(run: Plan) -> None:
-    r, nominal = run.result, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
-    assert r.joint_names == nominal.joint_names
+    r = run.result
+    assert_nominal_boundary_states(r, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result)
     x = r.joint("base_x")
-    keep = np.arange(len(r.joint_names)) != x
-    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.q[keep, -1], nominal.q[keep, 0], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)
     assert r.q[x, -1] - r.q[x, 0] >= 0.6 - 1e-9
 
 

@@ -19,18 +19,24 @@ import pinocchio as pin
 import pytest
 import yaml
 from conftest import PROBLEMS, ROBOTS
-from running import G, assert_no_floor_work, assert_solved_and_physical
+from running import G, assert_no_floor_work, assert_nominal_boundary_states, assert_solved_and_physical
 
 from cto.io import read_record
 from cto.pipeline import Plan, plan
 
 pytestmark = pytest.mark.slow
 RISER, DROP = 0.65, 0.2  # m: where the upper floor ends, and how far below it the lower one lies
+UP_RISER, RISE = 1.1, 0.2  # m: runner_step_up's lower floor (z = 0) ends at the riser, the upper one is RISE higher
 
 
 @pytest.fixture(scope="module")
 def run() -> Plan:
     return plan(PROBLEMS / "runner_step_down.yaml")
+
+
+def loaded(r, weight: float) -> np.ndarray:
+    """(nc, N) mask of the intervals whose normal force carries more than 5 % of the weight."""
+    return r.normal_force > 0.05 * weight
 
 
 def floor_top(x: np.ndarray) -> np.ndarray:
@@ -50,17 +56,12 @@ def test_it_is_solved_and_physical(which: str, request: pytest.FixtureRequest) -
     assert_solved_and_physical(r)
 
 
-def test_it_starts_in_the_nominal_gaits_start_and_ends_in_it_20_cm_lower(run: Plan) -> None:
-    r, nominal = run.result, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
-    assert r.joint_names == nominal.joint_names
-    x, z = r.joint("base_x"), r.joint("base_z")
-    end = nominal.q[:, 0].copy()
-    end[z] -= DROP
-    keep = np.arange(len(r.joint_names)) != x
-    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.q[keep, -1], end[keep], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)
+@pytest.mark.parametrize("which, rise", [("run", -DROP), ("up", RISE), ("ledge", 0.0)])
+def test_it_starts_in_the_nominal_gaits_start_and_ends_in_it_as_high_as_the_floor_it_reaches(
+    which: str, rise: float, request: pytest.FixtureRequest
+) -> None:
+    nominal = read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
+    assert_nominal_boundary_states(request.getfixturevalue(which).result, nominal, rise)
 
 
 def test_loaded_feet_stand_on_a_floor_top_and_no_foot_is_ever_inside_the_terrain(run: Plan) -> None:
@@ -70,21 +71,22 @@ def test_loaded_feet_stand_on_a_floor_top_and_no_foot_is_ever_inside_the_terrain
     # inside the upper block: x < RISER and z < 0; inside the lower one: z < −DROP (any x beyond)
     assert not np.any((px < RISER - 1e-6) & (pz < -1e-6))
     assert np.all(pz >= -DROP - 1e-6)
-    loaded = r.normal_force > 0.05 * weight  # (nc, N): the force of the interval ending at knot k+1
-    x_on, z_on = px[:, 1:][loaded], pz[:, 1:][loaded]
+    on = loaded(r, weight)  # (nc, N): the force of the interval ending at knot k+1
+    x_on, z_on = px[:, 1:][on], pz[:, 1:][on]
     np.testing.assert_allclose(z_on, floor_top(x_on), atol=1e-6)
     assert np.all(np.abs(x_on - RISER) > 0.02)  # on a floor, not on the step's edge
     for i, name in enumerate(r.contact_names):
-        assert loaded[i].any() and not loaded[i].all(), name
+        assert on[i].any() and not on[i].all(), name
     upper, lower = x_on <= RISER, x_on > RISER
     assert upper.any() and lower.any()  # the runner stands on both floors
-    k_upper = np.flatnonzero(np.any(loaded & (px[:, 1:] <= RISER), axis=0))
-    k_lower = np.flatnonzero(np.any(loaded & (px[:, 1:] > RISER), axis=0))
+    k_upper = np.flatnonzero(np.any(on & (px[:, 1:] <= RISER), axis=0))
+    k_lower = np.flatnonzero(np.any(on & (px[:, 1:] > RISER), axis=0))
     assert k_upper.max() < k_lower.min()  # and steps down once, never back up
 
 
-def test_the_floor_does_no_work(run: Plan) -> None:
-    assert_no_floor_work(run.result.energy)
+@pytest.mark.parametrize("which", ["run", "up", "ledge"])
+def test_the_floor_does_no_work(which: str, request: pytest.FixtureRequest) -> None:
+    assert_no_floor_work(request.getfixturevalue(which).result.energy)
 
 
 GAP = (1.12, 1.24)  # m: runner_ledge's floor ends at GAP[0] and starts again at GAP[1], top z = 0
@@ -93,11 +95,6 @@ GAP = (1.12, 1.24)  # m: runner_ledge's floor ends at GAP[0] and starts again at
 @pytest.fixture(scope="module")
 def ledge() -> Plan:
     return plan(PROBLEMS / "runner_ledge.yaml")
-
-
-def loaded(r, weight: float) -> np.ndarray:
-    """(nc, N) mask of the intervals whose normal force carries more than 5 % of the weight."""
-    return r.normal_force > 0.05 * weight
 
 
 def test_the_gap_is_the_one_checked_here_and_holds_the_flat_strides_second_foothold(ledge: Plan) -> None:
@@ -110,16 +107,6 @@ def test_the_gap_is_the_one_checked_here_and_holds_the_flat_strides_second_footh
     second = loaded(flat, weight)[i] & (np.arange(flat.normal_force.shape[1]) >= flat.normal_force.shape[1] // 2)
     x = flat.contact_point[i, 0, 1:][second]
     assert second.any() and np.all((x > GAP[0]) & (x < GAP[1]))  # the nominal would stand over the gap
-
-
-def test_the_ledge_starts_and_ends_in_the_nominal_gaits_start_state(ledge: Plan) -> None:
-    r, nominal = ledge.result, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
-    assert r.joint_names == nominal.joint_names
-    keep = np.arange(len(r.joint_names)) != r.joint("base_x")
-    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.q[keep, -1], nominal.q[keep, 0], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)
 
 
 def test_loaded_feet_stand_on_a_block_top_and_the_second_step_lands_beyond_the_gap(ledge: Plan) -> None:
@@ -136,13 +123,6 @@ def test_loaded_feet_stand_on_a_block_top_and_the_second_step_lands_beyond_the_g
     assert second.any() and np.all(px[i, 1:][second] > GAP[1] + 0.02)  # the stride changed: beyond it
 
 
-def test_the_floor_does_no_work_on_the_ledge(ledge: Plan) -> None:
-    assert_no_floor_work(ledge.result.energy)
-
-
-UP_RISER, RISE = 1.1, 0.2  # m: runner_step_up's lower floor (z = 0) ends at the riser, the upper one is RISE higher
-
-
 @pytest.fixture(scope="module")
 def up() -> Plan:
     return plan(PROBLEMS / "runner_step_up.yaml")
@@ -152,18 +132,6 @@ def test_the_step_up_is_the_one_checked_here(up: Plan) -> None:
     (surface,) = yaml.safe_load(up.problem.file.text)["environment"]["surfaces"]
     blocks = sorted((b["x"][0], b["x"][1], b["top"]) for b in surface["blocks"])
     assert [(b[1], b[2]) for b in blocks] == [(UP_RISER, 0.0), (10.0, RISE)] and blocks[1][0] == UP_RISER
-
-
-def test_the_climb_starts_in_the_nominal_gaits_start_and_ends_in_it_20_cm_higher(up: Plan) -> None:
-    r, nominal = up.result, read_record(PROBLEMS / "guesses" / "runner_point.mcap").result
-    assert r.joint_names == nominal.joint_names
-    end = nominal.q[:, 0].copy()
-    end[r.joint("base_z")] += RISE
-    keep = np.arange(len(r.joint_names)) != r.joint("base_x")
-    np.testing.assert_allclose(r.q[:, 0], nominal.q[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, 0], nominal.v[:, 0], atol=1e-9)
-    np.testing.assert_allclose(r.q[keep, -1], end[keep], atol=1e-9)
-    np.testing.assert_allclose(r.v[:, -1], nominal.v[:, 0], atol=1e-9)
 
 
 def test_the_climb_stands_on_floor_tops_and_never_inside_the_step(up: Plan) -> None:
@@ -212,5 +180,3 @@ def test_the_climb_pays_for_its_height_and_leaps_onto_the_step(up: Plan) -> None
     assert b - a >= 10 and com_z[b] - com_z[a] > RISE / 2, (a, b, com_z[b] - com_z[a])
 
 
-def test_the_floor_does_no_work_on_the_climb(up: Plan) -> None:
-    assert_no_floor_work(up.result.energy)
