@@ -100,9 +100,11 @@ class _Progress:
             self.live.stop()
 
     def __call__(self, event: Event) -> None:
-        from cto.solve import Iteration, StageFinished, StageStarted  # CasADi and pinocchio: not for `cto --help`
+        from cto.solve import Building, Iteration, StageFinished, StageStarted  # CasADi and pinocchio: not for `cto --help`
 
-        if isinstance(event, StageStarted):
+        if isinstance(event, Building):
+            self.console.print(f"building the NLP of {event.problem} …")
+        elif isinstance(event, StageStarted):
             self.stages = event.stages
             self.live = Live(Text(""), console=self.console, refresh_per_second=8, transient=True)
             self.live.start()

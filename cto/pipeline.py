@@ -25,7 +25,7 @@ from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
 from cto.result import Result
-from cto.solve import OnEvent, Solver, extract
+from cto.solve import Building, OnEvent, Solver, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, verify
 
@@ -63,6 +63,8 @@ def versions() -> dict[str, str]:
 def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     """Solve a problem file (or a compiled problem) and check the physics of the answer."""
     problem = path if isinstance(path, Problem) else load(path)
+    if on_event is not None:
+        on_event(Building(problem.name))
     nlp = transcribe(problem)
     x0 = nlp.x0
     if problem.refine is None:

@@ -58,6 +58,14 @@ ACTIVE_SET_MAX_ITER = 500
 
 
 @dataclass(frozen=True)
+class Building:
+    """The NLP of ``problem`` is about to be built (transcription, derivatives, Ipopt set-up):
+    seconds on large problems, before any stage starts."""
+
+    problem: str
+
+
+@dataclass(frozen=True)
 class StageStarted:
     stage: int
     stages: int
@@ -80,7 +88,7 @@ class StageFinished:
     stats: StageStats
 
 
-Event = StageStarted | Iteration | StageFinished
+Event = Building | StageStarted | Iteration | StageFinished
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,21 @@ import yaml
 ROOT = Path(__file__).resolve().parent.parent
 PROBLEMS = ROOT / "problems"
 ROBOTS = ROOT / "robots"
+SHIPPED = sorted(p.name for p in [*PROBLEMS.glob("*.yaml"), *PROBLEMS.glob("*.toml")])
+# the shipped problems a per-problem test runs in the fast loop: one of each family (a planar
+# block, an ellipse pushed by a finger in TOML, a fixed-base arm, a 3D free box, a walker, a
+# gripper, a passive runner with springs and four-bars); the others run with `pytest -m slow`
+FAST_SHIPPED = frozenset(
+    {"brick.yaml", "finger.toml", "double_pendulum.yaml", "box_push.yaml", "walker_step.yaml", "gripper_hit.yaml",
+     "runner_point.yaml"}
+)
+
+
+def shipped_problems() -> list[Any]:
+    """Every shipped problem's file name as a test parameter, those outside :data:`FAST_SHIPPED`
+    marked slow, so a per-problem test covers each family in the fast loop and all in CI."""
+    assert FAST_SHIPPED <= set(SHIPPED), sorted(FAST_SHIPPED - set(SHIPPED))
+    return [name if name in FAST_SHIPPED else pytest.param(name, marks=pytest.mark.slow) for name in SHIPPED]
 
 
 def brick_data() -> dict[str, Any]:

@@ -3,7 +3,7 @@
 Each example takes one problem of problems/, changes one to three things (deletes or renames a key,
 replaces a value by a string, a negative, a huge number, NaN, null, a list or a mapping,
 duplicates a list entry, or deletes/duplicates/truncates a line of the text) and runs
-`cto check` in-process. Whatever the mutant, the exit code is 0, 1 or 2, no exception escapes
+`cto check` in-process (6 mutants of each in the fast loop, 60 with `pytest -m slow`). Whatever the mutant, the exit code is 0, 1 or 2, no exception escapes
 the CLI and no traceback is printed; a refusal is one line. `check` builds the NLP of every
 mutant that compiles: that is where a result guess of another shape crashed (now in the corpus).
 """
@@ -101,10 +101,23 @@ def mutants(draw: st.DrawFn, name: str) -> str:
 
 
 @pytest.mark.parametrize("name", list(BASES))
-@settings(max_examples=60, deadline=None, derandomize=True, database=None)  # the same 60 in CI every time
+@settings(max_examples=6, deadline=None, derandomize=True, database=None)  # the same 6 every time
 @given(data=st.data())
 def test_a_mutant_never_crashes_check(name: str, data: st.DataObject) -> None:
-    text = data.draw(mutants(name))
+    _check_never_crashes(data.draw(mutants(name)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(BASES))
+@settings(max_examples=60, deadline=None, derandomize=True, database=None)  # the same 60 in CI every time
+@given(data=st.data())
+def test_sixty_mutants_never_crash_check(name: str, data: st.DataObject) -> None:
+    _check_never_crashes(data.draw(mutants(name)))
+
+
+def _check_never_crashes(text: str) -> None:
+    """`cto check` of the mutant ``text``: exit 0, 1 or 2, no escaped exception, no traceback,
+    a refusal in one line."""
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "mutant.yaml"
         path.write_text(text, encoding="utf-8")

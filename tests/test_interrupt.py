@@ -19,32 +19,38 @@ from cto.io import read_record
 PROBLEM = PROBLEMS / "walker_step.yaml"
 
 
-def _interrupt_after_first_stage(tmp_path: Path, *options: str) -> tuple[int, str, float]:
-    """Run `cto solve`, send SIGINT 0.3 s after stage 1 has printed (Ipopt is then inside
-    stage 2); exit status, stderr after the signal, seconds from the signal to the exit."""
-    command = [sys.executable, "-m", "cto.cli", "solve", str(PROBLEM), "-o", "out.mcap", *options]
-    proc = subprocess.Popen(command, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+def _start(command: list[str], cwd: Path) -> subprocess.Popen[str]:
+    return subprocess.Popen(command, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def _wait_for(proc: subprocess.Popen[str], text: str) -> None:
+    """Read the child's stderr until a line holds ``text`` (an event, not a delay: the child may be
+    slow on a busy machine); fail if it ends first."""
     assert proc.stderr is not None
     for line in proc.stderr:
-        if "stage 1/3" in line:
-            break
-    else:
-        raise AssertionError(f"no progress line; exit {proc.wait()}")
-    time.sleep(0.3)
-    sent = time.perf_counter()
+        if text in line:
+            return
+    raise AssertionError(f"no line with {text!r}; exit {proc.wait()}")
+
+
+def _interrupt_after_first_stage(tmp_path: Path, *options: str) -> tuple[int, str]:
+    """Run `cto solve`, send SIGINT as soon as stage 1 has printed (Ipopt is then setting up or
+    inside stage 2); exit status and stderr after the signal."""
+    command = [sys.executable, "-m", "cto.cli", "solve", str(PROBLEM), "-o", "out.mcap", *options]
+    proc = _start(command, tmp_path)
+    _wait_for(proc, "stage 1/3")
     proc.send_signal(signal.SIGINT)
-    _, rest = proc.communicate(timeout=120)
-    return proc.returncode, rest, time.perf_counter() - sent
+    _, rest = proc.communicate(timeout=600)
+    return proc.returncode, rest
 
 
 def test_ctrl_c_stops_every_stage_exits_130_and_leaves_the_output_alone(tmp_path: Path) -> None:
     old = tmp_path / "out.mcap"
     old.write_bytes(b"an earlier result")
-    code, stderr, seconds = _interrupt_after_first_stage(tmp_path)
+    code, stderr = _interrupt_after_first_stage(tmp_path)
     assert code == EXIT_INTERRUPTED, stderr
-    assert "stage 2/3" not in stderr and "stage 3/3" not in stderr
+    assert "stage 2/3" not in stderr and "stage 3/3" not in stderr  # neither later stage ran to its end
     assert "interrupted" in stderr.splitlines()[-1]
-    assert seconds < 2.0, seconds  # stage 2 alone takes ~1.5 s, stage 3 ~2.5 s
     assert old.read_bytes() == b"an earlier result"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mcap"]  # no temporary or kept file
 
@@ -56,20 +62,22 @@ def test_ctrl_c_during_a_long_build_exits_within_seconds(tmp_path: Path) -> None
     problem = tmp_path / "long.yaml"
     problem.write_text(yaml.safe_dump(data))
     command = [sys.executable, "-m", "cto.cli", "solve", str(problem), "-o", "out.mcap"]
-    proc = subprocess.Popen(command, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    time.sleep(4.0)  # past the imports (~1 s), inside the build
+    proc = _start(command, tmp_path)
+    _wait_for(proc, "building the NLP")  # past the imports, Ctrl-C handled by cto, inside the build
     sent = time.perf_counter()
     proc.send_signal(signal.SIGINT)
-    _, stderr = proc.communicate(timeout=120)
+    _, stderr = proc.communicate(timeout=600)
     assert proc.returncode == EXIT_INTERRUPTED, stderr
-    assert time.perf_counter() - sent < 3.0
+    # the watchdog ends a CasADi call within GRACE (1 s); an uninterrupted build takes ~20 s on a
+    # quiet machine, so 10 s tells the two apart even beside a CPU hog
+    assert time.perf_counter() - sent < 10.0
     assert not (tmp_path / "out.mcap").exists()
 
 
 def test_keep_best_writes_the_last_iterate_beside_the_output(tmp_path: Path) -> None:
     old = tmp_path / "out.mcap"
     old.write_bytes(b"an earlier result")
-    code, stderr, _ = _interrupt_after_first_stage(tmp_path, "--keep-best")
+    code, stderr = _interrupt_after_first_stage(tmp_path, "--keep-best")
     assert code == EXIT_INTERRUPTED, stderr
     assert old.read_bytes() == b"an earlier result"
     kept = interrupted_path(old)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import time
 from collections.abc import Callable
 from pathlib import Path
 
@@ -74,17 +73,20 @@ def test_check_output_dir(tmp_path: Path, read_only_dir: Path) -> None:
 
 @pytest.mark.parametrize("where", ["missing/out.mcap", ".", "problem.yaml", "read-only"])
 def test_solve_refuses_a_bad_output_before_solving(
-    where: str, tmp_path: Path, write_problem: Callable, read_only_dir: Path
+    where: str, tmp_path: Path, write_problem: Callable, read_only_dir: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     problem = write_problem(brick_data())
     before = problem.read_text()
     target = read_only_dir / "out.mcap" if where == "read-only" else tmp_path / where
-    start = time.perf_counter()
+    monkeypatch.setattr("cto.pipeline.transcribe", _never_built)  # refused before the build
     r = runner.invoke(app, ["solve", str(problem), "-o", str(target)])
     _one_error_line(r, str(target))
-    assert time.perf_counter() - start < 1.0  # refused before the build
     assert problem.read_text() == before
     assert list(tmp_path.glob("*.mcap")) == []
+
+
+def _never_built(*args: object, **kwargs: object) -> None:
+    raise AssertionError("the NLP was built before the refusal")
 
 
 def test_solve_refuses_to_overwrite_the_robot(tmp_path: Path, write_problem: Callable) -> None:

@@ -345,59 +345,98 @@ def ctrl_c_raises() -> Iterator[None]:
     signal.signal(signal.SIGINT, previous)
 
 
+WAIT = 120.0  # s, longest wait for an event of the server (never reached unless it hangs)
+
+
+@pytest.fixture
+def held(monkeypatch: pytest.MonkeyPatch) -> threading.Event:
+    """Set when a single pass is over and the server starts holding the last frame."""
+    event = threading.Event()
+    real = serve_module._hold
+
+    def hold(*args: Any) -> None:
+        event.set()
+        real(*args)
+
+    monkeypatch.setattr(serve_module, "_hold", hold)
+    return event
+
+
+class ctrl_c_after(threading.Thread):  # noqa: N801  (used like a function)
+    """A thread that presses Ctrl-C once every event is set (after ``then()``, if given): the
+    tests wait on what the server does, never on a delay. Ctrl-C comes anyway after
+    :data:`WAIT`, so a server that never gets there fails the test (``join``) instead of hanging it."""
+
+    def __init__(self, *events: threading.Event, then: Any = None) -> None:
+        super().__init__(daemon=True)
+        self.events, self.then, self.reached = events, then, False
+        self.start()
+
+    def run(self) -> None:
+        self.reached = all(event.wait(WAIT) for event in self.events)
+        if self.reached and self.then is not None:
+            self.then()
+        _thread.interrupt_main()
+
+    def join(self, timeout: float | None = None) -> None:
+        super().join(timeout)
+        assert self.reached, "the server never got there"
+
+
 def test_serve_streams_every_message_with_wall_clock_stamps(
-    tmp_path: Path, brick: tuple[Problem, RunRecord], brick_replay: Replay
+    tmp_path: Path, brick: tuple[Problem, RunRecord], brick_replay: Replay, held: threading.Event
 ) -> None:
     _, record = brick
     ctx = foxglove.Context()
     messages = replay_messages(ctx, record, brick_replay, rate=30.0)
     urls: list[str] = []
-    timer = threading.Timer(1.5, _thread.interrupt_main)  # Ctrl-C, well after the pass (0.2 s)
-    timer.start()
+    thread = ctrl_c_after(held)  # Ctrl-C once the pass is over
     with foxglove.open_mcap(tmp_path / "live.mcap", context=ctx):  # a second sink sees what clients see
         serve(ctx, messages, port=0, speed=5.0, on_start=urls.append)
-    timer.cancel()
+    thread.join()
     topics = decoded(tmp_path / "live.mcap")
     tf = topics["/tf"]
     assert len(tf) == 31 and len(topics[SIM_ROBOT_TOPIC]) == 1
     times = np.array([t for t, _ in tf])
     assert times[0] > 1.6e18  # wall clock, not trajectory time
-    assert 0.2 - 1e-3 <= (times[-1] - times[0]) / 1e9 < 1.2  # 1 s of trajectory at 5× (never early; late if busy)
+    assert (times[-1] - times[0]) / 1e9 >= 0.2 - 1e-3  # 1 s of trajectory at 5×: never early (late if busy)
     stamp = tf[-1][1].transforms[0].timestamp
     assert stamp.seconds * 10**9 + stamp.nanos == times[-1]
     assert re.fullmatch(r"ws://127\.0\.0\.1:\d+", urls[0])
 
 
 def test_serve_without_loop_holds_the_last_frame_until_ctrl_c(
-    tmp_path: Path, brick: tuple[Problem, RunRecord], brick_replay: Replay, monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, brick: tuple[Problem, RunRecord], brick_replay: Replay, held: threading.Event,
+    monkeypatch: pytest.MonkeyPatch
 ) -> None:
     listeners: list[serve_module._Subscriptions] = []
+    resent = threading.Event()
+    real_send = serve_module._send
 
     class Recorded(serve_module._Subscriptions):
         def __init__(self) -> None:
             super().__init__()
             listeners.append(self)
 
-    def late_viewer_then_ctrl_c() -> None:
-        time.sleep(1.0)  # the single pass (1 s of trajectory at 5×) is over
-        listeners[0].on_subscribe(None, None)  # what the server calls when a viewer subscribes
-        time.sleep(0.5)
-        if not returned.is_set():  # else the pass ended the server by itself: no stray Ctrl-C
-            _thread.interrupt_main()
+    def send(messages: Any) -> None:
+        real_send(messages)
+        if held.is_set():
+            resent.set()
+
+    def late_viewer() -> None:  # what the server calls when a viewer subscribes after the pass
+        listeners[0].on_subscribe(None, None)
 
     monkeypatch.setattr(serve_module, "_Subscriptions", Recorded)
+    monkeypatch.setattr(serve_module, "_send", send)
     _, record = brick
     ctx = foxglove.Context()
     messages = replay_messages(ctx, record, brick_replay, rate=30.0)
-    returned = threading.Event()
-    viewer = threading.Thread(target=late_viewer_then_ctrl_c)
-    start = time.monotonic()
-    viewer.start()
+    subscribed = threading.Event()
+    viewer = ctrl_c_after(held, then=lambda: (late_viewer(), subscribed.set(), resent.wait(WAIT)))
     with foxglove.open_mcap(tmp_path / "live.mcap", context=ctx):
         serve(ctx, messages, port=0, speed=5.0)
-    returned.set()
     viewer.join()
-    assert time.monotonic() - start >= 1.5  # still serving after the pass, until Ctrl-C
+    assert resent.is_set()  # still serving after the pass: the late viewer was answered, then Ctrl-C
     topics = decoded(tmp_path / "live.mcap")
     assert len(topics["/tf"]) == 32 and len(topics[SIM_ROBOT_TOPIC]) == 2  # the late viewer got scene and frame
     pose = [[(tf.translation.x, tf.translation.z) for tf in m.transforms] for _, m in topics["/tf"][-2:]]
@@ -408,16 +447,21 @@ def test_serve_stops_cleanly_on_ctrl_c(brick: tuple[Problem, RunRecord], brick_r
     _, record = brick
     ctx = foxglove.Context()
     urls: list[str] = []
-    timer = threading.Timer(0.3, _thread.interrupt_main)  # what Ctrl-C does
-    timer.start()
-    serve(ctx, replay_messages(ctx, record, brick_replay, rate=30.0), port=0, loop=True, on_start=urls.append)
-    timer.join()
+    listening = threading.Event()
+    thread = ctrl_c_after(listening)  # what Ctrl-C does, while it loops
+
+    def started(url: str) -> None:
+        urls.append(url)
+        listening.set()
+
+    serve(ctx, replay_messages(ctx, record, brick_replay, rate=30.0), port=0, loop=True, on_start=started)
+    thread.join()
     port = int(urls[0].rsplit(":", 1)[1])
-    assert port_frees(port, within=2.0)  # the server's stop() closes its socket asynchronously
+    assert port_frees(port, within=WAIT)  # the server's stop() closes its socket asynchronously
 
 
 def port_frees(port: int, within: float) -> bool:
-    """Whether 127.0.0.1:port can be bound within ``within`` seconds."""
+    """Whether 127.0.0.1:port can be bound within ``within`` seconds (polled)."""
     deadline = time.monotonic() + within
     while True:
         with socket.socket() as s:
@@ -455,22 +499,14 @@ def test_cli_exit_codes(tmp_path: Path, brick: tuple[Problem, RunRecord]) -> Non
 
 
 def test_cli_serve_keeps_serving_until_ctrl_c(
-    tmp_path: Path, brick: tuple[Problem, RunRecord], monkeypatch: pytest.MonkeyPatch
+    tmp_path: Path, brick: tuple[Problem, RunRecord], held: threading.Event
 ) -> None:
     _, record = brick
     write_record(tmp_path / "brick.mcap", record)
-    timer = threading.Timer(1.0, _thread.interrupt_main)  # Ctrl-C 1 s after listening; the pass takes 0.05 s
-    real = serve_module.serve
-
-    def serve_then_ctrl_c(*args: Any, on_start: Any, **kwargs: Any) -> None:
-        real(*args, on_start=lambda url: (on_start(url), timer.start()), **kwargs)
-
-    monkeypatch.setattr(serve_module, "serve", serve_then_ctrl_c)
+    thread = ctrl_c_after(held)  # Ctrl-C once the pass is over and the command holds the last frame
     r = runner.invoke(app, ["replay", str(tmp_path / "brick.mcap"), "-o", str(tmp_path / "r.mcap"), "--serve",
                             "--speed", "20", "--port", "0", "--rate", "20"])
-    fired = timer.finished.is_set() and not timer.is_alive()
-    timer.cancel()  # had the command ended early, no Ctrl-C may hit the test afterwards
-    assert fired, "the command returned before Ctrl-C"
+    thread.join()
     assert r.exit_code == 0, r.output
     assert "serving on ws://127.0.0.1:" in r.output and "(Ctrl-C stops)" in r.output and "stopped" in r.output
     assert "until Ctrl-C" in runner.invoke(app, ["replay", "--help"]).output

@@ -5,17 +5,16 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-import time
 from collections.abc import Callable
 from pathlib import Path
 
 import casadi as ca
 import pytest
 import yaml
-from conftest import PROBLEMS, ROBOTS, brick_data
+from conftest import PROBLEMS, ROBOTS, brick_data, shipped_problems
 from typer.testing import CliRunner
 
-import cto.pipeline  # noqa: F401  (imported up front: the time measured is the refusal's, not the imports')
+import cto.pipeline  # noqa: F401  (imported up front, so its transcribe can be replaced)
 from cto.cli import app
 from cto.problem import load
 from cto.size import (
@@ -34,12 +33,11 @@ from cto.spec.load import read_data
 from cto.transcription import transcribe
 
 runner = CliRunner()
-SHIPPED = sorted(p.name for p in [*PROBLEMS.glob("*.yaml"), *PROBLEMS.glob("*.toml")])
 MEMORY_FACTOR = 2.2  # cto/size.py's claims
 FINGER_FACTOR = 2.6  # ... and its one exception, a surface carried by a link (601 to 704 MB measured, 283 estimated)
 
 
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("name", shipped_problems())
 def test_the_estimate_is_a_lower_bound_within_a_third_of_the_built_nlp(name: str) -> None:
     problem = load(PROBLEMS / name)
     built = transcribe(problem).sizes["variables"]
@@ -47,7 +45,7 @@ def test_the_estimate_is_a_lower_bound_within_a_third_of_the_built_nlp(name: str
     assert 0.67 * built <= guess <= built, (guess, built)
 
 
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("name", shipped_problems())
 def test_the_nonzero_estimates_are_within_their_factor_of_what_ipopt_is_given(name: str) -> None:
     """Against the structural sparsity of the built NLP's Jacobian and Lagrangian Hessian (upper
     triangle, as Ipopt is given it), kinds' rows included: the estimate counts from dimensions only."""
@@ -75,20 +73,23 @@ def _walker(write_problem: Callable, steps: int) -> Path:
 
 
 @pytest.mark.parametrize("command", ["solve", "check"])
-def test_steps_100000_are_refused_in_well_under_a_second(
+def test_steps_100000_are_refused_before_the_build(
     command: str, tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.delenv(MAX_VARIABLES_ENV, raising=False)
     path = _walker(write_problem, 100_000)
-    start = time.perf_counter()
+    for module in ("cto.pipeline", "cto.transcription"):  # the refusal comes before any build
+        monkeypatch.setattr(f"{module}.transcribe", _never_built)
     r = runner.invoke(app, [command, str(path), *(["-o", str(tmp_path / "out.mcap")] if command == "solve" else [])])
-    seconds = time.perf_counter() - start
     assert r.exit_code == 2, r.output
     [line] = r.output.strip().splitlines()
     assert line.startswith("error: long.yaml: horizon.steps: 100000 steps give at least ")
     assert f"more than the limit of {MAX_VARIABLES:,}" in line and "--max-variables" in line and MAX_VARIABLES_ENV in line
-    assert seconds < 0.5, seconds
     assert not (tmp_path / "out.mcap").exists()
+
+
+def _never_built(*args: object, **kwargs: object) -> None:
+    raise AssertionError("the NLP was built before the refusal")
 
 
 LIMITS = {  # option, environment variable, what it expects, the estimate it bounds
