@@ -99,7 +99,7 @@ def load_sweep(path: str | Path) -> Sweep:
     from cto.problem import compile_problem
 
     path = Path(path)
-    _, data = read_data(path)
+    _, data = read_data(path, what="sweep file")
     where = Where(path.name, "", path.parent.resolve())
     spec = parse_dataclass(SweepSpec, data if data is not None else {}, where)
     if not _FILE_NAME.fullmatch(spec.name):

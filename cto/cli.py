@@ -51,11 +51,15 @@ def _print_version(value: bool) -> None:
 
 @app.callback()
 def _options(
+    ctx: typer.Context,
     version: Annotated[
         bool, typer.Option("--version", callback=_print_version, is_eager=True, help="Print cto's version and exit.")
     ] = False,
 ) -> None:
     """Contact-implicit trajectory optimization: plan through contact without a mode schedule."""
+    from cto.paths import release_locks
+
+    ctx.call_on_close(release_locks)  # a command's output locks end with it, however it ends
 
 
 def _fail(e: Exception, debug: bool) -> typer.Exit:

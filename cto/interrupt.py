@@ -23,6 +23,7 @@ from pathlib import Path
 from types import FrameType, TracebackType
 from typing import Self
 
+from cto.paths import release_locks
 from cto.solve import Event, Iteration, OnEvent, StageStarted
 
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a Ctrl-C
@@ -85,6 +86,7 @@ class Interrupt:
                 if self._stops_now(count) and not self._unwound.wait(GRACE):
                     sys.stderr.write("interrupted: nothing written\n")
                     sys.stderr.flush()
+                    release_locks()  # os._exit runs no atexit handler
                     os._exit(EXIT_INTERRUPTED)
 
     def watch(self, on_event: OnEvent | None) -> OnEvent:

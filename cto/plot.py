@@ -1,16 +1,14 @@
 """Pictures of a result file: the mode timeline, joint trajectories, contact forces and CoM height.
 
 Figures are drawn on matplotlib's non-interactive Agg canvas (no pyplot, no global state) and
-written as PNGs, each to a temporary file that is renamed into place. Knot quantities (q, v, φ,
+written as PNGs, each to a temporary file that is renamed into place (:func:`cto.paths.atomic`). Knot quantities (q, v, φ,
 CoM) are lines over ``t``; interval quantities (u, forces) are step plots over the intervals
 (see :mod:`cto.result`).
 """
 
 from __future__ import annotations
 
-import os
 import textwrap
-import uuid
 import xml.etree.ElementTree as ET
 from collections.abc import Hashable, Sequence
 from itertools import pairwise
@@ -26,6 +24,7 @@ from matplotlib.patches import Patch
 from cto.errors import CtoError
 from cto.io import RunRecord
 from cto.modes import CONTACT_MODES, LIMIT_MODES, PASSIVE_MODES, Timeline
+from cto.paths import atomic
 from cto.result import Result, along_tangent
 
 DPI = 120
@@ -78,14 +77,9 @@ def plot_record(record: RunRecord, directory: Path) -> list[Path]:
 
 
 def _save(fig: Figure, path: Path) -> Path:
-    """Render to a temporary file beside ``path`` and rename it into place."""
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
-    try:
+    """Render to ``path`` by :func:`cto.paths.atomic`."""
+    with atomic(path) as tmp:
         FigureCanvasAgg(fig).print_png(tmp, metadata={"Software": None})
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     return path
 
 

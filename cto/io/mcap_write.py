@@ -19,7 +19,7 @@ status, objective, and residuals, versions, solver_options, nlp_size as JSON wit
 Metadata ``cto.timing``: build_time, solve_time, stage_wall_times (a JSON list); the only part
 that differs between two runs of the same problem. Attachments (log and create time 0): the
 problem file, the URDF and ``result.json`` (``Result.to_dict()`` with wall times set to 0.0).
-The file is written zstd-compressed to a temporary file and renamed into place.
+The file is written zstd-compressed to a temporary file and renamed into place (:func:`cto.paths.atomic`).
 
 The 3D scene (protobuf ``/tf``, ``/scene/robot``, ``/scene/environment``, ``/scene/contacts`` and
 the JSON ``/robot_description``) is described in :mod:`cto.io.scene`.
@@ -27,10 +27,11 @@ the JSON ``/robot_description``) is described in :mod:`cto.io.scene`.
 
 from __future__ import annotations
 
+import errno
 import json
 import math
-import os
-import uuid
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Protocol
@@ -55,6 +56,7 @@ from cto.io.record import (
 )
 from cto.io.scene import scene_messages
 from cto.modes import CONTACT_MODES, LIMIT_MODES, PASSIVE_MODES
+from cto.paths import atomic
 from cto.result import Result, along_tangent
 
 _OPTIONS = MCAPWriteOptions(compression=MCAPCompression.Zstd)
@@ -83,16 +85,24 @@ class _Logged:
 
 
 def write_record(path: Path, record: RunRecord, *, mesh_dir: Path | None = None) -> None:
-    """Write ``record`` to ``path`` atomically: a temporary file beside it is renamed into place,
-    and removed if anything fails, so ``path`` is either the old file or the complete new one.
+    """Write ``record`` to ``path`` by :func:`cto.paths.atomic`: ``path`` is either the old file
+    or the complete new one (a character device is written through); OutputWriteError if it
+    cannot be written.
     ``mesh_dir``: where the URDF's relative mesh paths start (its directory)."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
-    try:
+    with atomic(path) as tmp, foxglove_io_errors():
         _write(tmp, record, mesh_dir)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
+
+
+@contextmanager
+def foxglove_io_errors() -> Iterator[None]:
+    """foxglove's failed writes as the OSError they wrap: it raises ``RuntimeError("FoxgloveError:
+    MCAP error: I/O error from writing…")`` and keeps no errno (a full disk reads so too)."""
+    try:
+        yield
+    except RuntimeError as e:
+        text = str(e)
+        if text.startswith("FoxgloveError") and "I/O error" in text:
+            raise OSError(errno.EIO, text.removeprefix("FoxgloveError: ")) from e
         raise
 
 

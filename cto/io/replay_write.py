@@ -24,8 +24,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import uuid
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,6 +36,7 @@ from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
 from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 from foxglove.messages import FrameTransform, FrameTransforms, SceneUpdate
 
+from cto.io.mcap_write import foxglove_io_errors
 from cto.io.record import RunRecord
 from cto.io.scene import (
     ENVIRONMENT_TOPIC,
@@ -53,6 +52,7 @@ from cto.io.scene import (
     parse_urdf,
     surfaces,
 )
+from cto.paths import atomic
 from cto.sim.replay import FORCE_FRACTION, RATIO_LIMIT, Replay
 
 METADATA = "cto.replay"
@@ -77,19 +77,14 @@ class ReplayMessage:
 
 def write_replay(path: Path, record: RunRecord, replay: Replay, *, rate: float = 60.0,
                  mesh_dir: Path | None = None) -> None:
-    """Write the replay MCAP atomically (a temporary file beside ``path`` renamed into place)."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
-    try:
+    """Write the replay MCAP by :func:`cto.paths.atomic` (the old file or the complete new one;
+    OutputWriteError if it cannot be written)."""
+    with atomic(path) as tmp, foxglove_io_errors():
         ctx = Context()
         with foxglove.open_mcap(tmp, context=ctx, writer_options=_OPTIONS) as writer:
             writer.write_metadata(METADATA, _metadata(record, replay, rate))
             for m in replay_messages(ctx, record, replay, rate=rate, mesh_dir=mesh_dir):
                 m.channel.log(m.build(m.time), log_time=m.time)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
 
 
 def resample_times(t: np.ndarray, rate: float) -> np.ndarray:

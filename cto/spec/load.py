@@ -14,7 +14,7 @@ from cto.errors import SpecError
 from cto.spec.model import ProblemSpec
 from cto.spec.parse import Where, parse_dataclass
 from cto.spec.toml_keys import find_duplicate
-from cto.spec.yaml12 import DuplicateKey, load_yaml
+from cto.spec.yaml12 import MAX_DEPTH, DuplicateKey, TooDeep, load_yaml
 
 SUFFIXES = {".yaml": "yaml", ".yml": "yaml", ".toml": "toml"}
 
@@ -35,10 +35,14 @@ class ProblemFile:
         return Where(self.path.name, "", self.path.parent)
 
 
-def read_data(path: Path) -> tuple[str, Any]:
+def read_data(path: Path, what: str = "problem file") -> tuple[str, Any]:
     """The text and the plain data of a YAML (1.2) or TOML file; a key given twice is an error
-    naming its key path (in TOML too, where :mod:`cto.spec.toml_keys` recovers it)."""
+    naming its key path (in TOML too, where :mod:`cto.spec.toml_keys` recovers it), and so is
+    nesting deeper than :data:`~cto.spec.yaml12.MAX_DEPTH` levels. ``what``: the file's role,
+    for the message when ``path`` is a folder."""
     name = path.name
+    if path.is_dir():
+        raise SpecError(str(path), "", f"is a directory, not a {what}")
     syntax = SUFFIXES.get(path.suffix.lower())
     if syntax is None:
         raise SpecError(name, "", f"unknown file type {path.suffix!r} (expected .yaml, .yml or .toml)")
@@ -50,6 +54,12 @@ def read_data(path: Path) -> tuple[str, Any]:
         raise SpecError(name, "", f"not a UTF-8 text file (byte {e.start})") from None
     try:
         data = load_yaml(text) if syntax == "yaml" else tomllib.loads(text)
+        if syntax == "toml" and _depth(data) > MAX_DEPTH:
+            raise TooDeep(_toml_deep_line(text))
+    except RecursionError:
+        raise SpecError(name, "", str(TooDeep(_toml_deep_line(text) if syntax == "toml" else None))) from None
+    except TooDeep as e:
+        raise SpecError(name, "", str(e)) from None
     except DuplicateKey as e:
         raise _duplicate(Where(name, e.key_path), e.line) from None
     except yaml.YAMLError as e:
@@ -65,6 +75,40 @@ def read_data(path: Path) -> tuple[str, Any]:
             where = where.index(part) if isinstance(part, int) else where.key(part)
         raise _duplicate(where, duplicate.line) from None
     return text, data
+
+
+def _depth(data: Any) -> int:
+    """Levels of lists and mappings in ``data`` (0 for a scalar), counted without recursion."""
+    deepest, todo = 0, [(data, 0)]
+    while todo:
+        item, level = todo.pop()
+        if isinstance(item, (list, dict)):
+            deepest = max(deepest, level + 1)
+            todo.extend((child, level + 1) for child in (item.values() if isinstance(item, dict) else item))
+    return deepest
+
+
+def _toml_deep_line(text: str) -> int | None:
+    """The line where TOML's ``[`` and ``{`` first nest deeper than MAX_DEPTH (a table header
+    counts as one level); strings and comments skipped roughly, which is enough to point there."""
+    depth, quote = 0, ""
+    for number, line in enumerate(text.splitlines(), 1):
+        escaped = False
+        for char in line:
+            if quote:
+                escaped, ends = char == "\\" and not escaped and quote == '"', char == quote and not escaped
+                quote = "" if ends else quote
+            elif char in "\"'":
+                quote = char
+            elif char == "#":
+                break
+            elif char in "[{":
+                depth += 1
+                if depth > MAX_DEPTH:
+                    return number
+            elif char in "]}":
+                depth -= 1
+    return None
 
 
 def _duplicate(where: Where, first: int) -> SpecError:

@@ -63,8 +63,34 @@ class DuplicateKey(yaml.YAMLError):
         super().__init__(f"{key_path}: duplicate key (first given at line {line})")
 
 
+MAX_DEPTH = 100  # levels of lists and mappings a file may nest (the loaders recurse per level)
+
+
+class TooDeep(yaml.YAMLError):
+    """Lists and mappings nested more than :data:`MAX_DEPTH` levels deep, first at ``line`` (1-based)."""
+
+    def __init__(self, line: int | None) -> None:
+        self.line = line
+        super().__init__(f"nested more than {MAX_DEPTH} levels deep" + (f" (line {line})" if line else ""))
+
+
+def _check_depth(text: str) -> None:
+    """:class:`TooDeep` before composing: PyYAML's parser keeps its own stack, its composer and
+    constructor recurse once per level (a file of 100000 ``[`` would end in RecursionError)."""
+    depth = 0
+    for event in yaml.parse(text, Loader=Yaml12Loader):
+        if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            depth += 1
+            if depth > MAX_DEPTH:
+                raise TooDeep(event.start_mark.line + 1)
+        elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            depth -= 1
+
+
 def load_yaml(text: str) -> Any:
-    """The data of one YAML 1.2 document; ``yaml.YAMLError`` (or :class:`DuplicateKey`) if invalid."""
+    """The data of one YAML 1.2 document; ``yaml.YAMLError`` (or :class:`DuplicateKey`,
+    :class:`TooDeep`) if invalid."""
+    _check_depth(text)
     loader = Yaml12Loader(text)
     try:
         node = loader.get_single_node()

@@ -3,6 +3,7 @@
 cone_fractional_directions.yaml: 'error: cone_fractional_directions.yaml: friction.directions: expected an integer, got 4.5'
 cone_two_directions.yaml: 'error: cone_two_directions.yaml: friction.directions: must be ≥ 3, got 2'
 contacts_mapping.yaml: 'error: contacts_mapping.yaml: contacts: expected a list of mappings, got a mapping'
+deep_nesting.yaml: 'error: deep_nesting.yaml: nested more than 100 levels deep (line 2)'
 duplicate_actuator.yaml: 'error: duplicate_actuator.yaml: robot.actuators[1]: duplicate actuated joint ''x'''
 duplicate_contact_name.yaml: 'error: duplicate_contact_name.yaml: contacts[1]: duplicate contact name ''left'''
 duplicate_cost_name.yaml: 'error: duplicate_cost_name.yaml: costs[1]: duplicate cost name ''effort'' (set ''name'' to tell them apart)'
