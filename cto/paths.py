@@ -1,5 +1,7 @@
 """Output paths, checked before any work: a result is never lost after a long solve because
-its file cannot be written, and an output never replaces an input."""
+its file cannot be written, an output never replaces an input, and two cto processes never
+write one file (:func:`lock_output`). :func:`atomic` is the one way every output is written:
+the old file or the complete new one, a device written through, never a node replaced."""
 
 from __future__ import annotations
 
@@ -90,7 +92,7 @@ def _kind(path: Path) -> str:
     link); OutputPathError for a symlink loop."""
     try:
         mode = os.stat(path).st_mode
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):  # the folder's own check names what is wrong
         return "missing"
     except OSError as e:
         if e.errno == errno.ELOOP:
