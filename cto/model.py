@@ -29,6 +29,7 @@ from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot, read_urdf
 from cto.spec import ProblemFile, Where, parse_dataclass
 from cto.spec.model import Actuator, ContactSpec, FrictionSpec, PackageFile, RobotSpec
+from cto.urdf_checks import check_urdf
 
 
 @dataclass(frozen=True)
@@ -167,22 +168,31 @@ def build_model(pf: ProblemFile) -> Model:
 def _robot(spec: RobotSpec, where: Where) -> Robot:
     """The robot of ``robot.urdf``, composed with ``robot.objects`` (:mod:`cto.compose`)."""
     urdf = _urdf_path(spec.urdf, where.key("urdf"))
-    text = None
-    if spec.objects:
+    # The physics of each file is checked on its own (:mod:`cto.urdf_checks`), so a refusal names
+    # the file it is in; an object rides a floating joint, so its root link moves.
+    try:
+        text = read_urdf(urdf)
+        check_urdf(text, urdf.name, spec.floating_base)
+    except RobotError as e:
+        raise where.key("urdf").error(str(e)) from None
+    if not spec.objects:
+        text = None  # the robot reads its own file
+    else:
         ow = where.key("objects")
         if spec.floating_base:
             raise ow.error(
                 "objects are added to a fixed-base robot (their poses are in its root link's frame); use floating_base: false"
             )
         unique([o.name for o in spec.objects], ow, "object name")
-        try:
-            text = read_urdf(urdf)
-        except RobotError as e:
-            raise where.key("urdf").error(str(e)) from None
         for i, o in enumerate(spec.objects):
             path = _urdf_path(o.urdf, ow.index(i).key("urdf"))
             try:
-                text = add_object(text, urdf.name, UrdfObject(o.name, path.name, read_urdf(path)))
+                obj = read_urdf(path)
+                check_urdf(obj, path.name, floating_base=True)
+            except RobotError as e:
+                raise ow.index(i).key("urdf").error(str(e)) from None
+            try:
+                text = add_object(text, urdf.name, UrdfObject(o.name, path.name, obj))
             except RobotError as e:
                 raise ow.index(i).error(str(e)) from None
     try:
