@@ -8,7 +8,9 @@ as ``cmeel.prefix/share/<package>/``, so the path is matched as a suffix). The U
 
 from __future__ import annotations
 
+import difflib
 import importlib.metadata
+import re
 from pathlib import Path
 
 from cto.errors import CtoError
@@ -24,7 +26,7 @@ def package_file(package: str, path: str) -> Path:
     try:
         dist = importlib.metadata.distribution(package)
     except importlib.metadata.PackageNotFoundError:
-        raise PackageFileError(f"package {package!r} is not installed (pip install {package})") from None
+        raise PackageFileError(_not_installed(package)) from None
     wanted = Path(path).as_posix().strip("/")
     files = [str(f) for f in dist.files or ()]
     found = [f for f in files if f == wanted or f.endswith("/" + wanted)]
@@ -38,6 +40,22 @@ def package_file(package: str, path: str) -> Path:
         hint = f" (did you mean {_like(by_name[close.split(chr(39))[1]], wanted)!r}?)" if close else ""
         raise PackageFileError(f"no file {wanted!r} in package {package}{hint}")
     return Path(str(dist.locate_file(found[0]))).resolve()
+
+
+def _normal(name: str) -> str:
+    """A distribution name as pip compares them (PEP 503): case and runs of ``-_.`` aside."""
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def _not_installed(package: str) -> str:
+    """Says ``package`` is not installed, with the closest installed distribution's name when
+    one is close. No install hint: a misspelt name may be someone else's package on PyPI, and
+    a name that is not on PyPI at all is not ours to advertise."""
+    names = [d.metadata["Name"] for d in importlib.metadata.distributions()]
+    installed = {_normal(name): name for name in names if name}
+    close = difflib.get_close_matches(_normal(package), list(installed), n=1, cutoff=0.8)
+    hint = f" (did you mean {installed[close[0]]!r}?)" if close else ""
+    return f"package {package!r} is not installed{hint}"
 
 
 def _like(found: str, wanted: str) -> str:

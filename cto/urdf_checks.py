@@ -4,35 +4,42 @@ pinocchio loads a URDF whose numbers are nonsense (a negative mass, a zero joint
 the nonsense then surfaces deep in the build or as an unphysical solve. These pure functions
 read the URDF's XML (no pinocchio, no CasADi) and say what is wrong in the URDF's own names.
 
-The rules (``problems`` returns the broken ones in file order, links first, then joints):
+The rules (``problems`` returns the broken ones, links first, then joints, in file order).
+A link *moves* when a non-fixed joint is on the path to it from the root link, or when the root
+itself moves (a floating base, or an object of ``robot.objects``, which rides a floating joint).
+Links joined by ``fixed`` joints are one rigid *body*, as pinocchio lumps them; its *top link*
+is the child of the moving joint above it (or the moving root).
 
-- **Moving bodies have mass.** A link *moves* when the path to it from the root link has a
-  non-fixed joint, or when the root itself moves (a floating base, or an object of
-  ``robot.objects``, which rides a floating joint). Links joined by ``fixed`` joints are one
-  rigid body (pinocchio lumps them), so the rule is per body: the links welded together below a
-  moving joint (or the moving root) must have total mass m > 0. A massless or inertia-less link
-  welded to a massive one is fine; a moving body of mass 0 is named by its top link (the child
-  of the moving joint), with "has no <inertial>" when that link has none. A body fixed to the
-  world needs no mass.
-- **Masses are numbers.** Every ``<mass value>`` is finite and ≥ 0 (> 0 for the top link of a
-  moving body whose mass is its own alone).
-- **Rotational inertias are physical.** For every ``<inertial>``, the 3×3 inertia about the
-  centre of mass I (the six ``<inertia>`` values, SI: kg m²) is finite, and its eigenvalues
-  (principal moments) λ1 ≤ λ2 ≤ λ3, with the scale s = λ1 + λ2 + λ3 = trace I, satisfy
-  λ1 ≥ −1e-9·s (positive semi-definite: a point mass or a thin rod has a zero moment) and
-  λ1 + λ2 ≥ λ3 − 1e-9·s (the triangle inequality: no rigid body has one moment larger than the
-  other two together); for s ≤ 0 any nonzero I fails. The tolerance 1e-9 relative covers the
-  round-off of a thin rod's (0, m l²/12, m l²/12); CAD exports whose moments violate the
-  triangle inequality by more are refused (correct the file). Semi-definite is allowed since a
-  link's zero moment about an axis it never turns about (planar robots) or a point mass does no
-  harm; whether the whole chain's mass matrix is invertible is not a per-link question.
+- **Masses are numbers.** Every ``<mass value>`` is finite and ≥ 0, and every ``<inertia>``
+  value finite.
+- **Every moving joint carries mass.** The links at and below the child of each non-fixed
+  joint (below the root, for a moving root) have total mass > 0; otherwise the mass matrix is
+  singular along that joint. The line names the lowest such link: "has no <inertial>" or
+  "mass must be > 0 and finite, got 0". So a massless link is fine when it is welded to a
+  massive one, or is a massless link between joints that carries a massive one (the planar base
+  slider_x → slider_z → body of ``robots/``, pinocchio's bodies of mass 0 that it is fine with).
+- **Bodies' inertias are positive semi-definite.** The inertia I (3×3, kg m²) of each moving
+  body about its centre of mass, lumped over its welded links (each link's ``<inertia>`` about
+  its CoM rotated into the top link's axes, plus m d d parallel-axis terms), has principal
+  moments λ1 ≤ λ2 ≤ λ3 with λ1 ≥ −1e-9 · (the largest |entry| of any ``<inertia>`` of the
+  file): round-off only. Semi-definite, not definite: a point mass or a thin rod has a zero
+  moment, and a chain's mass matrix can be invertible regardless. Lumping matters: tiago's
+  antennas, welded to its base, are indefinite on their own.
+- **A body that turns freely has physical moments.** For the root body on a floating base (and
+  an object's), which rotates about every axis, λ1 + λ2 ≥ λ3 · (1 − 1e-3), the triangle
+  inequality of a rigid body; 1e-3 relative covers the 4–5 significant digits files are written
+  with (a flat plate has λ1 + λ2 = λ3 exactly). It is not required of links on joints: planar
+  robots (``robots/brick.urdf``, ``tall_box.urdf``) give placeholder moments about axes they
+  never turn about, and real hands (allegro) break it by 25 % on fingertip links; their dynamics
+  stay well-posed.
 - **Joint axes are directions.** A revolute, continuous or prismatic joint's ``<axis xyz>``
   (default 1 0 0) is finite with norm > 1e-9 (cto and pinocchio make it unit).
 - **Numbers are finite.** Every ``<origin xyz rpy>`` (of joints, and of links' inertial, visual
   and collision elements), every ``<limit>`` attribute (lower, upper, effort, velocity) and
   ``<dynamics>`` attribute (damping, friction) is finite.
-- **No mimic joints.** pinocchio ignores ``<mimic>`` and would give the joint a coordinate of
-  its own, which the URDF's author did not mean; cto refuses it.
+- **No mimic joints.** pinocchio ignores ``<mimic>`` and gives the joint a coordinate of its
+  own, which the URDF's author did not mean; cto refuses it (panda's, talos's grippers). A
+  mimic coupling is not modelled.
 
 Text that does not parse as a number is not judged here: urdfdom refuses it when pinocchio
 reads the file.
@@ -85,7 +92,7 @@ def link_problems(robot: ET.Element, floating_base: bool) -> list[str]:
     """Broken rules on masses and inertias (see the module doc)."""
     elements = {e.get("name", ""): e for e in robot.findall("link")}
     inertials = {name: _inertial(e) for name, e in elements.items()}
-    tree = _tree(robot, list(elements), floating_base)
+    tree = _Tree(robot, list(elements), floating_base)
     found = []
     for name, e in elements.items():
         found += _finite_origins(e, f"link {name!r}")
@@ -105,13 +112,18 @@ def link_problems(robot: ET.Element, floating_base: bool) -> list[str]:
             found.append(_massless_line(top, inertials[top], tree.below(top)))
     if found:
         return found
-    scale = max((float(np.max(np.abs(i.inertia))) for i in inertials.values() if i is not None and i.inertia is not None), default=0.0)
+    given = [i.inertia for i in inertials.values() if i is not None and i.inertia is not None]
+    scale = max((float(np.max(np.abs(inertia))) for inertia in given), default=0.0)
     for top in tree.moving_tops:
         members = tree.body(top)
         moments = np.linalg.eigvalsh(_lumped_inertia(members, inertials, tree))  # ascending
-        where = f"link {top!r}" + (f" (with the links welded to it: {', '.join(m for m in members if m != top)})" if len(members) > 1 else "")
+        welded = [m for m in members if m != top]
+        where = f"link {top!r}" + (f" (with the links welded to it: {_names(welded)})" if welded else "")
         if moments[0] < -INERTIA_RTOL * scale:
-            found.append(f"{where}: the inertia about the CoM must be positive semi-definite, its principal moments are {_list(moments)}")
+            found.append(
+                f"{where}: the inertia about the CoM must be positive semi-definite, "
+                f"its principal moments are {_list(moments)}"
+            )
         elif top in tree.free and moments[0] + moments[1] < moments[2] * (1 - TRIANGLE_RTOL):
             found.append(
                 f"{where}: the principal moments of inertia {_list(moments)} break the triangle inequality "
@@ -131,7 +143,7 @@ def joint_problems(robot: ET.Element) -> list[str]:
         if mimic is not None:
             found.append(
                 f"{where} mimics {mimic.get('joint', '')!r}: mimic joints are not supported; "
-                "make it a separate actuated joint or fix it"
+                "make it a separate actuated joint (delete its <mimic>) or a fixed joint"
             )
         found += _finite_origins(j, where)
         if kind in _ONE_DOF:
@@ -209,10 +221,6 @@ class _Tree:
         return rotation, position
 
 
-def _tree(robot: ET.Element, links: list[str], floating_base: bool) -> _Tree:
-    return _Tree(robot, links, floating_base)
-
-
 def _lumped_inertia(members: list[str], inertials: dict[str, _Inertial | None], tree: _Tree) -> np.ndarray:
     """The (3, 3) inertia about their common CoM of the welded links ``members``, in the top
     link's axes (kg m²): Σ R Iᵢ Rᵀ + mᵢ (|dᵢ|² 1 − dᵢ dᵢᵀ), dᵢ = cᵢ − c (parallel axes)."""
@@ -256,7 +264,7 @@ def _origin_of(o: ET.Element) -> tuple[np.ndarray, np.ndarray]:
 def _massless_line(top: str, inertial: _Inertial | None, carried: list[str]) -> str:
     """A moving link that carries no mass (nor do the links below it)."""
     others = [m for m in carried if m != top]
-    rest = f" (nor do the links it carries: {', '.join(others)})" if others else ""
+    rest = f" (nor do the links it carries: {_names(others)})" if others else ""
     if inertial is None or inertial.mass is None:
         return f"link {top!r} has no <inertial>; a moving link needs mass > 0{rest}"
     return _mass_line(top, inertial.mass) + rest
@@ -314,6 +322,10 @@ def _numbers(text: str | None, n: int) -> np.ndarray | None:
     if len(values) != n or any(v is None for v in values):
         return None
     return np.array(values, dtype=float)
+
+
+def _names(names: list[str]) -> str:
+    return ", ".join(names[:3]) + (f", … ({len(names)} links)" if len(names) > 3 else "")
 
 
 def _g(x: float) -> str:
