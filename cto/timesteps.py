@@ -43,6 +43,10 @@ class FixedParams:
 
     h: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
 
+    def step_range(self, steps: int) -> tuple[float, float]:
+        """The least and the largest step length (s) this allows on ``steps`` steps (:mod:`cto.lint`)."""
+        return self.h, self.h
+
 
 def fixed(layout: Layout, N: int, p: FixedParams) -> TimeGrid:
     return TimeGrid(h=ca.SX(ca.DM.ones(1, N) * p.h), guess=np.full(N, p.h))
@@ -55,6 +59,10 @@ class FreeCommonParams:
     h_min: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
     h_max: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
     guess: float = field(metadata=check(exclusive_minimum=0.0, per_step=True))
+
+    def step_range(self, steps: int) -> tuple[float, float]:
+        """The least and the largest step length (s) this allows (:mod:`cto.lint`)."""
+        return self.h_min, self.h_max
 
 
 def free_common(layout: Layout, N: int, p: FreeCommonParams) -> TimeGrid:
@@ -73,6 +81,10 @@ class FreeDurationParams:
     T_min: float = field(metadata=check(exclusive_minimum=0.0))
     T_max: float = field(metadata=check(exclusive_minimum=0.0))
     guess: float = field(metadata=check(exclusive_minimum=0.0))
+
+    def step_range(self, steps: int) -> tuple[float, float]:
+        """The least and the largest step length (s) this allows on ``steps`` steps (:mod:`cto.lint`)."""
+        return self.T_min / steps, self.T_max / steps
 
 
 def free_duration(layout: Layout, N: int, p: FreeDurationParams) -> TimeGrid:

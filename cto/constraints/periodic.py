@@ -30,6 +30,11 @@ class PeriodicParams:
     v: tuple[str, ...] | None = None
     offset: dict[str, float] = field(default_factory=dict)
 
+    def repeats(self, coordinates: list[str], velocities: list[str]) -> tuple[set[str], set[str]]:
+        """The coordinates and velocities whose final value this ties to the initial one (read by
+        :mod:`cto.lint`: a start left free there is chosen by the gait, not by the solver alone)."""
+        return set(coordinates if self.q is None else self.q), set(velocities if self.v is None else self.v)
+
 
 def periodic(x: Vars, p: PeriodicParams) -> ConstraintRows:
     qs = x.joint_names if p.q is None else list(p.q)

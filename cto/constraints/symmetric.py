@@ -75,6 +75,11 @@ class SymmetricParams:
         """(element, predecessor) of ``Model.wrap``: each of a pair precedes the other."""
         return tuple(dict([*self.passive_pairs, *((b, a) for a, b in self.passive_pairs)]).items())
 
+    def repeats(self, coordinates: list[str], velocities: list[str]) -> tuple[set[str], set[str]]:
+        """The coordinates and velocities whose final value this ties to the initial one (mirrored):
+        all but the excluded (:mod:`cto.lint`)."""
+        return set(coordinates) - set(self.exclude.q), set(velocities) - set(self.exclude.v)
+
 
 def mirror_map(
     joint_names: list[str],

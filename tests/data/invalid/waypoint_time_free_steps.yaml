@@ -18,6 +18,7 @@ horizon:
   time_step: {kind: free_common, h_min: 0.05, h_max: 0.2, guess: 0.1}
 initial:
   q: {x: 0.0, z: 0.05, theta: 0.0}
+  v: {x: 0.0, z: 0.0, theta: 0.0}
 final:
   q: {x: 0.5, z: 0.05, theta: 0.0}
 costs:
