@@ -217,6 +217,18 @@ class Outcome:
     error: str = ""
     seed: str = ""  # the variant whose result was the initial guess
     resumed: bool = False  # read from an up-to-date MCAP, not solved in this run
+    # the physical verdict's failing checks (cto.physical); None: no verdict (an ERROR)
+    failed_checks: tuple[str, ...] | None = None
+
+    @property
+    def physical(self) -> bool | None:
+        """Every check of the physical verdict holds (None: no verdict)."""
+        return None if self.failed_checks is None else not self.failed_checks
+
+    @property
+    def verdict(self) -> str:
+        """``ok``, the failing checks' names joined by ``;`` (``floor_work;replay``), or ``""``."""
+        return "" if self.failed_checks is None else ";".join(self.failed_checks) or "ok"
 
 
 def _outcome(name: str, result: Result, seed: str = "", resumed: bool = False) -> Outcome:
@@ -230,6 +242,7 @@ def _outcome(name: str, result: Result, seed: str = "", resumed: bool = False) -
         solve_time=float(result.solve_time),
         seed=seed,
         resumed=resumed,
+        failed_checks=tuple(c["name"] for c in result.physical if not c["ok"]) if result.physical else None,
     )
 
 
@@ -386,13 +399,14 @@ RESIDUALS = ("dynamics", "complementarity", "min_gap", "min_force", "bounds")
 
 
 def summary_rows(sweep: Sweep, outcomes: list[Outcome]) -> list[dict[str, Any]]:
-    """One flat row per variant: its overrides, status, costs, residuals, iterations and time."""
+    """One flat row per variant: its overrides, status, physical verdict (``physical`` true or
+    false, ``verdict`` ``ok`` or the failing checks' names), costs, residuals, iterations and time."""
     cost_names = sorted({c for o in outcomes for c in o.costs})
     rows = []
     for v, o in zip(sweep.variants, outcomes):
         row: dict[str, Any] = {"variant": v.name}
         row |= {p: _scalar(v.overrides[p]) if p in v.overrides else None for p in sweep.paths}
-        row |= {"status": o.status, "objective": o.objective}
+        row |= {"status": o.status, "physical": o.physical, "verdict": o.verdict, "objective": o.objective}
         row |= {f"cost.{c}": o.costs.get(c) for c in cost_names}
         row |= {f"residual.{r}": o.residuals.get(r) for r in RESIDUALS}
         row |= {"iterations": o.iterations, "solve_time": o.solve_time, "seed": o.seed, "resumed": o.resumed}

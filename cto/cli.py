@@ -4,6 +4,7 @@ errors turned into messages and exit codes (0 solved, 1 not converged, 2 bad inp
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -15,6 +16,8 @@ from rich.text import Text
 from cto.errors import CtoError
 
 if TYPE_CHECKING:
+    from rich.table import Table
+
     from cto.problem import Problem
     from cto.solve import Event
 
@@ -65,6 +68,14 @@ def _fail(e: Exception, debug: bool) -> typer.Exit:
     return typer.Exit(EXIT_BAD_INPUT)
 
 
+def _warn(problem: Problem) -> None:
+    """Run the lints (:mod:`cto.lint`): a warning is one stderr line each, an error raises."""
+    from cto.lint import check as lint
+
+    for finding in lint(problem):
+        typer.echo(f"warning: {finding}", err=True)  # one line, never wrapped
+
+
 def _interrupted(progress: _Progress | None, debug: bool) -> typer.Exit:
     """Ctrl-C: one line, exit 130."""
     from cto.interrupt import EXIT_INTERRUPTED
@@ -87,12 +98,21 @@ def _inputs(problem: Problem) -> list[Path]:
 
 
 class _Progress:
-    """Renders solver events as one live line per stage."""
+    """Renders solver events: the problem table once the NLP is built, then one live line per
+    stage on a terminal; elsewhere (a log, a pipe) a plain line at the first iteration of a
+    stage and then at the first iteration ``every`` seconds after the last line (``clock``, s,
+    is injectable for tests; Ipopt reports every iteration, so a line is at most one
+    iteration late)."""
 
-    def __init__(self, console: Console) -> None:
+    def __init__(self, console: Console, clock: Callable[[], float] | None = None, every: float = 10.0) -> None:
+        import time
+
         self.console = console
+        self.clock = clock or time.monotonic
+        self.every = every
         self.live: Live | None = None
         self.stages = 0
+        self.last: float | None = None  # when the last plain line was printed
 
     def stop(self) -> None:
         """End the live line of an unfinished stage (an interrupted run)."""
@@ -100,21 +120,32 @@ class _Progress:
             self.live.stop()
 
     def __call__(self, event: Event) -> None:
-        from cto.solve import Iteration, StageFinished, StageStarted  # CasADi and pinocchio: not for `cto --help`
+        # CasADi and pinocchio: not for `cto --help`
+        from cto.report import problem_summary
+        from cto.solve import Built, Iteration, StageFinished, StageStarted
 
-        if isinstance(event, StageStarted):
+        if isinstance(event, Built):
+            out.print(problem_summary(event.problem, event.nlp))
+        elif isinstance(event, StageStarted):
             self.stages = event.stages
-            self.live = Live(Text(""), console=self.console, refresh_per_second=8, transient=True)
-            self.live.start()
-        elif isinstance(event, Iteration) and self.live is not None:
-            self.live.update(
-                Text(
-                    f"stage {event.stage + 1}/{self.stages}  {event.parameter:.0e}  iter {event.iteration:4d}  "
-                    f"obj {event.objective: .4e}  inf_pr {event.inf_pr:.1e}  compl {event.complementarity:.1e}"
-                )
+            self.last = None
+            if self.console.is_terminal:
+                self.live = Live(Text(""), console=self.console, refresh_per_second=8, transient=True)
+                self.live.start()
+        elif isinstance(event, Iteration):
+            line = (
+                f"stage {event.stage + 1}/{self.stages}  {event.parameter:.0e}  iter {event.iteration:4d}  "
+                f"obj {event.objective: .4e}  inf_pr {event.inf_pr:.1e}  compl {event.complementarity:.1e}"
             )
-        elif isinstance(event, StageFinished) and self.live is not None:
-            self.live.stop()
+            if self.live is not None:
+                self.live.update(Text(line))
+            elif self.last is None or self.clock() - self.last >= self.every:
+                self.last = self.clock()
+                self.console.print(line, markup=False, highlight=False, soft_wrap=True)
+        elif isinstance(event, StageFinished):
+            if self.live is not None:
+                self.live.stop()
+                self.live = None
             s = event.stats
             mark = "[green]✓[/]" if s.success else "[red]✗[/]"
             self.console.print(
@@ -159,7 +190,7 @@ def solve(
     from cto.paths import check_output_file, safe_name
     from cto.pipeline import plan
     from cto.problem import load
-    from cto.report import problem_summary, result_summary, timeline_summary
+    from cto.report import result_summary, timeline_summary
     from cto.size import check_size, max_memory, max_variables
 
     progress = None if quiet else _Progress(err)
@@ -168,6 +199,7 @@ def solve(
         with interrupt:
             compiled = load(problem)
             check_size(compiled, max_variables(max_vars), max_memory(max_mem))
+            _warn(compiled)
             target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
             result = plan(compiled, on_event=interrupt.watch(progress))
         if interrupt.requested:
@@ -189,7 +221,6 @@ def solve(
     if quiet:
         out.print(f"{r.problem}: {r.status}, objective {r.objective:.6g}, {r.iterations} iterations, {r.solve_time:.2f} s → {target}")
     else:
-        out.print(problem_summary(result.problem, result.nlp))
         out.print(result_summary(r))
         out.print(timeline_summary(result.timeline))
         out.print(f"wrote {target}")
@@ -207,7 +238,12 @@ def check(
     max_mem: MaxMemory = None,
     debug: Debug = False,
 ) -> None:
-    """Validate a problem file against its robot and build its NLP, without solving."""
+    """Validate a problem file against its robot and build its NLP, without solving.
+
+    Lints (cto/lint.py) print a warning line each for what a solve handles badly (a time step far
+    from the robot's time scale, a free start height, ...) and refuse what it cannot solve (a
+    start inside a surface, a single step). Exit status: 0 valid, 2 bad input.
+    """
     from cto.problem import load
     from cto.refine import check_levels
     from cto.report import problem_summary
@@ -217,6 +253,7 @@ def check(
     try:
         compiled = load(problem)
         check_size(compiled, max_variables(max_vars), max_memory(max_mem))
+        _warn(compiled)
         nlp = transcribe(compiled)
         check_levels(compiled, nlp)
     except CtoError as e:
@@ -444,20 +481,34 @@ def _regress_problems(
 
 
 def _print_regress_table(reports: list) -> None:
-    """One row per problem; a changed value reads 'baseline → now', red where it fails."""
+    out.print(regress_table(reports))
+
+
+def regress_table(reports: list) -> Table:
+    """One row per problem; a changed value reads 'baseline → now', red where it fails. Short
+    headers and wrapped cells: it reads whole at 80 columns (a log, a narrow terminal)."""
     from rich import box
     from rich.table import Table
 
-    table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True)
-    for column in ("problem", "status", "objective", "residual", "physical", "modes", "iter", "time s"):
-        left = column in ("problem", "status", "physical", "modes")
-        table.add_column(column, justify="left" if left else "right", no_wrap=column != "modes", min_width=len(column))
+    from cto.report import fit
+
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, padding=0)  # the box puts a space between columns
+    headers = {"problem": "problem", "status": "status", "objective": "objective", "residuals": "resid.",
+               "physical": "physical", "modes": "modes", "iterations": "iter", "wall_time": "time"}
+    for group, header in headers.items():
+        left = group in ("problem", "status", "physical", "modes")
+        table.add_column(header, justify="left" if left else "right", min_width=len(header))
+    rows = []
     for r in reports:
-        cells = [Text(Path(r.name).name, style="green" if r.ok else "bold red")]
-        for group in ("status", "objective", "residuals", "physical", "modes", "iterations", "wall_time"):
+        cells = [Text(Path(r.name).stem, style="green" if r.ok else "bold red")]
+        for group in list(headers)[1:]:
             cells.append(_regress_cell(group, [c for c in r.checks if c.quantity.split(".")[0] == group]))
+        rows.append(cells)
         table.add_row(*cells)
-    out.print(table)
+    fit(table)
+    for i, column in enumerate(table.columns):  # as narrow as the longest word: wrap between words
+        column.max_width = max([len(column.header), *(len(w) for row in rows for w in row[i].plain.split())])
+    return table
 
 
 def _regress_cell(group: str, checks: list) -> Text:
@@ -470,7 +521,7 @@ def _regress_cell(group: str, checks: list) -> Text:
     first = checks[0]
     if group == "physical":
         held = sum(bool(c.current) for c in checks)
-        text = ", ".join(c.quantity.removeprefix("physical.") for c in failed) if failed else f"{held}/{len(checks)} hold"
+        text = " ".join(c.quantity.removeprefix("physical.") for c in failed) if failed else f"{held}/{len(checks)} hold"
         return Text(text, style="bold red" if failed else "")
     if group == "residuals":
         worst = Residuals(**{c.quantity.split(".", 1)[1]: c.current for c in checks}).worst()
@@ -479,7 +530,7 @@ def _regress_cell(group: str, checks: list) -> Text:
         similarity = f"{first.measure:.2f}" if first.measure is not None else "same"
         text = ", ".join(c.quantity.removeprefix("modes.") for c in failed) if failed else similarity
     elif group == "wall_time":
-        text = f"{first.current:.2f} ({first.measure:.2f}×)"
+        text = f"{first.current:.2f} s ×{first.measure:.2g}"
     else:
         show = ("{:.6g}" if group == "objective" else "{}").format
         text = f"{show(first.baseline)} → {show(first.current)}" if first.changed else show(first.current)
@@ -567,6 +618,7 @@ def _print_batch_table(name: str, paths: list[str], variants: tuple, outcomes: l
     from rich.table import Table
 
     from cto.batch import SOLVED
+    from cto.report import fit
     from cto.result import Residuals
 
     table = Table(
@@ -597,7 +649,7 @@ def _print_batch_table(name: str, paths: list[str], variants: tuple, outcomes: l
             f"{o.solve_time:.2f}",
             Text(o.error or note, style="red" if o.error else "dim"),
         )
-    out.print(table)
+    out.print(fit(table))
 
 
 @app.command()

@@ -25,7 +25,7 @@ from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
 from cto.result import Result
-from cto.solve import OnEvent, Solver, extract
+from cto.solve import Built, OnEvent, Solver, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, verify
 
@@ -64,6 +64,8 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     """Solve a problem file (or a compiled problem) and check the physics of the answer."""
     problem = path if isinstance(path, Problem) else load(path)
     nlp = transcribe(problem)
+    if on_event is not None:
+        on_event(Built(problem, nlp))
     x0 = nlp.x0
     if problem.refine is None:
         solver = Solver(nlp, problem.ipopt, on_event)

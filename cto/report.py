@@ -38,6 +38,15 @@ MODE_STYLE = {
 }
 
 
+def fit(table: Table) -> Table:
+    """``table`` with every column wrapping its cells (folding a word longer than the column)
+    rather than cutting them with an ellipsis: readable in a log or a terminal 80 columns wide."""
+    for column in table.columns:
+        column.overflow = "fold"
+        column.no_wrap = False
+    return table
+
+
 def problem_summary(problem: Problem, nlp: Nlp) -> Table:
     t = Table(title=f"problem {problem.name}", show_header=False, title_justify="left")
     robot = problem.robot
@@ -54,7 +63,7 @@ def problem_summary(problem: Problem, nlp: Nlp) -> Table:
         f"{s['variables']} variables, {s['constraints']} constraints ({s['equalities']} equalities), "
         f"{s['complementarity_pairs']} complementarity pairs; built in {nlp.build_time:.3f} s",
     )
-    return t
+    return fit(t)
 
 
 def result_summary(result: Result) -> Group:
@@ -116,7 +125,7 @@ def result_summary(result: Result) -> Group:
             unit = "" if c["unit"] == "ratio" else f" {c['unit']}"
             v.add_row(c["name"], Text(f"{c['value']:.3g}{unit}", style="green" if c["ok"] else "red"), f"≤ {c['limit']:.3g}{unit}")
         parts.append(v)
-    return Group(*parts)
+    return Group(*(fit(p) for p in parts))
 
 
 def timeline_summary(tl: Timeline) -> Table:
@@ -129,4 +138,4 @@ def timeline_summary(tl: Timeline) -> Table:
             text.append(seg.mode, style=MODE_STYLE.get(seg.mode, ""))
             text.append(f" {seg.start:.3g}–{seg.end:.3g}")
         t.add_row(name, text)
-    return t
+    return fit(t)

@@ -80,7 +80,15 @@ class StageFinished:
     stats: StageStats
 
 
-Event = StageStarted | Iteration | StageFinished
+@dataclass(frozen=True)
+class Built:
+    """The NLP is built, before any stage: the renderer shows the problem table (with its size) then."""
+
+    problem: Problem
+    nlp: Nlp
+
+
+Event = Built | StageStarted | Iteration | StageFinished
 
 
 @dataclass(frozen=True)

@@ -187,6 +187,10 @@ def test_batch_writes_the_summary_as_parquet_too(tmp_path: Path, base: Path) -> 
     assert [row["variant"] for row in table] == ["s-000", "s-001"]
     assert [row["status"] for row in table] == ["solved", "not_converged"]
     assert table[0]["final.q.x"] == 0.4 and table[1]["solver.ipopt.max_iter"] == 1  # typed, not text
+    assert (table[0]["physical"], table[0]["verdict"]) == (True, "ok")  # the physical verdict's columns
+    assert (csv_rows[0]["physical"], csv_rows[0]["verdict"]) == ("True", "ok")
+    failing = table[1]["verdict"].split(";")  # one Ipopt iteration: far from physical
+    assert table[1]["physical"] is (failing == ["ok"]) and all(failing)
     for row, text in zip(table, csv_rows):
         assert set(row) == set(text)
         assert row["objective"] == pytest.approx(float(text["objective"]), rel=1e-12)

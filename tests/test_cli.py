@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import typer
+import yaml
 from conftest import PROBLEMS, brick_data
 from typer.testing import CliRunner
 
@@ -94,3 +95,37 @@ def test_version_and_top_level_help() -> None:
     assert r.exit_code == 0 and r.output == f"cto {version('cto')}\n"
     r = runner.invoke(app, ["-h"], prog_name="cto", env={"COLUMNS": "200"})
     assert r.exit_code == 0 and "Usage: cto [OPTIONS] COMMAND" in r.output and "replay" in r.output
+
+
+def test_progress_in_a_log_is_a_line_every_ten_seconds() -> None:
+    """Not a terminal: a line at a stage's first iteration, then at the first one 10 s (of the
+    injected clock) after the last line; no live display."""
+    import io
+
+    from rich.console import Console
+
+    from cto.cli import _Progress
+    from cto.solve import Iteration, StageStarted
+
+    now = [0.0]
+    buffer = io.StringIO()
+    progress = _Progress(Console(file=buffer, width=200), clock=lambda: now[0])
+    for stage in range(2):
+        progress(StageStarted(stage, 2, 10.0 ** -(stage + 2)))
+        for i in range(100):
+            now[0] += 0.3  # 0.3 s an iteration: a line every 34 iterations
+            progress(Iteration(stage, i, 10.0 ** -(stage + 2), 1.5, 1e-3, 1e-4))
+    lines = buffer.getvalue().splitlines()
+    assert [(line.split()[1], int(line.split("iter")[1].split()[0])) for line in lines] == [
+        ("1/2", 0), ("1/2", 34), ("1/2", 68), ("2/2", 0), ("2/2", 34), ("2/2", 68)
+    ]
+    assert "inf_pr 1.0e-03" in lines[0] and "1e-02" in lines[0]
+
+
+def test_solve_shows_the_problem_table_before_the_first_stage(tmp_path: Path) -> None:
+    path = tmp_path / "brick.yaml"
+    path.write_text(yaml.safe_dump(brick_data(), sort_keys=False))
+    r = CliRunner().invoke(app, ["solve", str(path), "-o", str(tmp_path / "brick.mcap")])
+    assert r.exit_code == 0, r.output
+    assert r.output.index("problem brick") < r.output.index("stage 1/3") < r.output.index("result brick")
+    assert "NLP" in r.output and r.output.count("problem brick") == 1

@@ -189,3 +189,44 @@ def test_slow_entries_run_only_when_asked(tmp_path: Path) -> None:
     assert asked.exit_code == 0 and "1 problems: 1 hold" in asked.output
     updated = runner.invoke(app, ["regress", "--update", "--baseline", str(baseline), "-o", str(runs)])
     assert updated.exit_code == 0 and next(iter(read_baseline(baseline).problems.values())).slow  # the mark is kept
+
+
+def _render(renderable: object) -> list[str]:
+    """The lines of ``renderable`` on a console 80 columns wide (what a log or a pipe gets)."""
+    from rich.console import Console
+
+    console = Console(width=80, record=True, file=open("/dev/null", "w"), color_system=None)  # noqa: SIM115
+    console.print(renderable)
+    return console.export_text().splitlines()
+
+
+def test_the_regress_table_reads_whole_at_80_columns() -> None:
+    """Long names and changed values ('baseline → now') on every column wrap, none is cut."""
+    from cto.cli import regress_table
+
+    base = _entry(physical={"floor_work": True, "replay": True})
+    worse = _entry(
+        status="not_converged", objective=31.23456789, iterations=400, wall_time=12.5,
+        residuals={**base.residuals, "dynamics": 1e-3}, physical={"floor_work": False, "replay": False},
+        modes={**base.modes, "left": "stick*3 slide+*14 stick*3"},
+    )
+    tol = Tolerances()
+    reports = [
+        RegressReport("problems/runner_long_stride.yaml", compare(base, worse, tol), 12.5),
+        RegressReport("problems/brick.yaml", compare(base, base, tol), 0.3),
+    ]
+    lines = _render(regress_table(reports))
+    text = "\n".join(lines)
+    assert all(len(line) <= 80 for line in lines), text
+    assert "…" not in text
+    for word in ("runner_long_stride", "not_converged", "31.2346", "floor_work", "replay", "dynamics", "400"):
+        assert word in text, text
+
+
+def test_the_solve_summary_reads_whole_at_80_columns(plans: Callable) -> None:
+    from cto.report import problem_summary, result_summary, timeline_summary
+
+    p = plans("brick", brick_data())
+    for renderable in (problem_summary(p.problem, p.nlp), result_summary(p.result), timeline_summary(p.timeline)):
+        lines = _render(renderable)
+        assert all(len(line) <= 80 for line in lines) and "…" not in "\n".join(lines), "\n".join(lines)
