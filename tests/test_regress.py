@@ -193,9 +193,11 @@ def test_slow_entries_run_only_when_asked(tmp_path: Path) -> None:
 
 def _render(renderable: object) -> list[str]:
     """The lines of ``renderable`` on a console 80 columns wide (what a log or a pipe gets)."""
+    import io
+
     from rich.console import Console
 
-    console = Console(width=80, record=True, file=open("/dev/null", "w"), color_system=None)  # noqa: SIM115
+    console = Console(width=80, record=True, file=io.StringIO(), color_system=None)
     console.print(renderable)
     return console.export_text().splitlines()
 
