@@ -59,7 +59,7 @@ ACTIVE_SET_MAX_ITER = 500
 
 @dataclass(frozen=True)
 class Building:
-    """The NLP of ``problem`` is about to be built (transcription, derivatives, Ipopt set-up):
+    """The NLP of ``problem`` is about to be built (transcription and derivatives):
     seconds on large problems, before any stage starts."""
 
     problem: str
@@ -88,7 +88,15 @@ class StageFinished:
     stats: StageStats
 
 
-Event = Building | StageStarted | Iteration | StageFinished
+@dataclass(frozen=True)
+class Built:
+    """The NLP is built, before any stage: the renderer shows the problem table (with its size) then."""
+
+    problem: Problem
+    nlp: Nlp
+
+
+Event = Building | Built | StageStarted | Iteration | StageFinished
 
 
 @dataclass(frozen=True)
