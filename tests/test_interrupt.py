@@ -38,7 +38,7 @@ def _interrupt_after_first_stage(tmp_path: Path, *options: str) -> tuple[int, st
     inside stage 2); exit status and stderr after the signal."""
     command = [sys.executable, "-m", "cto.cli", "solve", str(PROBLEM), "-o", "out.mcap", *options]
     proc = _start(command, tmp_path)
-    _wait_for(proc, "stage 1/3")
+    _wait_for(proc, "stage 1/3  parameter")  # the line of stage 1 finished, not its progress lines
     proc.send_signal(signal.SIGINT)
     _, rest = proc.communicate(timeout=600)
     return proc.returncode, rest
@@ -49,7 +49,7 @@ def test_ctrl_c_stops_every_stage_exits_130_and_leaves_the_output_alone(tmp_path
     old.write_bytes(b"an earlier result")
     code, stderr = _interrupt_after_first_stage(tmp_path)
     assert code == EXIT_INTERRUPTED, stderr
-    assert "stage 2/3" not in stderr and "stage 3/3" not in stderr  # neither later stage ran to its end
+    assert "stage 2/3  parameter" not in stderr and "stage 3/3" not in stderr  # no later stage ran to its end
     assert "interrupted" in stderr.splitlines()[-1]
     assert old.read_bytes() == b"an earlier result"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mcap"]  # no temporary or kept file
