@@ -20,6 +20,7 @@ from cto.guess import GUESSES, GuessBuild, InterpolateParams
 from cto.ipopt_options import check_ipopt_options
 from cto.kinds import Kind, check_coordinates, check_velocities, parse_kind
 from cto.model import JointLimit, Model, build_model, unique
+from cto.passive.mimic import check_states
 from cto.robot import Robot
 from cto.spec import ProblemFile, Where, load_problem
 from cto.spec.model import RefineSpec, StateFromResult, StateSpec
@@ -74,6 +75,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
     spec, root, robot, limits = pf.spec, pf.where(), model.robot, model.limits
     ctx = model.context(spec.horizon.steps)
     initial, final = (_state(getattr(spec, which), robot, limits, root.key(which)) for which in ("initial", "final"))
+    check_states(model.passive, {"initial": initial, "final": final}, root)  # a mimic's q_f = m q_l + o
 
     try:
         form = FORMS.get(spec.complementarity.form)

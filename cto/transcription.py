@@ -112,7 +112,7 @@ def transcribe(problem: Problem) -> Nlp:
         (comp.g, comp.lbg, comp.ubg),
         (phi0, 0.0, np.inf),
         (grid.g, grid.lbg, grid.ubg),
-        passive.closure_rows(problem, q),
+        passive.closure_rows(problem, q, v),
         (switch, 0.0, 0.0),  # |l Δc|/ℓ ≤ ε: the solver sets these bounds at each stage
         _boundary_rows(problem, q),
         *[(r.g, r.lbg, r.ubg) for r in constraint_rows],

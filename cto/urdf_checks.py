@@ -37,9 +37,13 @@ is the child of the moving joint above it (or the moving root).
 - **Numbers are finite.** Every ``<origin xyz rpy>`` (of joints, and of links' inertial, visual
   and collision elements), every ``<limit>`` attribute (lower, upper, effort, velocity) and
   ``<dynamics>`` attribute (damping, friction) is finite.
-- **No mimic joints.** pinocchio ignores ``<mimic>`` and gives the joint a coordinate of its
-  own, which the URDF's author did not mean; cto refuses it (panda's, talos's grippers). A
-  mimic coupling is not modelled.
+- **A mimic joint follows a joint of its file.** pinocchio ignores ``<mimic>`` and gives the
+  joint a coordinate of its own; cto keeps it and adds the coupling q_f = m q_l + o as a
+  constraint (:mod:`cto.passive.mimic`; panda's and talos's grippers). So the follower is
+  one-DOF (revolute, continuous or prismatic), its ``<mimic joint>`` names a one-DOF joint of
+  the same file other than itself, and ``multiplier`` and ``offset`` are finite. A
+  ``<mimic>`` on a fixed joint is not judged: the joint has no coordinate, and the tag says
+  nothing.
 
 Text that does not parse as a number is not judged here: urdfdom refuses it when pinocchio
 reads the file.
@@ -54,6 +58,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cto.errors import RobotError
+from cto.registry import not_one_of_message
 
 # Relative tolerance on the principal moments (of their sum, the trace), and the least norm of
 # a joint axis.
@@ -134,17 +139,15 @@ def link_problems(robot: ET.Element, floating_base: bool) -> list[str]:
 
 
 def joint_problems(robot: ET.Element) -> list[str]:
-    """Broken rules on joints: axes, finite numbers, mimic (see the module doc)."""
+    """Broken rules on joints: axes, finite numbers, mimic leaders (see the module doc)."""
     found = []
+    kinds = {j.get("name", ""): j.get("type", "") for j in robot.findall("joint")}
     for j in robot.findall("joint"):
         name, kind = j.get("name", ""), j.get("type", "")
         where = f"joint {name!r}"
         mimic = j.find("mimic")
-        if mimic is not None:
-            found.append(
-                f"{where} mimics {mimic.get('joint', '')!r}: mimic joints are not supported; "
-                "make it a separate actuated joint (delete its <mimic>) or a fixed joint"
-            )
+        if mimic is not None and kind != "fixed":
+            found += _mimic_problems(where, name, kind, mimic, kinds)
         found += _finite_origins(j, where)
         if kind in _ONE_DOF:
             axis_element = j.find("axis")
@@ -157,6 +160,29 @@ def joint_problems(robot: ET.Element) -> list[str]:
                     value = _number(element.get(key))
                     if value is not None and not math.isfinite(value):
                         found.append(f"{where}: <{tag} {key}> must be finite, got {value}")
+    return found
+
+
+def _mimic_problems(where: str, name: str, kind: str, mimic: ET.Element, kinds: dict[str, str]) -> list[str]:
+    """The rule on a ``<mimic>`` of the non-fixed joint ``name`` of type ``kind`` (see the module
+    doc); ``kinds``: every joint's type by name."""
+    leader = mimic.get("joint", "")
+    if kind not in _ONE_DOF:
+        return [f"{where}: a {kind} joint cannot mimic another; a mimic joint is revolute, continuous or prismatic"]
+    if leader == name:
+        return [f"{where} mimics itself; <mimic joint> names the joint it follows"]
+    if leader not in kinds:
+        others = [k for k in kinds if k != name]
+        if not others:
+            return [f"{where}: <mimic joint> {leader!r} is not a joint of the file, which has no other joint"]
+        return [f"{where}: <mimic joint> {not_one_of_message(leader, 'joint of the file', others)}"]
+    if kinds[leader] not in _ONE_DOF:
+        return [f"{where} mimics {leader!r}, a {kinds[leader]} joint; the leader is revolute, continuous or prismatic"]
+    found = []
+    for key in ("multiplier", "offset"):
+        value = _number(mimic.get(key))
+        if value is not None and not math.isfinite(value):
+            found.append(f"{where}: <mimic {key}> must be finite, got {value}")
     return found
 
 

@@ -17,7 +17,7 @@ import pinocchio as pin
 
 from cto.contacts.conditions import NormalStep
 from cto.model import Model
-from cto.passive.terms import PassiveInterval, closure_residual, interval_terms, switch_residual
+from cto.passive.terms import PassiveInterval, closure_rate, closure_residual, interval_terms, switch_residual
 from cto.result import RESIDUAL_TOLERANCE, Residuals, Result
 
 TOLERANCE = RESIDUAL_TOLERANCE
@@ -190,6 +190,8 @@ def verify(problem: Model, result: Result, bounds_violation: float) -> Residuals
         position = robot.difference(result.q[:, k - 1], result.q[:, k]) - iv.delta  # q_k ⊖ q_{k−1} − Δ (nv,)
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
     worst_dyn = max(worst_dyn, closure_residual(m, problem, result.q))  # loops closed at every knot
+    if N > 0:  # the initial state moves along them: h₁ |G(q_0) v_0|, m, like the position rows
+        worst_dyn = max(worst_dyn, float(h[0]) * closure_rate(m, problem, result.q[:, 0], result.v[:, 0]))
     for j in robot.joints:  # every configuration is one: unit quaternions
         if j.rotation_slice is not None:
             norm = np.linalg.norm(result.q[j.rotation_slice], axis=0)

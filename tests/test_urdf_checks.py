@@ -19,24 +19,18 @@ _ERD = importlib.metadata.distribution("example-robot-data")
 EXAMPLE_ROBOTS = sorted(
     (Path(str(_ERD.locate_file(f))) for f in _ERD.files or () if str(f).endswith(".urdf")), key=lambda p: p.name
 )
-# example-robot-data's URDFs that cto refuses, and why: mimic joints (grippers, hands), and
-# romeo's finger links and grippers, which move on joints and carry no mass.
+# example-robot-data's URDFs that cto refuses, and why: psyonic hands' mimic joints follow
+# joints the file does not have (index_q1 for Left_index_q1), and romeo's finger links and
+# grippers move on joints and carry no mass. The other mimic joints (panda's, talos's, pr2's,
+# baxter's, tiago_pro's grippers) are couplings (cto.passive.mimic).
 REFUSED = {
-    "alex_psyonic_hands.urdf": "mimics",
-    "baxter.urdf": "mimics",
-    "panda.urdf": "mimics",
-    "panda_collision.urdf": "mimics",
-    "pr2.urdf": "mimics",
-    "talos_full_v2.urdf": "mimics",
-    "talos_full_v2_box.urdf": "mimics",
-    "talos_left_arm.urdf": "mimics",
-    "talos_reduced.urdf": "mimics",
-    "talos_reduced_box.urdf": "mimics",
-    "talos_reduced_corrected.urdf": "mimics",
-    "tiago_pro.urdf": "mimics",
+    "alex_psyonic_hands.urdf": "joint 'Left_index_q2': <mimic joint> 'index_q1' is not a joint of the file (did you mean 'Left_index_q1'?",
     "romeo.urdf": "link 'LFinger13Link': mass must be > 0 and finite, got 0",
     "romeo_laas_small.urdf": "link 'l_gripper' has no <inertial>; a moving link needs mass > 0",
 }
+# the files whose non-fixed joints have a <mimic>, and how many
+MIMICS = {"baxter.urdf": 2, "panda.urdf": 1, "panda_collision.urdf": 1, "pr2.urdf": 10, "talos_full_v2.urdf": 12,
+          "talos_full_v2_box.urdf": 12, "tiago_pro.urdf": 10}
 
 
 def _inertial_xml(mass: str = "1", inertia: str = "0.01 0 0 0.02 0 0.02", origin: str = "0 0 0") -> str:
@@ -178,11 +172,50 @@ def test_a_joint_axis_must_be_a_finite_nonzero_direction(kind: str, axis: str) -
     assert got == [f"joint 'hinge': a {kind} joint's axis must be a finite nonzero direction, got [{listed}]"]
 
 
-def test_a_mimic_joint_is_refused_naming_its_leader() -> None:
-    got = _problems(_arm(joint='<mimic joint="leader" multiplier="1"/>'))
-    assert got == [
-        "joint 'hinge' mimics 'leader': mimic joints are not supported; "
-        "make it a separate actuated joint (delete its <mimic>) or a fixed joint"
+def test_a_mimic_joint_that_follows_a_one_dof_joint_of_its_file_passes() -> None:
+    extra = """<link name="tip">""" + _inertial_xml() + """</link>
+      <joint name="tip_joint" type="prismatic"><parent link="arm"/><child link="tip"/><axis xyz="1 0 0"/>
+        <limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="hinge" multiplier="-0.5" offset="0.1"/>
+      </joint>"""
+    assert _problems(_arm(extra=extra)) == []
+
+
+@pytest.mark.parametrize(
+    ("mimic", "kind", "line"),
+    [
+        ('<mimic joint="elbow"/>', "revolute",
+         "joint 'hinge': <mimic joint> 'elbow' is not a joint of the file, which has no other joint"),
+        ("<mimic/>", "revolute", "joint 'hinge': <mimic joint> '' is not a joint of the file, which has no other joint"),
+        ('<mimic joint="hinge"/>', "revolute", "joint 'hinge' mimics itself; <mimic joint> names the joint it follows"),
+        ('<mimic joint="x" multiplier="nan"/>', "floating",
+         "joint 'hinge': a floating joint cannot mimic another; a mimic joint is revolute, continuous or prismatic"),
+    ],
+)
+def test_a_bad_mimic_is_refused_in_one_line(mimic: str, kind: str, line: str) -> None:
+    assert _problems(_arm(joint=mimic, kind=kind)) == [line]
+
+
+@pytest.mark.parametrize("key", ["multiplier", "offset"])
+def test_a_mimic_needs_finite_numbers(key: str) -> None:
+    extra = """<link name="tip">""" + _inertial_xml() + f"""</link>
+      <joint name="tip_joint" type="revolute"><parent link="arm"/><child link="tip"/><axis xyz="1 0 0"/>
+        <limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="hinge" {key}="inf"/>
+      </joint>"""
+    assert _problems(_arm(extra=extra)) == [f"joint 'tip_joint': <mimic {key}> must be finite, got inf"]
+
+
+def test_a_mimic_of_a_fixed_joint_and_a_fixed_leader() -> None:
+    """A fixed follower has no coordinate: its <mimic> says nothing (talos_reduced's grippers). A
+    fixed leader would pin its follower at the offset: refused."""
+    fixed = """<link name="tip">""" + _inertial_xml() + """</link>
+      <joint name="tip_joint" type="fixed"><parent link="arm"/><child link="tip"/><mimic joint="nowhere"/></joint>"""
+    assert _problems(_arm(extra=fixed)) == []
+    follower = """<link name="pad"/><link name="tip">""" + _inertial_xml() + """</link>
+      <joint name="pad_joint" type="fixed"><parent link="arm"/><child link="pad"/></joint>
+      <joint name="tip_joint" type="revolute"><parent link="pad"/><child link="tip"/><axis xyz="1 0 0"/>
+        <limit lower="0" upper="1" effort="1" velocity="1"/><mimic joint="pad_joint"/></joint>"""
+    assert _problems(_arm(extra=follower)) == [
+        "joint 'tip_joint' mimics 'pad_joint', a fixed joint; the leader is revolute, continuous or prismatic"
     ]
 
 
@@ -211,7 +244,7 @@ def test_every_shipped_robot_passes(path: Path, floating_base: bool) -> None:
 
 
 @pytest.mark.parametrize("path", EXAMPLE_ROBOTS, ids=lambda p: p.name)
-def test_example_robot_data_passes_but_for_mimic_joints_and_romeo(path: Path) -> None:
+def test_example_robot_data_passes_but_for_psyonic_and_romeo(path: Path) -> None:
     for floating_base in (False, True):
         found = problems(ET.parse(path).getroot(), floating_base)
         if path.name in REFUSED:
@@ -222,9 +255,21 @@ def test_example_robot_data_passes_but_for_mimic_joints_and_romeo(path: Path) ->
 
 def test_the_must_load_robots_are_among_those_that_pass() -> None:
     passing = {p.stem for p in EXAMPLE_ROBOTS if p.name not in REFUSED}
-    must = {"solo12", "go1", "anymal", "talos_reduced_corrected", "allegro_right_hand", "finger_edu", "double_pendulum"}
-    assert must - passing == {"talos_reduced_corrected"}  # its grippers are mimic joints
+    must = {"solo12", "go1", "anymal", "talos_reduced_corrected", "allegro_right_hand", "finger_edu", "double_pendulum",
+            "panda", "talos_full_v2"}
+    assert must <= passing
     assert len(EXAMPLE_ROBOTS) > 50
+
+
+def test_example_robot_data_mimics_are_counted() -> None:
+    """The files whose moving joints have a <mimic> (a fixed joint's is not counted)."""
+    found = {}
+    for path in EXAMPLE_ROBOTS:
+        joints = ET.parse(path).getroot().findall("joint")
+        n = sum(1 for j in joints if j.find("mimic") is not None and j.get("type") != "fixed")
+        if n and path.name not in REFUSED:
+            found[path.name] = n
+    assert found == MIMICS
 
 
 @pytest.mark.parametrize("name", ["solo12.urdf", "tiago.urdf", "talos_reduced_corrected.urdf", "anymal.urdf"])

@@ -43,6 +43,7 @@ from cto.errors import CtoError, SpecError
 from cto.io.record import RunRecord
 from cto.passive import PASSIVE, Element, PointSpec
 from cto.passive.base import block_name, entry_name, values_of
+from cto.passive.mimic import urdf_elements
 from cto.robot import Robot
 from cto.spec.load import SUFFIXES
 from cto.spec.parse import Raw, Where, parse, parse_dataclass
@@ -56,6 +57,7 @@ KIND_COLORS = {
     "spring": (0.15, 0.65, 0.55, 1.0),
     "tendon": (0.85, 0.2, 0.45, 1.0),
     "loop_closure": (0.95, 0.85, 0.1, 1.0),
+    "mimic": (0.95, 0.85, 0.1, 1.0),  # a constraint, like a loop closure
     "clutch": (0.55, 0.34, 0.29, 1.0),  # the timeline's 'engaged' (cto.plot.MODE_COLORS)
 }
 _SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
@@ -94,21 +96,21 @@ def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.
 
 
 def elements_of(record: RunRecord) -> list[Element]:
-    """The passive elements of the record's problem, on its URDF; [] where the text has none or
-    they do not parse."""
+    """The passive elements of the record's problem, on its URDF (its ``<mimic>`` couplings
+    first); [] where the text has none or they do not parse."""
     syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
     try:
         data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
         raws = parse(tuple[Raw, ...], data.get("passive", []), Where(record.problem_file).key("passive"))
     except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, AttributeError, TypeError):
         return []
-    if not raws:
+    if not raws and "<mimic" not in record.urdf_text:
         return []
     with TemporaryDirectory() as tmp:
         urdf = Path(tmp) / Path(record.urdf_name).name
         urdf.write_text(record.urdf_text, encoding="utf-8")
         robot = Robot(urdf, record.result.floating_base)
-    elements: list[Element] = []
+    elements: list[Element] = list(urdf_elements(robot))
     for i, raw in enumerate(raws):
         try:
             kind = PASSIVE.get(raw.kind)

@@ -58,19 +58,31 @@ def variables(problem: Problem) -> list[tuple[str, Variable]]:
     return [(block_name(e, var), var) for e in problem.passive for var in e.variables]
 
 
-def closure_rows(problem: Problem, q: ca.SX) -> tuple[ca.SX, float, float]:
-    """The ``bilateral`` elements' equalities g(q_k) = 0 (m) at knots 1..N of q (nq, N+1), and at
-    knot 0 unless the initial state gives every coordinate (then g(q_0) is a number, and a row
-    without variables would leave Ipopt a rank-deficient Jacobian)."""
+def closure_rows(problem: Problem, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, float]:
+    """The ``bilateral`` elements' equalities g(q_k) = 0 (m) at knots 1..N of q (nq, N+1), and
+    at knot 0 g(q_0) = 0 and G(q_0) v_0 = 0 (m/s; v (nv, N+1): a state of the mechanism moves
+    along its constraints, which the dynamics ask of knots 1..N only). A knot-0 row that the
+    initial state's given values make a number is left out: a row without variables would leave
+    Ipopt a rank-deficient Jacobian (q_0 given whole keeps no g(q_0) row)."""
     robot = problem.robot
     bilateral = [e for e in problem.passive if e.stepper == "bilateral"]
     if not bilateral:
         return ca.SX(0, 1), 0.0, 0.0
-    qs = ca.SX.sym("q", robot.nq)
+    qs, vs = ca.SX.sym("q", robot.nq), ca.SX.sym("v", robot.nv)
     at = SymbolicAt(robot, qs, ca.SX.zeros(robot.nv))
-    g = ca.Function("closure", [qs], [ca.vertcat(*[r for e in bilateral for r in e.closure(at)[0]])])
-    first = 1 if set(robot.coordinate_names) <= set(problem.initial.q) else 0
-    return ca.vec(g.map(q.shape[1] - first)(q[:, first:])), 0.0, 0.0
+    parts = [e.closure(at) for e in bilateral]
+    g = ca.Function("closure", [qs], [ca.vertcat(*[r for gs, _ in parts for r in gs])])
+    rates = [ca.mtimes(ca.reshape(row, 1, robot.nv), vs) for _, rows in parts for row in rows]
+    g_dot = ca.Function("closure_rate", [qs, vs], [ca.vertcat(*rates)])
+    q0, v0 = ca.SX(q[:, 0]), ca.SX(v[:, 0])
+    for name, value in problem.initial.q.items():
+        q0[robot.coordinate_index[name]] = value
+    for name, value in problem.initial.v.items():
+        v0[robot.velocity_index[name]] = value
+    first = ca.vertcat(g(q0), g_dot(q0, v0))
+    free = ca.vertcat(q[:, 0], v[:, 0])
+    kept = [first[i] for i in range(first.shape[0]) if ca.depends_on(first[i], free)]
+    return ca.vertcat(*kept, ca.vec(g.map(q.shape[1] - 1)(q[:, 1:]))), 0.0, 0.0
 
 
 def interval_terms(problem: Problem, q_eval: ca.SX, v_eval: ca.SX, syms: dict[str, ca.SX]) -> tuple[ca.SX, list[Pair]]:

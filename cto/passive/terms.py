@@ -13,6 +13,7 @@ import numpy as np
 
 from cto.kinds import Context, parse_kind
 from cto.passive.base import PASSIVE, Element, NumericAt, block_name, entry_name, values_of
+from cto.passive.mimic import check_couplings, urdf_elements
 from cto.passive.urdf_dynamics import require_entry
 from cto.spec.parse import Raw, Where
 
@@ -23,11 +24,14 @@ if TYPE_CHECKING:
 
 
 def compile_passive(raws: Sequence[Raw], ctx: Context, where: Where) -> tuple[Element, ...]:
-    """The elements of the file's ``passive`` entries (``where``: the file's root), names unique;
-    a URDF with ``<dynamics>`` values needs an ``urdf_dynamics`` entry."""
-    require_entry(ctx.robot, raws, where.key("robot").key("urdf"))
-    elements: list[Element] = []
-    seen: dict[str, int] = {}
+    """The elements of the URDF's ``<mimic>`` joints (:func:`cto.passive.mimic.urdf_elements`),
+    then of the file's ``passive`` entries (``where``: the file's root), names unique, each joint
+    following one leader at most; a URDF with ``<dynamics>`` values needs an ``urdf_dynamics`` entry."""
+    urdf = where.key("robot").key("urdf")
+    require_entry(ctx.robot, raws, urdf)
+    elements: list[Element] = list(urdf_elements(ctx.robot))
+    places: dict[str, Where] = {e.name: urdf for e in elements}
+    seen: dict[str, str] = {e.name: "the URDF's <mimic>" for e in elements}
     kinds_seen: set[str] = set()
     for i, raw in enumerate(raws):
         kind, params = parse_kind(PASSIVE, raw, ctx)
@@ -36,9 +40,10 @@ def compile_passive(raws: Sequence[Raw], ctx: Context, where: Where) -> tuple[El
         kinds_seen.add(raw.kind)
         for element in kind.build(params, ctx.robot, entry_name(params, raw.kind, i)):
             if element.name in seen:
-                raise raw.where.error(f"duplicate passive element name {element.name!r} (first: passive[{seen[element.name]}])")
-            seen[element.name] = i
+                raise raw.where.error(f"duplicate passive element name {element.name!r} (first: {seen[element.name]})")
+            seen[element.name], places[element.name] = f"passive[{i}]", raw.where
             elements.append(element)
+    check_couplings(elements, places)
     return tuple(elements)
 
 
@@ -232,6 +237,13 @@ def closure_residual(m: PinocchioModel, problem: Model, q: np.ndarray) -> float:
     if not any(e.stepper == "bilateral" for e in problem.passive):
         return 0.0
     return max(float(np.max(np.abs(closures(m, problem, qk)[1]), initial=0.0)) for qk in q.T)
+
+
+def closure_rate(m: PinocchioModel, problem: Model, q: np.ndarray, v: np.ndarray) -> float:
+    """max |G(q) v| of every ``bilateral`` element at the state (q, v), m/s (0 without any): the
+    rate at which it leaves its constraints (at knot 0; the dynamics keep it 0 at the others)."""
+    G, _ = closures(m, problem, q)
+    return float(np.max(np.abs(G @ v), initial=0.0))
 
 
 def extras(problem: Model, blocks: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:

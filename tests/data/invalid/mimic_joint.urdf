@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- joint 'finger_2' mimics joint 'finger_1', which cto does not support -->
+<!-- joint 'finger_2' mimics 'finger_3', which is not a joint of the file -->
 <robot name="gripper">
   <link name="palm"/>
   <link name="finger_1">
@@ -19,6 +19,6 @@
     <child link="finger_2"/>
     <axis xyz="-1 0 0"/>
     <limit lower="0" upper="0.05" effort="10" velocity="1"/>
-    <mimic joint="finger_1" multiplier="1" offset="0"/>
+    <mimic joint="finger_3" multiplier="1" offset="0"/>
   </joint>
 </robot>

@@ -1,4 +1,4 @@
-# a URDF with a mimic joint (finger_2 mimics finger_1)
+# a URDF whose mimic joint follows a joint it does not have (finger_2 mimics finger_3)
 name: brick
 robot:
   urdf: mimic_joint.urdf
