@@ -23,6 +23,7 @@ from cto.configuration import IDENTITY, interpolate_quaternion, resolve_q, resol
 from cto.errors import CtoError
 from cto.kinds import Context, Kind, check_coordinates
 from cto.passive.base import Element, block_name
+from cto.passive.mimic import follow
 from cto.registry import Registry, not_one_of_message
 from cto.robot import Robot
 from cto.spec.model import PoseSpec, StateSpec, TwistSpec
@@ -103,7 +104,7 @@ class InterpolateParams(GuessParams):
     """Piecewise-linear interpolation through ``states`` (default: initial at 0, final at N).
 
     A coordinate given in no key state keeps its initial value (or 0; a quaternion the
-    identity). A quaternion is interpolated along the shorter arc between the key states that
+    identity), a mimic joint's follower its coupling m q_l + o (:mod:`cto.passive.mimic`). A quaternion is interpolated along the shorter arc between the key states that
     give it (slerp), the base's position like any other coordinate. ``velocity``:
     ``finite_difference`` of the interpolated q (robot.difference / h: the twist that integrates
     one knot into the next, in the base frame), or the interpolated given ``v`` values.
@@ -132,6 +133,7 @@ def interpolate(x: GuessInput, p: InterpolateParams) -> dict[str, np.ndarray]:
         )
         start = np.array([x.initial.q.get(n, i) for n, i in zip(names, IDENTITY)])
         q[joint.rotation_slice] = interpolate_quaternion(points or [(0, start)], knots)
+    q = follow(x.passive, robot, q, {name for _, qs, _ in states for name in qs})  # mimic followers on their leaders
     if p.velocity == "finite_difference":
         v = np.zeros((robot.nv, len(knots)))
         v[:, 1:] = np.column_stack([robot.difference(q[:, k - 1], q[:, k]) for k in knots[1:]]) / x.h

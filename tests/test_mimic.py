@@ -145,6 +145,21 @@ def test_a_boundary_state_that_keeps_the_coupling_is_accepted(tmp_path: Path) ->
     assert [e.name for e in load(path).passive] == ["mimic.follow_z"]
 
 
+def test_the_interpolated_guess_puts_the_follower_on_its_coupling(tmp_path: Path) -> None:
+    """The file names the leader only: the guess's follower row is 2 q_l + 0.1, not 0."""
+    from cto.guess import GuessInput, InterpolateParams, interpolate
+
+    path = tmp_path / "p.yaml"
+    path.write_text(yaml.safe_dump(sliders(0.0, 0.3)))
+    x = load(path)
+    given = GuessInput(x.robot.coordinate_names, x.actuator_names, x.contact_names, x.steps, np.full(x.steps, H),
+                       x.initial, x.final, x.robot, x.passive)
+    q = interpolate(given, InterpolateParams())["q"]
+    index = x.robot.coordinate_index
+    np.testing.assert_allclose(q[index["lead_z"]], np.linspace(0.0, 0.3, STEPS + 1), atol=1e-12)
+    np.testing.assert_allclose(q[index["follow_z"]], MULT * q[index["lead_z"]] + OFFSET, atol=1e-12)
+
+
 # ---------------------------------------------------------------------------------------------
 # the problem-file kind: coupling two joints that the URDF does not
 

@@ -182,6 +182,17 @@ def check_states(elements: Sequence[Element], states: Mapping[str, Any], where: 
                     )
 
 
+def follow(elements: Sequence[Element], robot: Robot, q: np.ndarray, given: set[str]) -> np.ndarray:
+    """``q`` (nq, K), a guess, with each follower that no key state gives (not in ``given``) put
+    on its coupling m q_l + o at every column (a leader that follows another is placed first)."""
+    q = np.array(q, dtype=float)
+    mimics = [e for e in elements if isinstance(e, Mimic) and e.follower not in given]
+    for _ in mimics:  # a chain of n followers settles in n passes (no loop: check_couplings)
+        for e in mimics:
+            q[e.follower_q] = e.coupled(q[e.leader_q])
+    return q
+
+
 def validate(p: MimicParams, ctx: Context, where: Where) -> None:
     check_one_dof_joint(p.joint, ctx.robot, where.key("joint"), "mimic couples")
     check_one_dof_joint(p.leader, ctx.robot, where.key("leader"), "mimic couples")

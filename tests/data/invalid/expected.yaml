@@ -49,6 +49,7 @@ ipopt_unknown_linear_solver.yaml: 'error: ipopt_unknown_linear_solver.yaml: solv
 ipopt_unknown_option.yaml: 'error: ipopt_unknown_option.yaml: solver.ipopt.max_iterations: unknown Ipopt option (did you mean ''max_iter''? see https://coin-or.github.io/Ipopt/OPTIONS.html)'
 limits_off_with_joints.yaml: 'error: limits_off_with_joints.yaml: joint_limits: ''source: off'' enforces no limits; remove ''joints'' and ''override'' or use ''source: urdf'''
 loop_closure_constant_axis.yaml: 'error: loop_closure_constant_axis.yaml: passive[0].axes: the y component of p_a − p_b never changes (it is 0 m): leave ''y'' out (a planar linkage holds its two in-plane axes)'
+mimic_initial_breaks_coupling.yaml: 'error: mimic_initial_breaks_coupling.yaml: initial.q.follow_z: 0.3 breaks the coupling of mimic.follow_z (follow_z = 2 · lead_z + 0.1 = 0.1 with lead_z 0); give 0.1 or leave it out'
 missing_friction.yaml: 'error: missing_friction.yaml: contacts[0].friction: missing key (expected a number)'
 missing_kind.yaml: 'error: missing_kind.yaml: costs[0]: missing key ''kind'''
 missing_name.yaml: 'error: missing_name.yaml: name: missing key (expected a string)'
