@@ -104,10 +104,11 @@ class InterpolateParams(GuessParams):
     """Piecewise-linear interpolation through ``states`` (default: initial at 0, final at N).
 
     A coordinate given in no key state keeps its initial value (or 0; a quaternion the
-    identity), a mimic joint's follower its coupling m q_l + o (:mod:`cto.passive.mimic`). A quaternion is interpolated along the shorter arc between the key states that
-    give it (slerp), the base's position like any other coordinate. ``velocity``:
-    ``finite_difference`` of the interpolated q (robot.difference / h: the twist that integrates
-    one knot into the next, in the base frame), or the interpolated given ``v`` values.
+    identity; a mimic joint's follower its coupling m q_l + o, :mod:`cto.passive.mimic`). A
+    quaternion is interpolated along the shorter arc between the key states that give it (slerp),
+    the base's position like any other coordinate. ``velocity``: ``finite_difference`` of the
+    interpolated q (robot.difference / h: the twist that integrates one knot into the next, in the
+    base frame), or the interpolated given ``v`` values.
     """
 
     states: tuple[KeyState, ...] = ()

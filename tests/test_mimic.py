@@ -175,16 +175,20 @@ def _pendulum(passive: list[dict[str, Any]], tmp_path: Path, urdf: Path = ROBOTS
 
 
 def test_a_problem_entry_couples_two_joints(tmp_path: Path) -> None:
-    (e,) = _pendulum([{"kind": "mimic", "name": "tie", "joint": "elbow", "leader": "shoulder", "multiplier": -1}], tmp_path).passive
+    entry = {"kind": "mimic", "name": "tie", "joint": "elbow", "leader": "shoulder", "multiplier": -1}
+    (e,) = _pendulum([entry], tmp_path).passive
     assert (e.name, e.follower, e.leader, e.multiplier, e.offset) == ("tie", "elbow", "shoulder", -1.0, 0.0)
 
 
 @pytest.mark.parametrize(
     ("entry", "key_path", "message"),
     [
-        ({"joint": "elbow", "leader": "elbow"}, "passive[0].leader", "'elbow' is the follower itself; a joint mimics another joint"),
-        ({"joint": "elbo", "leader": "shoulder"}, "passive[0].joint", "'elbo' is not a joint of double_pendulum (did you mean 'elbow'?"),
-        ({"joint": "elbow", "leader": "shoulder", "offset": float("nan")}, "passive[0].offset", "expected a finite number"),
+        ({"joint": "elbow", "leader": "elbow"}, "passive[0].leader",
+         "'elbow' is the follower itself; a joint mimics another joint"),
+        ({"joint": "elbo", "leader": "shoulder"}, "passive[0].joint",
+         "'elbo' is not a joint of double_pendulum (did you mean 'elbow'?"),
+        ({"joint": "elbow", "leader": "shoulder", "offset": float("nan")}, "passive[0].offset",
+         "expected a finite number"),
     ],
 )
 def test_a_bad_problem_entry_is_refused(entry: dict[str, Any], key_path: str, message: str, tmp_path: Path) -> None:
@@ -198,11 +202,13 @@ def test_a_joint_follows_one_leader_and_leaders_do_not_loop(tmp_path: Path) -> N
         _pendulum([{"kind": "mimic", "name": "again", "joint": "follow_z", "leader": "lead_z"}], tmp_path, SLIDERS)
     assert err.value.key_path == "passive[0]"
     assert err.value.message == "joint 'follow_z' already mimics 'lead_z' (mimic.follow_z); a joint follows one leader"
-    loop = [{"kind": "mimic", "joint": "elbow", "leader": "shoulder"}, {"kind": "mimic", "joint": "shoulder", "leader": "elbow"}]
+    loop = [{"kind": "mimic", "joint": "elbow", "leader": "shoulder"},
+            {"kind": "mimic", "joint": "shoulder", "leader": "elbow"}]
     with pytest.raises(SpecError) as err:
         _pendulum(loop, tmp_path)
     assert err.value.key_path == "passive[0]"
-    assert err.value.message == "mimic joints lead each other in a loop (elbow → shoulder → elbow); one of them must lead"
+    loop_line = "mimic joints lead each other in a loop (elbow → shoulder → elbow); one of them must lead"
+    assert err.value.message == loop_line
 
 
 # ---------------------------------------------------------------------------------------------
@@ -211,7 +217,8 @@ def test_a_joint_follows_one_leader_and_leaders_do_not_loop(tmp_path: Path) -> N
 
 def _package_problem(path: str, floating_base: bool) -> dict[str, Any]:
     return {
-        "name": "erd", "robot": {"urdf": {"package": "example-robot-data", "path": path}, "floating_base": floating_base},
+        "name": "erd",
+        "robot": {"urdf": {"package": "example-robot-data", "path": path}, "floating_base": floating_base},
         "environment": {}, "horizon": {"steps": 4, "time_step": {"kind": "fixed", "h": 0.02}},
         "passive": [{"kind": "urdf_dynamics", "friction": "ignore"}],
     }

@@ -24,7 +24,9 @@ EXAMPLE_ROBOTS = sorted(
 # grippers move on joints and carry no mass. The other mimic joints (panda's, talos's, pr2's,
 # baxter's, tiago_pro's grippers) are couplings (cto.passive.mimic).
 REFUSED = {
-    "alex_psyonic_hands.urdf": "joint 'Left_index_q2': <mimic joint> 'index_q1' is not a joint of the file (did you mean 'Left_index_q1'?",
+    "alex_psyonic_hands.urdf": (
+        "joint 'Left_index_q2': <mimic joint> 'index_q1' is not a joint of the file (did you mean 'Left_index_q1'?"
+    ),
     "romeo.urdf": "link 'LFinger13Link': mass must be > 0 and finite, got 0",
     "romeo_laas_small.urdf": "link 'l_gripper' has no <inertial>; a moving link needs mass > 0",
 }
@@ -185,7 +187,8 @@ def test_a_mimic_joint_that_follows_a_one_dof_joint_of_its_file_passes() -> None
     [
         ('<mimic joint="elbow"/>', "revolute",
          "joint 'hinge': <mimic joint> 'elbow' is not a joint of the file, which has no other joint"),
-        ("<mimic/>", "revolute", "joint 'hinge': <mimic joint> '' is not a joint of the file, which has no other joint"),
+        ("<mimic/>", "revolute",
+         "joint 'hinge': <mimic joint> '' is not a joint of the file, which has no other joint"),
         ('<mimic joint="hinge"/>', "revolute", "joint 'hinge' mimics itself; <mimic joint> names the joint it follows"),
         ('<mimic joint="x" multiplier="nan"/>', "floating",
          "joint 'hinge': a floating joint cannot mimic another; a mimic joint is revolute, continuous or prismatic"),

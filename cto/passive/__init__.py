@@ -1,8 +1,16 @@
 """Passive elements (springs, dampers, tendons, loop closures, mimic couplings, clutches, the URDF's
-dampers), one module per kind;
-importing this package registers them. See :mod:`cto.passive.base` for the equations."""
+dampers), one module per kind; importing this package registers them. See :mod:`cto.passive.base`
+for the equations."""
 
-from cto.passive import clutch, joint_spring, loop_closure, mimic, spring, tendon, urdf_dynamics  # noqa: F401  (registration)
+from cto.passive import (  # noqa: F401  (registration)
+    clutch,
+    joint_spring,
+    loop_closure,
+    mimic,
+    spring,
+    tendon,
+    urdf_dynamics,
+)
 from cto.passive.base import PASSIVE, Element, Forces, NumericAt, PointSpec
 
 __all__ = ["PASSIVE", "Element", "Forces", "NumericAt", "PointSpec"]

@@ -130,7 +130,8 @@ def urdf_elements(robot: Robot) -> tuple[Mimic, ...]:
         if tag is None or j.get("type") == "fixed":
             continue
         multiplier, offset = float(tag.get("multiplier", "1")), float(tag.get("offset", "0"))
-        out.append(mimic(robot, f"mimic.{j.get('name')}", str(j.get("name")), str(tag.get("joint")), multiplier, offset))
+        follower, leader = str(j.get("name")), str(tag.get("joint"))
+        out.append(mimic(robot, f"mimic.{follower}", follower, leader, multiplier, offset))
     return tuple(out)
 
 
@@ -143,7 +144,8 @@ def check_couplings(elements: Sequence[Element], where: Mapping[str, Where]) -> 
     for e in mimics:
         if e.follower in leader:
             raise where[e.name].error(
-                f"joint {e.follower!r} already mimics {leader[e.follower]!r} ({first[e.follower]}); a joint follows one leader"
+                f"joint {e.follower!r} already mimics {leader[e.follower]!r} ({first[e.follower]}); "
+                "a joint follows one leader"
             )
         leader[e.follower], first[e.follower] = e.leader, e.name
     for e in mimics:
@@ -170,14 +172,14 @@ def check_states(elements: Sequence[Element], states: Mapping[str, Any], where: 
                     continue
                 want, got = law(values[e.leader]), values[e.follower]
                 if abs(got - want) > STATE_RTOL * (1 + abs(got)):
-                    sum_ = f" + {offset:g}" if offset else ""
+                    law_text = f"{e.follower} = {e.multiplier:g} · {e.leader}" + (f" + {offset:g}" if offset else "")
                     raise (
                         where.key(which)
                         .key(block)
                         .key(e.follower)
                         .error(
-                            f"{got:g} breaks the coupling of {e.name} ({e.follower} = {e.multiplier:g} · {e.leader}{sum_}"
-                            f" = {want:g} with {e.leader} {values[e.leader]:g}); give {want:g} or leave it out"
+                            f"{got:g} breaks the coupling of {e.name} ({law_text} = {want:g} with {e.leader} "
+                            f"{values[e.leader]:g}); give {want:g} or leave it out"
                         )
                     )
 
