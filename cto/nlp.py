@@ -185,6 +185,14 @@ class Vars:
         return ca.sum2(self.h)
 
 
+# the groups of rows of g that the transcription itself adds, in order (the kinds' rows follow,
+# named by their entries), and those whose physics cto.verify checks independently
+TRANSCRIPTION_ROWS = (
+    "integration", "dynamics", "slack", "complementarity form", "initial gap", "time steps", "closure", "switch products", "boundary",
+)
+VERIFIED_ROWS = frozenset({"integration", "dynamics", "slack", "complementarity form", "initial gap", "closure", "switch products"})
+
+
 @dataclass
 class Nlp:
     """The NLP handed to the solver (scaled variables) and what is needed to read its solution."""
@@ -213,6 +221,28 @@ class Nlp:
     switches: ca.Function | None = None
     build_time: float = 0.0
     sizes: dict[str, int] = field(default_factory=dict)
+    # the rows of g by name (cto.transcription.PHYSICS_ROWS and TASK_ROWS, then each constraint
+    # entry ``constraints[i] <kind>`` and each cost that adds rows ``costs.<name>``), in order
+    row_groups: dict[str, slice] = field(default_factory=dict)
+    _g: ca.Function | None = field(default=None, repr=False)
+
+    def constraint_values(self, x: np.ndarray) -> np.ndarray:
+        """g(x) at the exact parameter (the form's ``exact_at``, else 0), numeric (rows of g)."""
+        if self._g is None:
+            self._g = ca.Function("g", [self.x, self.p], [self.g])
+        p = self.form.exact_at if self.form.exact_at is not None else 0.0
+        return np.array(self._g(x, p)).ravel()
+
+    def task_violations(self, x: np.ndarray) -> dict[str, tuple[float, int]]:
+        """Per group of task rows (time steps, boundary rows, constraint entries, costs' rows):
+        the largest violation of its bounds in the rows' own units, and the row within the group.
+        The physics rows are left out: :mod:`cto.verify` checks them independently."""
+        tasks = {name: rows for name, rows in self.row_groups.items() if name not in VERIFIED_ROWS and rows.stop > rows.start}
+        if not tasks:
+            return {}
+        g = self.constraint_values(x)
+        excess = np.maximum(self.lbg - g, g - self.ubg)
+        return {name: (float(np.max(excess[rows])), int(np.argmax(excess[rows]))) for name, rows in tasks.items()}
 
 
 def set_time_steps(time_steps: ca.Function, x: np.ndarray, h: np.ndarray) -> np.ndarray:

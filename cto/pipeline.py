@@ -24,10 +24,10 @@ from cto.passive.terms import modes as passive_modes
 from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
-from cto.result import Result
+from cto.result import Result, StageStats, WorstRow
 from cto.solve import Building, Built, OnEvent, Solver, extract
 from cto.transcription import transcribe
-from cto.verify import TOLERANCE, verify
+from cto.verify import TOLERANCE, WORST_ROWS, verify_rows
 
 
 @dataclass
@@ -75,14 +75,21 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     else:
         refined = solve_refined(problem, nlp, on_event)
         nlp, solver, x, stages, log = refined.nlp, refined.solver, refined.x, refined.stages, refined.log
-    result = extract(problem, nlp, x, stages, status="pending")
+    result = _checked(problem, nlp, x, stages, len(stages) - 1)
+    # the last stage's end point is the plan unless it fails its checks and another exact
+    # stage's end point (a failed active-set attempt beside its relaxed fallback) passes more
+    for index, other_x in reversed(_exact_iterates(nlp, stages, solver.iterates)[:-1]):
+        if STATUS_RANK[result.status] == STATUS_RANK["solved"]:
+            break
+        other = _checked(problem, nlp, other_x, stages, index)
+        if STATUS_RANK[other.status] > STATUS_RANK[result.status]:
+            result = other
     guess = nlp.layout.unpack(x0)
     result.extras |= {
         "com": problem.robot.centre_of_mass(result.q),
         "guess_com": problem.robot.centre_of_mass(guess["q"]),
         "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(x0)).ravel())]),
     }
-    check_physics(problem, nlp, x, result)
     modes = timeline(result, passive=passive_modes(problem, result))
     base = _advancing_joint(problem)
     if base is not None and len(problem.contacts) > 1:
@@ -91,14 +98,42 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
     return Plan(problem, nlp, result, modes, log, solver.options)
 
 
+# better first: a plan that physics accepts, then one that only the verdict refutes, then the rest
+STATUS_RANK = {"solved": 3, "solved_unphysical": 2, "inaccurate": 1, "not_converged": 0}
+
+
+def _exact_iterates(nlp: Nlp, stages: list[StageStats], iterates: list[np.ndarray]) -> list[tuple[int, np.ndarray]]:
+    """(index in ``stages``, end point) of the runs of the last level (``iterates``, one per
+    stage of that level, at the end of ``stages``) that ran at the form's exact parameter: only
+    there can complementarity hold exactly (a relaxed stage's products are up to ε)."""
+    offset = len(stages) - len(iterates)
+    exact = nlp.form.exact_at
+    return [(offset + j, x) for j, x in enumerate(iterates) if exact is not None and stages[offset + j].parameter == exact]
+
+
+def _checked(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats], index: int) -> Result:
+    """The result of end point ``x`` of stage ``index``, with its physics checked."""
+    result = extract(problem, nlp, x, stages, status="pending")
+    result.plan_stage = index
+    check_physics(problem, nlp, x, result)
+    return result
+
+
 def _advancing_joint(problem: Problem) -> str | None:
     """The coordinate a ``stride`` constraint advances: the problem is locomotion along it."""
     return next((p.joint for _, p in problem.constraints if isinstance(p, StrideParams) and p.joint), None)
 
 
 def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, result: Result) -> None:
-    """Fill in the residuals, the energy audit, the physical verdict and the status of ``result``."""
-    result.residuals = verify(problem, result, bounds_violation(nlp, x))
+    """Fill in the residuals (with the worst named rows), the energy audit, the physical verdict
+    and the status of ``result``."""
+    bounds = bounds_rows(problem, nlp, x)
+    tasks = [WorstRow("constraints", name, value, step) for name, (value, step) in nlp.task_violations(x).items()]
+    residuals, rows = verify_rows(problem, result, max((r.value for r in bounds), default=0.0))
+    residuals.constraints = max((r.value for r in tasks), default=0.0)
+    result.residuals = residuals
+    result.worst_rows = [r.as_dict() for r in sorted(rows + bounds + tasks, key=lambda r: -r.value)[:WORST_ROWS]]
+    result.saturated = saturated(problem, result)
     books = audit(problem, result)
     result.energy = books.as_dict()
     ratios = replay_ratios(problem, result) if problem.integrator.replayable else None
@@ -112,12 +147,43 @@ def bounds_violation(nlp: Nlp, x: np.ndarray) -> float:
     return float(np.max(excess, initial=0.0))
 
 
+def bounds_rows(problem: Problem, nlp: Nlp, x: np.ndarray) -> list[WorstRow]:
+    """The worst bound violation (physical units) of each block of variables: ``u[x]`` (a row
+    named by its joint, actuator or contact) at its column (knot or interval)."""
+    excess = np.maximum(nlp.lbx - x, x - nlp.ubx) * nlp.layout.scales()
+    names = {"q": problem.robot.coordinate_names, "v": problem.robot.velocity_names, "u": problem.actuator_names}
+    out = []
+    for b in nlp.layout.blocks.values():
+        part = excess[b.slice]
+        if not part.size:
+            continue
+        i = int(np.argmax(part))
+        row, col = i % b.rows, i // b.rows  # blocks are stored column after column
+        labels = names.get(b.name, problem.contact_names if b.rows == len(problem.contacts) else [])
+        label = labels[row] if row < len(labels) else str(row)
+        out.append(WorstRow("bounds", f"{b.name}[{label}]", max(float(part[i]), 0.0), col))
+    return out
+
+
+def saturated(problem: Problem, result: Result) -> list[str]:
+    """The actuators whose input reaches its effort limit (to 0.1 %) in some interval."""
+    return [
+        f"u[{a.joint}] (effort {a.effort:g})"
+        for a, u in zip(problem.actuators, result.u)
+        if u.size and np.max(np.abs(u)) >= (1 - 1e-3) * a.effort
+    ]
+
+
 def status(result: Result) -> str:
-    """``solved`` only if Ipopt converged on the last stage, every residual is ≤ TOLERANCE and
-    every physical check holds (:mod:`cto.physical`); ``solved_unphysical`` if only the last fails."""
-    if not result.stages or not result.stages[-1].success:
-        return "not_converged"
+    """The plan is judged, not the solver: ``solved`` if every residual is ≤ TOLERANCE and every
+    physical check holds (:mod:`cto.physical`), ``solved_unphysical`` if only a physical check
+    fails, whatever Ipopt said of the stage that produced it (an exact stage ending in
+    Error_In_Step_Computation at a point that satisfies every row is a plan). Residuals beyond
+    TOLERANCE: ``inaccurate`` if Ipopt converged on that stage, else ``not_converged``."""
+    stage = result.plan_stats
     assert result.residuals is not None
+    if stage is None:
+        return "not_converged"
     if result.residuals.worst() > TOLERANCE:
-        return "inaccurate"
+        return "inaccurate" if stage.success else "not_converged"
     return "solved" if all(c["ok"] for c in result.physical) else "solved_unphysical"

@@ -9,6 +9,7 @@ from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
+from cto.diagnosis import failure, next_steps, stage_line, worst_rows
 from cto.modes import Timeline
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
 from cto.result import EnergyAudit, Result
@@ -69,6 +70,8 @@ def problem_summary(problem: Problem, nlp: Nlp) -> Table:
 def result_summary(result: Result) -> Group:
     head = Table(title=f"result {result.problem}", show_header=False, title_justify="left")
     head.add_row("status", Text(result.status, style=STATUS_STYLE.get(result.status, "bold")))
+    if result.plan_stats is not None:
+        head.add_row("plan", plan_line(result))
     head.add_row("objective", f"{result.objective:.6g}")
     for name, value in result.costs.items():
         head.add_row(f"  {name}", f"{value:.6g}")
@@ -100,10 +103,20 @@ def result_summary(result: Result) -> Group:
             ("min G (gaps, cone, slack)", r.min_gap, r.min_gap < -TOLERANCE),
             ("min H (forces, γ)", r.min_force, r.min_force < -TOLERANCE),
             ("bounds violation", r.bounds, r.bounds > TOLERANCE),
+            ("constraint rows violation", r.constraints, r.constraints > TOLERANCE),
         ):
             limit = f"≥ {-TOLERANCE:.0e}" if name.startswith("min") else f"≤ {TOLERANCE:.0e}"
             res.add_row(name, Text(f"{value:.2e}", style="red" if bad else "green"), limit)
         parts.append(res)
+    found = failure(result)
+    if found is not None:
+        d = Table(show_header=False, title="why it failed, and what to try", title_justify="left")
+        d.add_row("failed stage", f"{stage_line(result)}: Ipopt {found.ipopt}")
+        for i, line in enumerate(worst_rows(result)):
+            d.add_row("worst rows" if i == 0 else "", Text(line, style="red"))
+        for i, line in enumerate(next_steps(found)):
+            d.add_row("next steps" if i == 0 else "", line)
+        parts.append(d)
     if result.energy:
         e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE + ΔE_elastic = work − damping − step dissipation + discretisation", title_justify="left")
         for name in (f.name for f in fields(EnergyAudit)):
@@ -126,6 +139,16 @@ def result_summary(result: Result) -> Group:
             v.add_row(c["name"], Text(f"{c['value']:.3g}{unit}", style="green" if c["ok"] else "red"), f"≤ {c['limit']:.3g}{unit}")
         parts.append(v)
     return Group(*(fit(p) for p in parts))
+
+
+def plan_line(result: Result) -> str:
+    """Which stage produced the plan and what Ipopt said of it, one line."""
+    stage = result.plan_stats
+    assert stage is not None and result.residuals is not None
+    where = f"from {stage_line(result)}"
+    if result.status in ("solved", "solved_unphysical") and not stage.success:
+        return f"{where}: residuals hold although Ipopt stopped with {stage.status}"
+    return f"{where}: Ipopt {stage.status}"
 
 
 def timeline_summary(tl: Timeline) -> Table:

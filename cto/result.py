@@ -70,6 +70,8 @@ class Residuals:
     dynamics: max |eq. (7)| (position rows in m, momentum rows in N s). complementarity:
     max_i |G_i H_i|, and the clutches' switch products max_k |l(q_k) Δc_k| (m or rad). min_gap / min_force: smallest G and H (negative means violated).
     bounds: largest violation of a variable bound (inputs, γ, time steps, boundary states).
+    constraints: largest violation of a task row of the NLP (the constraint entries, boundary
+    rows, time-step rows, costs' rows) in the row's own units; 0 in files written before it.
     """
 
     dynamics: float
@@ -77,9 +79,27 @@ class Residuals:
     min_gap: float
     min_force: float
     bounds: float
+    constraints: float = 0.0
 
     def worst(self) -> float:
-        return max(self.dynamics, self.complementarity, -self.min_gap, -self.min_force, self.bounds)
+        return max(self.dynamics, self.complementarity, -self.min_gap, -self.min_force, self.bounds, self.constraints)
+
+
+@dataclass(frozen=True)
+class WorstRow:
+    """One named row among the worst of a result: ``kind`` the residual it counts in
+    (``dynamics``, ``complementarity``, ``min_gap``, ``min_force``, ``bounds``, ``constraints``),
+    ``name`` the row (``momentum x``, ``bottom_left normal (gap)``, ``u[x]``, ``constraints[0] waypoint``),
+    ``step`` the interval or knot (None when the row has none), ``value`` its violation (> 0 is bad
+    beyond TOLERANCE; min_gap and min_force as the negative minimum's magnitude)."""
+
+    kind: str
+    name: str
+    value: float
+    step: int | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
 
 
 @dataclass
@@ -128,6 +148,13 @@ class Result:
     slip_velocity: np.ndarray = field(default_factory=lambda: np.zeros(0))
     velocity_names: list[str] = field(default_factory=list)
     floating_base: bool = False
+    # the index in ``stages`` of the stage whose iterate is this trajectory (None: the last, as in
+    # files written before it was stored)
+    plan_stage: int | None = None
+    # the worst named rows of the physics check and the task rows (WorstRow.as_dict each), worst first
+    worst_rows: list[dict[str, Any]] = field(default_factory=list)
+    # the actuators at their effort limit in some interval, ``u[x] (20 N)`` each
+    saturated: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         if not self.velocity_names:
@@ -145,6 +172,18 @@ class Result:
     @property
     def h(self) -> np.ndarray:
         return np.diff(self.t)
+
+    @property
+    def plan_stats(self) -> StageStats | None:
+        """The stage whose iterate is this trajectory (None without stages)."""
+        if not self.stages:
+            return None
+        return self.stages[-1 if self.plan_stage is None else self.plan_stage]
+
+    @property
+    def plan_stage_number(self) -> int:
+        """The 1-based number of :attr:`plan_stats` in the schedule table."""
+        return len(self.stages) if self.plan_stage is None else self.plan_stage + 1
 
     @property
     def iterations(self) -> int:

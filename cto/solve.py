@@ -155,6 +155,9 @@ class Solver:
         self._limit: int | None = None  # iterations of the current stage before it is stopped
         self._trace: list[float] = []
         self._lbg, self._ubg = nlp.lbg, nlp.ubg  # the bounds on g of the stage being solved
+        # the end point of every run of the last ``solve``, one per StageStats it returned (a
+        # failed active-set attempt included): the pipeline may take an earlier exact one as the plan
+        self.iterates: list[np.ndarray] = []
         problem = {"x": nlp.x, "p": nlp.p, "f": nlp.f, "g": nlp.g}
         self._callback = _Progress(nlp, self._report)
         common: dict[str, Any] = {
@@ -178,7 +181,8 @@ class Solver:
     def solve(
         self, schedule: tuple[float, ...], x0: np.ndarray, warm: bool = False
     ) -> tuple[np.ndarray, list[StageStats], list[dict[str, float]]]:
-        """Run the schedule from ``x0``; returns the last iterate, stage stats and per-iteration log.
+        """Run the schedule from ``x0``; returns the last iterate, stage stats and per-iteration log
+        (every run's end point is kept in :attr:`iterates`).
 
         The stage at the form's ``exact_at`` parameter (ε = 0 for ``relaxed``) is first tried
         with the active set of the previous stage fixed: each pair's smaller side is bounded to
@@ -196,6 +200,7 @@ class Solver:
         start = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
         stages: list[StageStats] = []
         log: list[dict[str, float]] = []
+        self.iterates = []
         for i, p in enumerate(schedule):
             self._emit(StageStarted(i, len(schedule), p))
             lbg, ubg = self._stage_bounds(p)
@@ -204,10 +209,12 @@ class Solver:
                 end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, warm, ACTIVE_SET_MAX_ITER)
                 if not stage.success or stage.complementarity > 1e-9:
                     stages.append(stage)
+                    self.iterates.append(end.x)
                     end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, warm)
             else:
                 end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, warm)
             stages.append(stage)
+            self.iterates.append(end.x)
             start = end
             self._emit(StageFinished(i, stage))
         return start.x, stages, log

@@ -26,11 +26,12 @@ import casadi as ca
 import numpy as np
 
 from cto.configuration import rotations
+from cto.constraints.base import CONSTRAINTS
 from cto.contacts.base import ContactFrame
 from cto.contacts.conditions import NormalStep
 from cto.errors import CtoError, SpecError
 from cto.friction import Pair
-from cto.nlp import Layout, Nlp, Vars, set_time_steps
+from cto.nlp import TRANSCRIPTION_ROWS, Layout, Nlp, Vars, set_time_steps
 from cto.passive import symbolic as passive
 from cto.problem import Problem
 from cto.robot import Robot
@@ -39,6 +40,17 @@ from cto.symbolic import Kinematics, integrate, rnea
 from cto.symbolic.configuration import coordinate_residuals
 
 T = TypeVar("T")
+
+
+def _row_groups(names: list[str], sizes: list[int]) -> dict[str, slice]:
+    """Named slices of g, one per group of rows (``names`` in the order of ``sizes``)."""
+    starts = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    return {name: slice(int(a), int(b)) for name, a, b in zip(names, starts[:-1], starts[1:], strict=True)}
+
+
+def _kind_name(kind: object) -> str:
+    """The registered name of a constraint kind (its ``kind:`` in the file)."""
+    return next((name for name in CONSTRAINTS if CONSTRAINTS.get(name) is kind), "constraint")
 
 
 def transcribe(problem: Problem) -> Nlp:
@@ -121,6 +133,11 @@ def transcribe(problem: Problem) -> Nlp:
     g = ca.vertcat(*[r[0] for r in rows])
     first_form_row = sum(r[0].shape[0] for r in rows[:3])
     first_switch_row = sum(r[0].shape[0] for r in rows[:7])
+    row_groups = _row_groups(
+        [*TRANSCRIPTION_ROWS, *(f"constraints[{i}] {_kind_name(kind)}" for i, (kind, _) in enumerate(problem.constraints)),
+         *(f"costs.{c.name}" for c, b in zip(problem.costs, built) if b.rows is not None)],
+        [r[0].shape[0] for r in rows],
+    )
     lbg = np.concatenate([np.broadcast_to(r[1], r[0].shape[0]) for r in rows])
     ubg = np.concatenate([np.broadcast_to(r[2], r[0].shape[0]) for r in rows])
     objective = ca.sum1(ca.vertcat(*cost_terms)) + comp.objective if cost_terms else comp.objective
@@ -154,6 +171,7 @@ def transcribe(problem: Problem) -> Nlp:
         switches=ca.Function("switches", [w], [switch_change]),
         pair_index=np.column_stack([_variable_index(ca.vec(alpha), w), _variable_index(ca.vec(H), w)]),
         cost_names=[c.name for c in problem.costs],
+        row_groups=row_groups,
     )
     nlp.sizes = {
         "variables": layout.size,

@@ -18,7 +18,7 @@ import pinocchio as pin
 from cto.contacts.conditions import NormalStep
 from cto.model import Model
 from cto.passive.terms import PassiveInterval, closure_residual, interval_terms, switch_residual
-from cto.result import RESIDUAL_TOLERANCE, Residuals, Result
+from cto.result import RESIDUAL_TOLERANCE, Residuals, Result, WorstRow
 
 TOLERANCE = RESIDUAL_TOLERANCE
 
@@ -163,11 +163,42 @@ def contact_variables(problem: Model, result: Result, i: int) -> dict[str, np.nd
     return out
 
 
+class _Worst:
+    """The worst value of each named row seen so far."""
+
+    def __init__(self) -> None:
+        self.rows: dict[tuple[str, str], WorstRow] = {}
+
+    def see(self, kind: str, name: str, values: np.ndarray | float, first_step: int | None = None) -> None:
+        """``values``: a row's violation (scalar, or over steps counted from ``first_step``)."""
+        a = np.atleast_1d(np.asarray(values, dtype=float))
+        if not a.size:
+            return
+        j = int(np.argmax(a))
+        step = None if first_step is None else first_step + j
+        old = self.rows.get((kind, name))
+        if old is None or a[j] > old.value:
+            self.rows[(kind, name)] = WorstRow(kind, name, float(a[j]), step)
+
+    def worst(self, count: int) -> list[WorstRow]:
+        return sorted(self.rows.values(), key=lambda r: -r.value)[:count]
+
+
+WORST_ROWS = 8  # the named rows a result keeps, worst first
+
+
 def verify(problem: Model, result: Result, bounds_violation: float) -> Residuals:
+    """The residuals of :func:`verify_rows`."""
+    return verify_rows(problem, result, bounds_violation)[0]
+
+
+def verify_rows(problem: Model, result: Result, bounds_violation: float) -> tuple[Residuals, list[WorstRow]]:
     """Residuals of eq. (7) and of every complementarity pair; ``bounds_violation`` is passed through.
     The position rows are q_k ⊖ q_{k−1} − Δ (nv,: m or rad, a quaternion's error as a rotation
     angle), the momentum rows as the transcription's; the length of every quaternion must be 1
-    (counted with the position rows)."""
+    (counted with the position rows). With them the worst named rows (:data:`WORST_ROWS`):
+    ``momentum <velocity>`` and ``position <velocity>`` per interval, ``<contact> normal (<pair>)``
+    and ``<contact> friction (<pair>)`` per contact, ``limit <joint> lower/upper``."""
     m = PinocchioModel(problem)
     robot = problem.robot
     N, nc = result.N, len(problem.contacts)
@@ -176,6 +207,7 @@ def verify(problem: Model, result: Result, bounds_violation: float) -> Residuals
     gap = np.zeros((nc, N))
     slip = np.zeros((nc, problem.friction.dimension, N))
     worst_dyn = 0.0
+    rows = _Worst()
     passive_pairs: list[tuple[float, float]] = []
     for k in range(1, N + 1):
         iv = interval(m, result, k)
@@ -189,29 +221,55 @@ def verify(problem: Model, result: Result, bounds_violation: float) -> Residuals
         momentum = h[k - 1] * (tau - B @ result.u[:, k - 1] - tau_c - iv.limits - tau_p)
         position = robot.difference(result.q[:, k - 1], result.q[:, k]) - iv.delta  # q_k ⊖ q_{k−1} − Δ (nv,)
         worst_dyn = max(worst_dyn, float(np.max(np.abs(momentum))), float(np.max(np.abs(position))))
-    worst_dyn = max(worst_dyn, closure_residual(m, problem, result.q))  # loops closed at every knot
+        for name, mom, pos in zip(robot.velocity_names, np.abs(momentum), np.abs(position)):
+            rows.see("dynamics", f"momentum {name}", mom, k)
+            rows.see("dynamics", f"position {name}", pos, k)
+    closure = closure_residual(m, problem, result.q)  # loops closed at every knot
+    rows.see("dynamics", "loop closure", closure)
+    worst_dyn = max(worst_dyn, closure)
     for j in robot.joints:  # every configuration is one: unit quaternions
         if j.rotation_slice is not None:
-            norm = np.linalg.norm(result.q[j.rotation_slice], axis=0)
-            worst_dyn = max(worst_dyn, float(np.max(np.abs(norm - 1.0))))
+            norm = np.abs(np.linalg.norm(result.q[j.rotation_slice], axis=0) - 1.0)
+            rows.see("dynamics", f"quaternion length {j.name}", norm, 0)
+            worst_dyn = max(worst_dyn, float(np.max(norm)))
     m.at(result.q[:, 0])
     phi0 = np.array([m.contact(i).phi for i in range(nc)])
+    for c, p0 in zip(problem.contacts, phi0):
+        rows.see("min_gap", f"{c.spec.name} initial gap", -p0, 0)
 
     pairs: list[tuple[np.ndarray, np.ndarray]] = []
     for i, c in enumerate(problem.contacts):
-        pairs += problem.friction.numeric_pairs(slip[i], contact_variables(problem, result, i), c.spec.friction, gap[i])
+        for pair in problem.friction.pairs(list(slip[i]), contact_variables(problem, result, i), c.spec.friction, gap[i]):
+            side = "normal" if pair.units[0] == "distance" else "friction"
+            _see_pair(rows, f"{c.spec.name} {side} ({pair.label})", pair.G, pair.H, 1)
+            pairs.append((pair.G, pair.H))
     for i, lim in enumerate(problem.limits):
         qj = result.q[robot.coordinate_index[lim.joint], 1:]
-        pairs += [(qj - lim.lower, result.limit_lower[i]), (lim.upper - qj, result.limit_upper[i])]
+        for side, G, H in (("lower", qj - lim.lower, result.limit_lower[i]), ("upper", lim.upper - qj, result.limit_upper[i])):
+            _see_pair(rows, f"limit {lim.joint} {side}", G, H, 1)
+            pairs.append((G, H))
+    for g, hh in passive_pairs:
+        _see_pair(rows, "passive element", np.array([g]), np.array([hh]), None)
     pairs += [(np.array([g]), np.array([hh])) for g, hh in passive_pairs]
     G = np.concatenate([g for g, _ in pairs]) if pairs else np.zeros(0)
     H = np.concatenate([hh for _, hh in pairs]) if pairs else np.zeros(0)
     min_gap = float(min(np.min(G, initial=np.inf), np.min(phi0, initial=np.inf)))
-    return Residuals(
+    switching = switch_residual(m, problem, result)
+    rows.see("complementarity", "clutch switch products", switching)
+    residuals = Residuals(
         dynamics=worst_dyn,
         # a clutch's switch products l(q_k) Δc_k (seed eq. 42) are complementarity conditions too
-        complementarity=max(float(np.max(np.abs(G * H), initial=0.0)), switch_residual(m, problem, result)),
+        complementarity=max(float(np.max(np.abs(G * H), initial=0.0)), switching),
         min_gap=min_gap if np.isfinite(min_gap) else 0.0,
         min_force=float(np.min(H, initial=0.0)),
         bounds=bounds_violation,
     )
+    return residuals, rows.worst(WORST_ROWS)
+
+
+def _see_pair(rows: _Worst, name: str, G: np.ndarray, H: np.ndarray, first_step: int | None) -> None:
+    """A pair's |G H| and its sides' signs (violated when negative) over the steps."""
+    G, H = np.asarray(G, dtype=float), np.asarray(H, dtype=float)
+    rows.see("complementarity", name, np.abs(G * H), first_step)
+    rows.see("min_gap", name, -G, first_step)
+    rows.see("min_force", name, -H, first_step)
