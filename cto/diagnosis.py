@@ -23,7 +23,9 @@ class Failure:
     """The facts of a failed result that the rules read. ``stage``: 1-based number of the stage
     that produced the plan, of ``stages``; ``parameter``: its ε; ``schedule``: every stage's ε,
     once each, in order; ``previous_ok``: the stage before it (at another ε) converged;
-    ``saturated``: the actuators at their effort limit in some interval (``u[x] (effort 20)``)."""
+    ``saturated``: the actuators at their effort limit in some interval (``u[x] (effort 20)``);
+    ``first_failed``, ``first_ipopt``, ``first_parameter``: the first stage that Ipopt did not
+    solve (1-based; 0 and "" when every stage converged), what Ipopt said and its ε."""
 
     status: str
     ipopt: str
@@ -35,15 +37,23 @@ class Failure:
     previous_ok: bool
     schedule: tuple[float, ...]
     saturated: tuple[str, ...]
+    first_failed: int = 0
+    first_ipopt: str = ""
+    first_parameter: float = 0.0
 
     @property
     def exact(self) -> bool:
         return self.parameter == 0.0
 
+    def said(self, *statuses: str) -> bool:
+        """Ipopt said one of ``statuses`` of the plan's stage or of the first failed one."""
+        return self.ipopt in statuses or self.first_ipopt in statuses
+
     def fields(self) -> dict[str, str]:
         """The placeholders of the advice templates."""
+        at = self.first_parameter if self.first_failed else self.parameter
         return {
-            "schedule": _schedule(_with_intermediate(self.schedule, self.schedule.index(self.parameter))),
+            "schedule": _schedule(_with_intermediate(self.schedule, self.schedule.index(at))),
             "smaller": _schedule(_smaller_last(self.schedule)),
             "saturated": ", ".join(self.saturated) or "none",
             "ending": _schedule((*self.schedule, 0.0)),
@@ -71,7 +81,7 @@ EXAMPLE_FIELDS = {
 RULES: tuple[Rule, ...] = (
     Rule(
         "infeasible in a relaxed stage",
-        lambda f: f.ipopt == "Infeasible_Problem_Detected" and not f.exact,
+        lambda f: f.first_ipopt == "Infeasible_Problem_Detected" and f.first_parameter != 0.0,
         (
             "the boundary states (initial, final) may contradict each other or the horizon",
             "or the actuators are too weak: raise their effort (at their limit: {saturated})",
@@ -79,7 +89,7 @@ RULES: tuple[Rule, ...] = (
     ),
     Rule(
         "iteration cap",
-        lambda f: f.ipopt in ITERATION_CAPS,
+        lambda f: f.said(*ITERATION_CAPS),
         (
             "raise solver.ipopt.max_iter (default 3000)",
             "or add an intermediate ε stage: complementarity: {{schedule: {schedule}}}",
@@ -87,7 +97,7 @@ RULES: tuple[Rule, ...] = (
     ),
     Rule(
         "exact stage failed after a converged relaxed one",
-        lambda f: f.exact and not f.first and f.previous_ok and f.ipopt not in ITERATION_CAPS,
+        lambda f: f.exact and not f.first and f.previous_ok and not f.said(*ITERATION_CAPS),
         (
             "end the schedule with a smaller ε before 0: complementarity: {{schedule: {smaller}}}",
             "or try dynamics: {{contact_condition: position}}",
@@ -95,7 +105,7 @@ RULES: tuple[Rule, ...] = (
     ),
     Rule(
         "restoration failed",
-        lambda f: f.ipopt == "Restoration_Failed",
+        lambda f: f.said("Restoration_Failed"),
         (
             "start from a better initial guess, e.g. a coarser solve (fewer horizon.steps):",
             "initial_guess: {{kind: result, file: coarse.mcap}}",
@@ -116,6 +126,8 @@ def failure(result: Result) -> Failure | None:
         return None
     n = result.plan_stage_number
     earlier = [s for s in result.stages[: n - 1] if s.parameter != stage.parameter]
+    failed = next((i for i, s in enumerate(result.stages) if not s.success), None)
+    first = result.stages[failed] if failed is not None else None
     return Failure(
         status=result.status,
         ipopt=stage.status,
@@ -127,6 +139,9 @@ def failure(result: Result) -> Failure | None:
         previous_ok=bool(earlier) and earlier[-1].success,
         schedule=tuple(dict.fromkeys(s.parameter for s in result.stages)),
         saturated=tuple(result.saturated),
+        first_failed=0 if failed is None else failed + 1,
+        first_ipopt="" if first is None else first.status,
+        first_parameter=0.0 if first is None else first.parameter,
     )
 
 

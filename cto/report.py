@@ -71,7 +71,7 @@ def result_summary(result: Result) -> Group:
     head = Table(title=f"result {result.problem}", show_header=False, title_justify="left")
     head.add_row("status", Text(result.status, style=STATUS_STYLE.get(result.status, "bold")))
     if result.plan_stats is not None:
-        head.add_row("plan", plan_line(result))
+        head.add_row("plan", Text(plan_line(result)))
     head.add_row("objective", f"{result.objective:.6g}")
     for name, value in result.costs.items():
         head.add_row(f"  {name}", f"{value:.6g}")
@@ -111,11 +111,14 @@ def result_summary(result: Result) -> Group:
     found = failure(result)
     if found is not None:
         d = Table(show_header=False, title="why it failed, and what to try", title_justify="left")
-        d.add_row("failed stage", f"{stage_line(result)}: Ipopt {found.ipopt}")
+        if found.first_failed and found.first_failed != found.stage:
+            first = result.stages[found.first_failed - 1]
+            d.add_row("first failure", f"stage {found.first_failed}/{found.stages} ({first.method}, ε = {first.parameter:g}): Ipopt {first.status}")
+        d.add_row("failed stage", Text(f"{stage_line(result)}: Ipopt {found.ipopt}"))
         for i, line in enumerate(worst_rows(result)):
             d.add_row("worst rows" if i == 0 else "", Text(line, style="red"))
         for i, line in enumerate(next_steps(found)):
-            d.add_row("next steps" if i == 0 else "", line)
+            d.add_row("next steps" if i == 0 else "", Text(line))  # Text: u[x] is no markup
         parts.append(d)
     if result.energy:
         e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE + ΔE_elastic = work − damping − step dissipation + discretisation", title_justify="left")
