@@ -107,8 +107,8 @@ RULES: tuple[Rule, ...] = (
         "restoration failed",
         lambda f: f.said("Restoration_Failed"),
         (
-            "start from a better initial guess, e.g. a coarser solve (fewer horizon.steps):",
-            "initial_guess: {{kind: result, file: coarse.mcap}}",
+            "start from a better initial guess, e.g. a coarser solve (fewer horizon.steps)",
+            "as initial_guess: {{kind: result, file: coarse.mcap}}",
         ),
     ),
     Rule(
