@@ -141,12 +141,6 @@ def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, result: Result) -> 
     result.status = status(result)
 
 
-def bounds_violation(nlp: Nlp, x: np.ndarray) -> float:
-    """Largest violation of a variable bound, in physical units."""
-    excess = np.maximum(nlp.lbx - x, x - nlp.ubx) * nlp.layout.scales()
-    return float(np.max(excess, initial=0.0))
-
-
 def bounds_rows(problem: Problem, nlp: Nlp, x: np.ndarray) -> list[WorstRow]:
     """The worst bound violation (physical units) of each block of variables: ``u[x]`` (a row
     named by its joint, actuator or contact) at its column (knot or interval)."""
