@@ -36,9 +36,14 @@ class Context:
 
 @dataclass(frozen=True)
 class Kind(Generic[B]):
+    """``example(ctx)``: a valid entry of the kind (a mapping without ``kind``) on the problem
+    of ``ctx``, or None where the kind has none there; the contract tests build every
+    registered kind from it (tests/test_kind_contract.py)."""
+
     params: type
     build: B
     validate: Callable[[Any, Context, Where], None] | None = None
+    example: Callable[[Context], dict[str, Any] | None] | None = None
 
 
 def parse_kind(registry: Registry[Kind[B]], raw: Raw, ctx: Context) -> tuple[Kind[B], Any]:

@@ -271,7 +271,7 @@ def test_com_velocity(walker: Robot) -> None:
 
 def test_cost_of_transport_by_hand(walker: Robot) -> None:
     """With p = max(q̇u, 0), n = max(−q̇u, 0): the split rows vanish and the value is
-    Σ_k h_k Σ_i |q̇_ki u_ki| / (m g d), worked out here in plain loops."""
+    Σ_k h_k Σ_i |q̇_ki u_ki| / (m g d₊), d₊ = d for d ≥ 1 mm, worked out here in plain loops."""
     traj = Trajectory(walker)
     q, v, u, h = (traj.values[k] for k in ("q", "v", "u", "h"))
     q[0, -1] = q[0, 0] + 0.4  # d = 0.4 m
@@ -287,12 +287,44 @@ def test_cost_of_transport_by_hand(walker: Robot) -> None:
             power[i, k - 1] = v[walker.joint_index[name], k] * u[i, k - 1]
             work += h[0, k - 1] * abs(power[i, k - 1])
     split = {"q": q, POS: np.maximum(power, 0.0), NEG: np.maximum(-power, 0.0)}
-    expected = 2.0 * work / (14.4 * 9.81 * 0.4)
+    expected = 2.0 * work / (14.4 * 9.81 * _positive(0.4))
     assert traj.evaluate(value, split)[0] == pytest.approx(expected, rel=1e-12)
     np.testing.assert_allclose(traj.evaluate(rows.g, split), 0.0, atol=1e-12)
     assert rows.g.shape[0] == len(ACTUATED) * N and np.all(rows.lbg == 0) and np.all(rows.ubg == 0)
     off = {**split, POS: split[POS] + 1.0}
     assert np.all(traj.evaluate(rows.g, off) > 0)
+
+
+def _positive(d: float) -> float:
+    """d₊ = d for d ≥ δ = 1 mm, δ² / (2δ − d) below: the cost of transport's distance."""
+    return d if d >= 1e-3 else 1e-6 / (2e-3 - d)
+
+
+def test_cost_of_transport_is_finite_standing_still(walker: Robot) -> None:
+    """d = 0 (a guess that does not move): value and gradient finite, the work over m g δ/2;
+    the continuation meets d at δ = 1 mm with slope 1 (finite differences across it)."""
+    traj = Trajectory(walker)
+    q = traj.values["q"]
+    term = build(COSTS, "cost_of_transport", {}, traj)
+    w = traj.vars.layout.symbols
+    value = ca.Function("v", [w], [term.value])
+    work = {POS: np.ones((len(ACTUATED), N)), NEG: np.zeros((len(ACTUATED), N))}
+    at_d = lambda d: float(value(traj.vars.layout.pack({**traj.values, **work, "q": _advanced(q, d)})))
+    grad = traj.evaluate(ca.gradient(term.value, w), {**work, "q": _advanced(q, 0.0)})
+    assert np.all(np.isfinite(grad)) and at_d(0.0) > 0 and np.isfinite(at_d(0.0))
+    assert at_d(0.0) == pytest.approx(at_d(0.4) * 0.4 / 5e-4, rel=1e-12)  # same work over d₊(0) = δ/2
+    assert at_d(-0.1) > at_d(0.0)  # backwards costs more
+    e = 1e-7
+    for d in (1e-3 - 1e-5, 1e-3 + 1e-5):  # the slope on each side of δ is the plain −value/d
+        slope = (at_d(d + e) - at_d(d - e)) / (2 * e)
+        assert slope == pytest.approx(-at_d(1e-3) / 1e-3, rel=3e-2)
+
+
+def _advanced(q: np.ndarray, d: float) -> np.ndarray:
+    """``q`` with base_x at knot N set d ahead of knot 0."""
+    out = q.copy()
+    out[0, -1] = out[0, 0] + d
+    return out
 
 
 def test_cost_of_transport_counts_named_joints(walker: Robot) -> None:
@@ -302,7 +334,7 @@ def test_cost_of_transport_counts_named_joints(walker: Robot) -> None:
     value, rows = term.value, term.rows
     power = v[walker.joint_index["knee_right"], 1:] * u[ACTUATED.index("knee_right")]
     split = {POS: np.maximum(power, 0.0)[None], NEG: np.maximum(-power, 0.0)[None]}
-    expected = np.sum(h * np.abs(power)) / (14.4 * 9.81 * (q[1, -1] - q[1, 0]))
+    expected = np.sum(h * np.abs(power)) / (14.4 * 9.81 * _positive(q[1, -1] - q[1, 0]))
     assert traj.evaluate(value, split)[0] == pytest.approx(expected, rel=1e-12)
     assert rows.g.shape[0] == N
     with pytest.raises(SpecError, match="actuated joint"):

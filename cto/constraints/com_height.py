@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -43,4 +44,8 @@ def validate(p: ComHeightParams, ctx: Context, where: Where) -> None:
             raise where.key("knots").index(i).error(f"must be ≤ the number of steps ({ctx.steps}), got {k}")
 
 
-CONSTRAINTS.register("com_height")(Kind(ComHeightParams, com_height, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"min": 0.1, "knots": [0, ctx.steps]}
+
+
+CONSTRAINTS.register("com_height")(Kind(ComHeightParams, com_height, validate, example))

@@ -8,6 +8,7 @@ without dividing by the (possibly free) duration. ``per_knot: true``: v_min ≤ 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -47,4 +48,8 @@ def validate(p: ComVelocityParams, ctx: Context, where: Where) -> None:
         raise where.key("max").error(f"impossible bounds: max {p.max:g} < min {p.min:g}")
 
 
-CONSTRAINTS.register("com_velocity")(Kind(ComVelocityParams, com_velocity, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"min": 0.0, "max": 2.0}
+
+
+CONSTRAINTS.register("com_velocity")(Kind(ComVelocityParams, com_velocity, validate, example))

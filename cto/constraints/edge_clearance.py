@@ -13,6 +13,7 @@ paths of steps shorter than about 2r, outside it. Knot 0 is the initial state's 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -52,4 +53,8 @@ def validate(p: EdgeClearanceParams, ctx: Context, where: Where) -> None:
             raise where.key("contacts").index(j).error(not_one_of_message(name, "contact", ctx.contacts))
 
 
-CONSTRAINTS.register("edge_clearance")(Kind(EdgeClearanceParams, edge_clearance, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"contacts": list(ctx.contacts[:2]), "point": [0.5, 0.1], "radius": 0.03} if ctx.contacts else None
+
+
+CONSTRAINTS.register("edge_clearance")(Kind(EdgeClearanceParams, edge_clearance, validate, example))

@@ -4,6 +4,7 @@ at chosen knots — e.g. the landing foot beyond a gap (seed Fig. 10)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -50,4 +51,8 @@ def validate(p: FootPlacementParams, ctx: Context, where: Where) -> None:
             raise where.key(axis).error(f"impossible bounds: {lo:g} > {hi:g}")
 
 
-CONSTRAINTS.register("foot_placement")(Kind(FootPlacementParams, foot_placement, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"contact": ctx.contacts[0], "knots": [ctx.steps], "x": [-1.0, 1.0]} if ctx.contacts else None
+
+
+CONSTRAINTS.register("foot_placement")(Kind(FootPlacementParams, foot_placement, validate, example))

@@ -9,6 +9,7 @@ are in units of the cap.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -44,4 +45,8 @@ def validate(p: ForceCapParams, ctx: Context, where: Where) -> None:
             raise where.key("knots").index(i).error(f"must be a knot 1..{ctx.steps}, got {k}")
 
 
-CONSTRAINTS.register("force_cap")(Kind(ForceCapParams, force_cap, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"contacts": list(ctx.contacts[:2]), "cap": 100.0} if ctx.contacts else None
+
+
+CONSTRAINTS.register("force_cap")(Kind(ForceCapParams, force_cap, validate, example))

@@ -43,6 +43,7 @@ forces λ_n,·,k act at knot k). The friction model is the planar one (eqs. 8–
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -167,4 +168,13 @@ def validate(p: ForceClosureParams, ctx: Context, where: Where) -> None:
         raise where.key("window").index(1).error(f"must be a knot 1..{ctx.steps}, got {last}")
 
 
-CONSTRAINTS.register("force_closure")(Kind(ForceClosureParams, force_closure, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    """On a robot with an object link named ``ball`` (problems/gripper_lift.yaml): the
+    contacts whose names end in ``_ball``."""
+    held = [c for c in ctx.contacts if c.endswith("_ball")]
+    if "ball" not in ctx.robot.link_index or not held:
+        return None
+    return {"object": "ball", "contacts": held, "window": [1, ctx.steps], "disturbance": 0.5, "torque_arm": 0.05}
+
+
+CONSTRAINTS.register("force_closure")(Kind(ForceClosureParams, force_closure, validate, example))

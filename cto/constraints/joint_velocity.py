@@ -8,6 +8,7 @@ restricts ``from_urdf`` to a list (default: every joint with a finite positive U
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -86,4 +87,8 @@ def validate(p: JointVelocityParams, ctx: Context, where: Where) -> None:
         raise where.key("from_urdf").error(f"no joint of {robot.name} has a URDF velocity limit; give 'limits' instead")
 
 
-CONSTRAINTS.register("joint_velocity")(Kind(JointVelocityParams, joint_velocity, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"limits": {ctx.robot.velocity_names[0]: 5.0}}
+
+
+CONSTRAINTS.register("joint_velocity")(Kind(JointVelocityParams, joint_velocity, validate, example))

@@ -11,6 +11,7 @@ each quaternion has, where q_N − q_0 = 0 would refuse q_N = −q_0, the same o
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 
@@ -81,4 +82,8 @@ def validate(p: PeriodicParams, ctx: Context, where: Where) -> None:
             raise where.key("offset").key(name).error(f"{name!r} is a quaternion component: it takes no offset")
 
 
-CONSTRAINTS.register("periodic")(Kind(PeriodicParams, periodic, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"offset": {ctx.robot.coordinate_names[0]: 0.3}}
+
+
+CONSTRAINTS.register("periodic")(Kind(PeriodicParams, periodic, validate, example))

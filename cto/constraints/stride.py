@@ -8,6 +8,7 @@ centre of mass (``com: true``). It also keeps d away from 0 where d divides the 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -53,4 +54,8 @@ def validate(p: StrideParams, ctx: Context, where: Where) -> None:
         raise where.key("max").error(f"impossible bounds: max {p.max:g} < min {p.min:g}")
 
 
-CONSTRAINTS.register("stride")(Kind(StrideParams, stride, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"joint": ctx.robot.coordinate_names[0], "min": 0.3}
+
+
+CONSTRAINTS.register("stride")(Kind(StrideParams, stride, validate, example))

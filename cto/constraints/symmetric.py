@@ -32,6 +32,7 @@ identical legs from one hip point it is the same condition written on the base c
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -234,4 +235,11 @@ def _check_mirrored(a: Element, b: Element, robot: Robot, mirror: Mirror, where:
             )
 
 
-CONSTRAINTS.register("symmetric")(Kind(SymmetricParams, symmetric, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    """Joints named ``*_left`` paired with their ``*_right``, the first coordinate excluded."""
+    names = ctx.robot.coordinate_names
+    pairs = [[n, n[: -len("_left")] + "_right"] for n in names if n.endswith("_left") and n[: -len("left")] + "right" in names]
+    return {"pairs": pairs, "exclude": {"q": [names[0]]}} if pairs else None
+
+
+CONSTRAINTS.register("symmetric")(Kind(SymmetricParams, symmetric, validate, example))

@@ -6,6 +6,7 @@ time grid, by its time. A quaternion is held by its rotation vector from the tar
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -60,4 +61,8 @@ def validate(p: WaypointParams, ctx: Context, where: Where) -> None:
     resolve_v(ctx.robot, p.v, where.key("v"))
 
 
-CONSTRAINTS.register("waypoint")(Kind(WaypointParams, waypoint, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"knot": ctx.steps // 2, "q": {ctx.robot.coordinate_names[0]: 0.1}}
+
+
+CONSTRAINTS.register("waypoint")(Kind(WaypointParams, waypoint, validate, example))

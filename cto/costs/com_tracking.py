@@ -4,11 +4,12 @@ CoM height (``com_height``, m) or its forward velocity (``com_velocity``, m/s)."
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 
 from cto.costs.base import COSTS, CostParams, CostTerm
-from cto.kinds import Kind
+from cto.kinds import Context, Kind
 from cto.nlp import Vars
 from cto.symbolic.com import make_com
 
@@ -34,5 +35,9 @@ def com_velocity(x: Vars, p: ComTrackingParams) -> CostTerm:
     return _tracking(x, p, row=0, velocity=True)
 
 
-COSTS.register("com_height")(Kind(ComTrackingParams, com_height))
-COSTS.register("com_velocity")(Kind(ComTrackingParams, com_velocity))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"target": 0.5}
+
+
+COSTS.register("com_height")(Kind(ComTrackingParams, com_height, example=example))
+COSTS.register("com_velocity")(Kind(ComTrackingParams, com_velocity, example=example))

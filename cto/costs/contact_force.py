@@ -9,7 +9,7 @@ tangential parts are orthogonal; planar: f_t = λ⁺ − λ⁻).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import casadi as ca
 
@@ -47,4 +47,8 @@ def validate(p: ContactForceParams, ctx: Context, where: Where) -> None:
         check_joints(p.contacts, ctx.contacts, where.key("contacts"), "contact")
 
 
-COSTS.register("contact_force")(Kind(ContactForceParams, contact_force, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"component": "total"} if ctx.contacts else None
+
+
+COSTS.register("contact_force")(Kind(ContactForceParams, contact_force, validate, example))

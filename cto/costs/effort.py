@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 
@@ -30,4 +31,8 @@ def validate(p: EffortParams, ctx: Context, where: Where) -> None:
         check_joints(p.joints, ctx.actuators, where.key("joints"), "actuated joint")
 
 
-COSTS.register("effort")(Kind(EffortParams, effort, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"weight": 1e-3} if ctx.actuators else None
+
+
+COSTS.register("effort")(Kind(EffortParams, effort, validate, example))

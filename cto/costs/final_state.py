@@ -8,6 +8,7 @@ its coordinates; its quaternion counts through the rotation vector from the targ
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 
@@ -43,4 +44,8 @@ def validate(p: FinalStateParams, ctx: Context, where: Where) -> None:
     resolve_v(ctx.robot, p.v, where.key("v"))
 
 
-COSTS.register("final_state")(Kind(FinalStateParams, final_state, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"q": {ctx.robot.coordinate_names[0]: 0.3}}
+
+
+COSTS.register("final_state")(Kind(FinalStateParams, final_state, validate, example))

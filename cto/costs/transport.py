@@ -7,8 +7,19 @@ of interval k = u[:, k−1]). p and n (W) are the cost's own decision variables 
 ``<entry>.work_pos``, ``<entry>.work_neg``, the entry's ``name``, default ``cost_of_transport``;
 (n_joints, N), scaled by each joint's effort limit × 1 rad/s): at a minimum one of
 them is 0, so p + n = |q̇ u| without a non-smooth absolute value. m is the robot's total mass,
-g = |gravity|, d = x_N − x_0 of coordinate ``distance`` (m), a variable: the objective is
-singular at d = 0, so pair this cost with a ``stride`` constraint (d ≥ d_min > 0).
+g = |gravity|, d = x_N − x_0 of coordinate ``distance`` (m), a variable. The objective divides
+by d itself wherever d ≥ δ = DISTANCE_FLOOR = 1 mm, and below by a positive continuation,
+
+    d₊ = d                  (d ≥ δ)
+    d₊ = δ² / (2δ − d)      (d < δ: d₊(δ) = δ, d₊'(δ) = 1, δ/2 at d = 0, → 0⁺ as d → −∞),
+
+so the value and its first derivatives are finite at every d (second derivatives jump at d = δ
+only). A guess that stands still (d = 0, the default guess of a gait problem, where work / d
+was 0 / 0 and Ipopt stopped at iteration 0 on a NaN gradient) costs work / (m g δ/2), and going
+backwards costs more still. Every gait here advances ≥ 0.12 m ≫ δ, where the cost is exactly
+the plain one (the same expression, the same Ipopt path). Pair this cost with a ``stride``
+constraint (d ≥ d_min > 0): the continuation only keeps the objective defined, it does not make
+a gait advance.
 
 Under the seed's position-level contact condition (``dynamics.contact_condition: position``)
 the normal force can do positive work when a loaded link turns within a step, so a gait can gain
@@ -20,6 +31,7 @@ in use; under ``discrete_gradient`` it is never positive at a solution.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -31,6 +43,8 @@ from cto.kinds import Context, Kind, check_joints, row_word
 from cto.nlp import Vars
 from cto.registry import not_one_of_message
 from cto.spec.parse import Where
+
+DISTANCE_FLOOR = 1e-3  # m, δ: below it the cost divides by δ² / (2δ − d) (module docstring)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -65,9 +79,15 @@ def cost_of_transport(x: Vars, p: TransportParams) -> CostTerm:
         loss = x.declare("contact_work_neg", push.shape[0], x.N, lower=0.0, scale=f_scale)
         rows.append(ca.vec((gain - loss - push) / ca.DM(np.repeat(f_scale, x.N, axis=1))))
         work += ca.sum2(x.h * ca.sum1(gain))
-    value = p.weight * work / (x.robot.total_mass * gravity * d)
+    value = p.weight * work / (x.robot.total_mass * gravity * positive_distance(d))
     split_rows = ca.vertcat(*rows)
     return CostTerm(value, equal([split_rows], [0.0] * split_rows.shape[0]))
+
+
+def positive_distance(d: ca.SX) -> ca.SX:
+    """d₊ (m): d for d ≥ δ, δ² / (2δ − d) below (> 0, C¹; the module docstring)."""
+    delta = DISTANCE_FLOOR
+    return ca.if_else(d >= delta, d, delta**2 / (2.0 * delta - ca.fmin(d, delta)))
 
 
 def validate(p: TransportParams, ctx: Context, where: Where) -> None:
@@ -80,4 +100,11 @@ def validate(p: TransportParams, ctx: Context, where: Where) -> None:
         raise where.key("distance").error(not_one_of_message(p.distance, row_word(robot, "q"), robot.coordinate_names))
 
 
-COSTS.register("cost_of_transport")(Kind(TransportParams, cost_of_transport, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    """Along the robot's first coordinate (a gait's forward one on the shipped walkers)."""
+    if not ctx.actuators or not np.linalg.norm(ctx.gravity) > 0.0:
+        return None
+    return {"distance": ctx.robot.coordinate_names[0]}
+
+
+COSTS.register("cost_of_transport")(Kind(TransportParams, cost_of_transport, validate, example))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import casadi as ca
 
@@ -30,4 +31,8 @@ def validate(p: VelocityParams, ctx: Context, where: Where) -> None:
     check_velocities(p.joints, ctx.robot, where.key("joints"))
 
 
-COSTS.register("joint_velocity")(Kind(VelocityParams, joint_velocity, validate))
+def example(ctx: Context) -> dict[str, Any] | None:
+    return {"joints": [ctx.robot.velocity_names[0]], "target": 0.1}
+
+
+COSTS.register("joint_velocity")(Kind(VelocityParams, joint_velocity, validate, example))
