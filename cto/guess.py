@@ -1,4 +1,5 @@
-"""Initial guesses by kind: ``interpolate`` through key states, or a previous ``result`` file.
+"""Initial guesses by kind: ``interpolate`` through key states, a previous ``result`` file, or a
+``simulate``d rollout of the plant (the LCP time stepper of :mod:`cto.sim.step`).
 
 A guess gives physical arrays for some variable blocks (q, v, u, contact variables) and may
 give the step lengths (key :data:`STEP_LENGTHS`, (N,) s), which set the time-step variables;
@@ -15,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
@@ -27,6 +28,9 @@ from cto.registry import Registry, not_one_of_message
 from cto.robot import Robot
 from cto.spec.model import PoseSpec, StateSpec, TwistSpec
 from cto.spec.parse import Where, check
+
+if TYPE_CHECKING:
+    from cto.model import Model
 
 
 @dataclass(frozen=True)
@@ -44,6 +48,7 @@ class GuessInput:
     final: StateSpec
     robot: Robot
     passive: tuple[Element, ...] = ()
+    model: Model | None = None  # the problem's physics, for kinds that simulate it
 
 
 GuessBuild = Callable[[GuessInput, Any], dict[str, np.ndarray]]
@@ -246,5 +251,94 @@ def validate_result(p: ResultParams, ctx: Context, where: Where) -> None:
         raise where.key("resample").error("interpolates coordinates as numbers: not for a robot with a quaternion in q")
 
 
+@dataclass(frozen=True, kw_only=True)
+class SimulateParams(GuessParams):
+    """Roll the plant forward from the initial state with the LCP time stepper of
+    :mod:`cto.sim.step` (Stewart–Trinkle, Lemke) over the guessed time steps, under ``inputs``:
+
+    * ``zero`` (default): u = 0, the passive motion;
+    * ``gravity``: u = Bᵀ g(q_0) held over the horizon, g = RNEA(q_0, 0, 0) the generalised
+      gravity force at the initial pose, clipped to each actuator's effort bound;
+    * ``track``: computed-torque PD tracking of :func:`interpolate`'s default poses (initial to
+      final state, finite-difference velocities): over the step from knot k,
+      u = clip(Bᵀ (g(q_k) + M(q_k) (ω² (q_ref,k+1 ⊖ q_k) + 2 ω (v_ref,k+1 − v_k)))), the gains
+      those of a critically damped (ζ = 1) second-order error on every coordinate scaled by the
+      mass matrix, ω = TRACK_RATE / h̄ (h̄ the mean guessed step, rad/s): the error decays as
+      (1 + ω t) e^{−ω t}, to 5 % in about 23 steps, slow enough for the semi-implicit stepper
+      (ω h = 0.2 ≪ 2).
+
+    The rollout fills q, v, u and every contact variable from the stepper's answer: normal and
+    edge forces are its impulses / h, the sliding speed its γ, joint-stop forces its stop
+    impulses / h (the transcription then sets the complementarity slacks from them). The
+    initial state is the file's; a coordinate it leaves out starts where :func:`interpolate`
+    starts it (0, a quaternion the identity), a velocity at 0. A step whose LCP fails ends the
+    rollout: the later knots hold its last state with zero forces.
+
+    How close this is to the NLP's answer: the stepper evaluates M, c, J at the start of each step
+    and keeps the *linearised* gap φ(q_k) + h ∂φ/∂q v⁺ ≥ 0 (semi-implicit, velocity level), the
+    transcription is backward Euler at the end of the step with the problem's contact condition
+    (:mod:`cto.sim.replay` spells out the difference): the two trajectories differ by O(h²) per
+    step in free flight and on curved or turning contacts, and agree to round-off for a flat
+    body on flat ground. A passive problem therefore starts at its answer up to that difference.
+    """
+
+    inputs: Literal["zero", "gravity", "track"] = "zero"
+
+
+TRACK_RATE = 0.2  # ω h̄ of the ``track`` inputs' PD gains (SimulateParams)
+
+
+def simulate(x: GuessInput, p: SimulateParams) -> dict[str, np.ndarray]:
+    from cto.sim.step import Simulator  # the stepper (and pinocchio's model) only when this kind is used
+
+    if x.model is None:
+        raise CtoError("the simulate guess needs the problem's physics (GuessInput.model)")
+    model, robot, N = x.model, x.robot, x.steps
+    sim = Simulator(model)
+    reference = interpolate(x, InterpolateParams())
+    q = np.zeros((robot.nq, N + 1))
+    v = np.zeros((robot.nv, N + 1))
+    q[:, 0] = reference["q"][:, 0]
+    v[:, 0] = [x.initial.v.get(name, 0.0) for name in robot.velocity_names]
+    nc, nl, d = len(model.contacts), len(model.limits), model.friction.directions
+    effort = np.array([a.effort for a in model.actuators])
+    out = {
+        "u": np.zeros((len(effort), N)),
+        "normal": np.zeros((nc, N)),
+        "friction": np.zeros((d * nc, N)),
+        "slip_speed": np.zeros((nc, N)),
+        "limit_lower": np.zeros((nl, N)),
+        "limit_upper": np.zeros((nl, N)),
+    }
+    omega = TRACK_RATE / float(np.mean(x.h))
+    hold = np.clip(sim.B.T @ sim.gravity(q[:, 0]), -effort, effort) if p.inputs == "gravity" else None
+    failed = False
+    for k in range(N):
+        h = float(x.h[k])
+        if failed:
+            q[:, k + 1], v[:, k + 1] = q[:, k], np.zeros(robot.nv)
+            continue
+        if p.inputs == "track":
+            error = robot.difference(q[:, k], reference["q"][:, k + 1])
+            accel = omega**2 * error + 2.0 * omega * (reference["v"][:, k + 1] - v[:, k])
+            u = np.clip(sim.B.T @ (sim.gravity(q[:, k]) + sim.mass_matrix(q[:, k]) @ accel), -effort, effort)
+        else:
+            u = hold if hold is not None else np.zeros(len(effort))
+        step = sim.step(q[:, k], v[:, k], u, h)
+        if not step.ok:
+            failed = True
+            q[:, k + 1], v[:, k + 1] = q[:, k], np.zeros(robot.nv)
+            continue
+        q[:, k + 1], v[:, k + 1] = step.q, step.v
+        out["u"][:, k] = u
+        out["normal"][:, k] = step.normal / h
+        out["friction"][:, k] = step.edges.reshape(-1) / h  # edge-major: row j nc + i
+        out["slip_speed"][:, k] = np.clip(step.slip_speed, 0.0, model.max_sliding_speed)
+        out["limit_lower"][:, k] = step.limit_lower / h
+        out["limit_upper"][:, k] = step.limit_upper / h
+    return {"q": q, "v": v, **out}
+
+
 GUESSES.register("interpolate")(Kind(InterpolateParams, interpolate, validate_interpolate))
 GUESSES.register("result")(Kind(ResultParams, from_result, validate_result))
+GUESSES.register("simulate")(Kind(SimulateParams, simulate, lambda p, ctx, where: validate_passive(p, ctx, where)))

@@ -392,6 +392,7 @@ def _initial_guess(problem: Problem, layout: Layout, h_guess: np.ndarray, time_s
         final=problem.final,
         robot=problem.robot,
         passive=problem.passive,
+        model=problem,
     )
     values = _at(where, guess_values, kind, given, params)  # e.g. a result file that does not fit
     steps = values.pop(STEP_LENGTHS, None)

@@ -46,7 +46,7 @@ anyway.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -67,7 +67,10 @@ class StepResult:
 
     q, v: (nq,), (nv,); NaN when the LCP failed. normal: (nc,) N s per contact; tangent:
     (nc, m) N s, the friction impulse in the model's tangent basis (planar: along t, λ⁺ − λ⁻);
-    0 for a contact left out. limit: (nl,) N s or N m s, lower minus upper stop.
+    0 for a contact left out. limit: (nl,) N s or N m s, lower minus upper stop. The LCP's own
+    unknowns, as the planner's variables times h where they are forces: edges (d, nc) N s, the
+    impulse along each cone edge (the planner's β_j h; row j of contact i); slip_speed (nc,) m/s,
+    γ; limit_lower, limit_upper (nl,) the two stops' impulses (≥ 0); all 0 for a contact left out.
     """
 
     q: np.ndarray
@@ -76,6 +79,10 @@ class StepResult:
     tangent: np.ndarray
     limit: np.ndarray
     lcp: LcpSolution
+    edges: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    slip_speed: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    limit_lower: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    limit_upper: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def ok(self) -> bool:
@@ -182,8 +189,15 @@ class Simulator:
         normal[active] = p[:na]
         edges = p[na : (d + 1) * na].reshape(d, na)
         tangent[active] = np.column_stack(model.tangential(edges))
-        limit[:] = p[(d + 1) * na : (d + 1) * na + nl] - p[(d + 1) * na + nl : (d + 1) * na + 2 * nl]
-        return StepResult(self.problem.robot.integrate(q, h * v_next), v_next, normal, tangent, limit, solution)
+        lower, upper = p[(d + 1) * na : (d + 1) * na + nl], p[(d + 1) * na + nl : (d + 1) * na + 2 * nl]
+        limit[:] = lower - upper
+        all_edges, gamma = np.zeros((d, nc)), np.zeros(nc)
+        all_edges[:, active] = edges
+        gamma[active] = solution.z[len(A) : len(A) + na]
+        return StepResult(
+            self.problem.robot.integrate(q, h * v_next), v_next, normal, tangent, limit, solution,
+            edges=all_edges, slip_speed=gamma, limit_lower=lower.copy(), limit_upper=upper.copy(),
+        )
 
 
 def _projected(M: np.ndarray, G: np.ndarray) -> tuple[Callable[[np.ndarray], np.ndarray], Callable[[np.ndarray], Any]]:
