@@ -341,4 +341,4 @@ def simulate(x: GuessInput, p: SimulateParams) -> dict[str, np.ndarray]:
 
 GUESSES.register("interpolate")(Kind(InterpolateParams, interpolate, validate_interpolate))
 GUESSES.register("result")(Kind(ResultParams, from_result, validate_result))
-GUESSES.register("simulate")(Kind(SimulateParams, simulate, lambda p, ctx, where: validate_passive(p, ctx, where)))
+GUESSES.register("simulate")(Kind(SimulateParams, simulate, validate_passive))
