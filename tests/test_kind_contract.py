@@ -44,8 +44,13 @@ def _problem(name: str, data: dict[str, Any]) -> Problem:
     return compile_problem(load_problem(PROBLEMS / name, data))
 
 
+SHORT = 6  # steps of the host problems: a non-finite row shows on any horizon, and building ∇g is what costs
+
+
 def _host_data(name: str) -> dict[str, Any]:
-    return without_guess(read_data(PROBLEMS / name)[1])
+    data = without_guess(read_data(PROBLEMS / name)[1])
+    data["horizon"]["steps"] = min(data["horizon"]["steps"], SHORT)
+    return data
 
 
 def _non_finite(problem: Problem) -> dict[str, int]:
@@ -69,7 +74,7 @@ def test_every_kind_is_finite_at_the_default_guess(registry: Any, name: str, sec
     kind = registry.get(name)
     assert kind.example is not None, f"{name} has no example entry (cto.kinds.Kind.example)"
     for host in HOSTS:
-        data = _host_data(host)
+        data = _host_data(host) | {"costs": [], "constraints": []}  # the kind alone, on the host's robot
         entry = kind.example(_problem(host, data).context(data["horizon"]["steps"]))
         if entry is not None:
             break
