@@ -1,0 +1,92 @@
+"""The robustness suite (bench/suite, issue 21): every file is valid, and the fast subset's
+problems that plan from the defaults today keep doing so.
+
+Each suite file is written as a new user would: no schedule, no guess, no solver section. The
+fast subset (``bench/suite.py``'s FAST) solves in seconds each; its problems are passive
+simulations with known answers, so the test checks those answers as well as the status.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+SUITE = sorted((ROOT / "bench" / "suite").glob("*.yaml"))
+_spec = importlib.util.spec_from_file_location("bench_suite", ROOT / "bench" / "suite.py")
+assert _spec is not None and _spec.loader is not None
+bench_suite = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(bench_suite)
+
+
+def test_suite_has_its_problems() -> None:
+    assert len(SUITE) >= 12
+    for f in SUITE:
+        first = f.read_text().splitlines()[0]
+        assert first.startswith("# ") and len(first) > 40, f"{f.name}: the first line says what the answer looks like"
+        data = bench_suite.read(f)
+        assert not bench_suite._tuned(data), f"{f.name}: a suite file carries no schedule, initial_guess or solver"
+
+
+@pytest.mark.parametrize("path", SUITE, ids=[f.stem for f in SUITE])
+def test_suite_file_checks(path: Path) -> None:
+    done = subprocess.run(
+        [sys.executable, "-m", "cto.cli", "check", str(path)], cwd=ROOT, capture_output=True, text=True, check=False
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_new_user_variant_drops_tuning_only() -> None:
+    """The runner's "defaults" copy of a shipped file loses exactly the tuning keys, and its paths
+    still name the same files."""
+    shipped = ROOT / "problems" / "finger_push.yaml"
+    original, copy = bench_suite.read(shipped), bench_suite.as_new_user(shipped)
+    assert "initial_guess" not in copy and "solver" not in copy and "schedule" not in copy.get("complementarity", {})
+    assert set(original) - set(copy) <= {"initial_guess", "solver", "complementarity"}
+    objects = copy["robot"]["objects"]
+    assert Path(objects[0]["urdf"]).is_absolute() and Path(objects[0]["urdf"]).is_file()
+    assert copy["contacts"] == original["contacts"]
+
+
+@pytest.fixture(scope="module")
+def fast_plans() -> dict[str, object]:
+    from cto.pipeline import plan
+
+    return {name: plan(bench_suite.problems()[name][0]).result for name in bench_suite.FAST}
+
+
+@pytest.mark.parametrize("name", bench_suite.FAST)
+def test_fast_subset_solves_physically(name: str, fast_plans: dict[str, object]) -> None:
+    r = fast_plans[name]
+    assert r.status == "solved", (name, r.status, [c for c in r.physical if not c["ok"]])  # type: ignore[attr-defined]
+
+
+def test_fast_subset_known_answers(fast_plans: dict[str, object]) -> None:
+    """The passive problems' answers, from their first lines (backward Euler's first-order error allowed)."""
+    g = 9.81
+    if "suite/free_fall" in fast_plans:
+        r = fast_plans["suite/free_fall"]
+        z = r.q[r.joint("z")]  # type: ignore[attr-defined]
+        touch = r.t[np.argmax(z < 0.05 + 1e-6)]  # type: ignore[attr-defined]
+        assert abs(touch - np.sqrt(2 * 0.45 / g)) < 0.03  # one step of 0.025 s
+        assert abs(z[-1] - 0.05) < 1e-6
+    if "suite/incline_stick" in fast_plans:
+        r = fast_plans["suite/incline_stick"]
+        assert np.ptp(r.q[r.joint("x")]) < 1e-6  # type: ignore[attr-defined]
+    if "suite/incline_slide" in fast_plans:
+        r = fast_plans["suite/incline_slide"]
+        theta = np.radians(35.0)
+        dx, dz = r.q[r.joint("x"), -1] - r.q[r.joint("x"), 0], r.q[r.joint("z"), -1] - r.q[r.joint("z"), 0]  # type: ignore[attr-defined]
+        along = -(dx * np.cos(theta) + dz * np.sin(theta))  # down the slope
+        expected = 0.5 * g * (np.sin(theta) - 0.5 * np.cos(theta)) * r.t[-1] ** 2  # type: ignore[attr-defined]
+        assert abs(along - expected) / expected < 0.15  # backward Euler: one step of lag in 20
+    if "suite/box3d_slide" in fast_plans:
+        r = fast_plans["suite/box3d_slide"]
+        x = r.q[r.joint("root_joint.x")]  # type: ignore[attr-defined]
+        assert abs(x[-1] - 1.0**2 / (2 * 0.5 * g)) < 0.02  # one step of 0.02 s at 1 m/s
+        assert abs(r.v[r.velocity("root_joint.vx"), -1]) < 1e-6  # type: ignore[attr-defined]
