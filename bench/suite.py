@@ -43,7 +43,7 @@ RESULTS = ROOT / "bench" / "results" / "suite.json"
 DOC = ROOT / "docs" / "suite.md"
 TIMEOUT_S = 120.0
 # Suite problems that solve quickly (seconds each): `--fast` and tests/test_suite_problems.py.
-FAST = ("suite/free_fall", "suite/incline_stick", "suite/incline_slide", "suite/box3d_slide")
+FAST = ("suite/free_fall", "suite/incline_stick", "suite/incline_slide", "suite/tall_box_tip")
 # What a new user does not write: removed from a shipped file's copy for its "defaults" variant.
 TUNING = (("complementarity", "schedule"), ("initial_guess",), ("solver",))
 PATH_KEYS = ("urdf", "file")  # keys whose string values are paths relative to the problem file
@@ -127,7 +127,7 @@ def solve(name: str, path: Path, variant: str, timeout: float) -> dict[str, Any]
             entry["exit_code"] = None
         entry["wall_s"] = round(time.perf_counter() - start, 2)
         if entry["exit_code"] != 0:  # why it failed, in the child's last words (no temporary paths)
-            entry["output"] = " ".join(text.split()[-40:]).replace(tmp, "TMP")[-300:]
+            entry["output"] = " ".join(text.split()[-40:]).replace(tmp, "TMP").replace(str(ROOT), ".")[-300:]
         entry |= _read_result(out) if out.exists() else {"status": "timeout" if entry["exit_code"] is None else "error"}
     return entry
 
@@ -250,7 +250,8 @@ def main() -> None:
         for name in names:
             path, variant = known[name]
             entry = solve(name, path, variant, args.timeout)
-            print(f"{name}: {entry['status']}, {entry.get('iterations', '—')} iterations, {entry['wall_s']} s", flush=True)
+            iterations = entry.get("iterations", "—")
+            print(f"{name}: {entry['status']}, {iterations} iterations, {entry['wall_s']} s", flush=True)
             stored["problems"][name] = entry
             RESULTS.parent.mkdir(parents=True, exist_ok=True)
             RESULTS.write_text(json.dumps(stored, indent=1, default=float) + "\n")

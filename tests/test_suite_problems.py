@@ -12,6 +12,7 @@ import importlib.util
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -54,39 +55,38 @@ def test_new_user_variant_drops_tuning_only() -> None:
 
 
 @pytest.fixture(scope="module")
-def fast_plans() -> dict[str, object]:
+def fast_plans() -> dict[str, Any]:
     from cto.pipeline import plan
 
     return {name: plan(bench_suite.problems()[name][0]).result for name in bench_suite.FAST}
 
 
+@pytest.mark.slow  # four solves, ~8 s
 @pytest.mark.parametrize("name", bench_suite.FAST)
-def test_fast_subset_solves_physically(name: str, fast_plans: dict[str, object]) -> None:
+def test_fast_subset_solves_physically(name: str, fast_plans: dict[str, Any]) -> None:
     r = fast_plans[name]
-    assert r.status == "solved", (name, r.status, [c for c in r.physical if not c["ok"]])  # type: ignore[attr-defined]
+    assert r.status == "solved", (name, r.status, [c for c in r.physical if not c["ok"]])
 
 
-def test_fast_subset_known_answers(fast_plans: dict[str, object]) -> None:
+@pytest.mark.slow
+def test_fast_subset_known_answers(fast_plans: dict[str, Any]) -> None:
     """The passive problems' answers, from their first lines (backward Euler's first-order error allowed)."""
     g = 9.81
-    if "suite/free_fall" in fast_plans:
-        r = fast_plans["suite/free_fall"]
-        z = r.q[r.joint("z")]  # type: ignore[attr-defined]
-        touch = r.t[np.argmax(z < 0.05 + 1e-6)]  # type: ignore[attr-defined]
-        assert abs(touch - np.sqrt(2 * 0.45 / g)) < 0.03  # one step of 0.025 s
-        assert abs(z[-1] - 0.05) < 1e-6
-    if "suite/incline_stick" in fast_plans:
-        r = fast_plans["suite/incline_stick"]
-        assert np.ptp(r.q[r.joint("x")]) < 1e-6  # type: ignore[attr-defined]
-    if "suite/incline_slide" in fast_plans:
-        r = fast_plans["suite/incline_slide"]
-        theta = np.radians(35.0)
-        dx, dz = r.q[r.joint("x"), -1] - r.q[r.joint("x"), 0], r.q[r.joint("z"), -1] - r.q[r.joint("z"), 0]  # type: ignore[attr-defined]
-        along = -(dx * np.cos(theta) + dz * np.sin(theta))  # down the slope
-        expected = 0.5 * g * (np.sin(theta) - 0.5 * np.cos(theta)) * r.t[-1] ** 2  # type: ignore[attr-defined]
-        assert abs(along - expected) / expected < 0.15  # backward Euler: one step of lag in 20
-    if "suite/box3d_slide" in fast_plans:
-        r = fast_plans["suite/box3d_slide"]
-        x = r.q[r.joint("root_joint.x")]  # type: ignore[attr-defined]
-        assert abs(x[-1] - 1.0**2 / (2 * 0.5 * g)) < 0.02  # one step of 0.02 s at 1 m/s
-        assert abs(r.v[r.velocity("root_joint.vx"), -1]) < 1e-6  # type: ignore[attr-defined]
+    r = fast_plans["suite/free_fall"]
+    z = r.q[r.joint("z")]
+    touch = r.t[np.argmax(z < 0.05 + 1e-6)]
+    assert abs(touch - np.sqrt(2 * 0.45 / g)) < 0.03  # one step of 0.025 s
+    assert abs(z[-1] - 0.05) < 1e-6
+
+    r = fast_plans["suite/incline_stick"]
+    assert np.ptp(r.q[r.joint("x")]) < 1e-6 and np.ptp(r.q[r.joint("theta")]) < 1e-6
+
+    r = fast_plans["suite/incline_slide"]
+    theta = np.radians(35.0)
+    dx, dz = (r.q[r.joint(j), -1] - r.q[r.joint(j), 0] for j in ("x", "z"))
+    along = -(dx * np.cos(theta) + dz * np.sin(theta))  # down the slope
+    expected = 0.5 * g * (np.sin(theta) - 0.5 * np.cos(theta)) * r.t[-1] ** 2
+    assert abs(along - expected) / expected < 0.15  # backward Euler: about one step of lag in 20
+
+    r = fast_plans["suite/tall_box_tip"]
+    assert abs(r.q[r.joint("theta"), -1] - np.pi / 2) < 0.05 and abs(r.q[r.joint("z"), -1] - 0.05) < 0.005
