@@ -158,7 +158,7 @@ def summary(entries: list[dict[str, Any]]) -> dict[str, Any]:
         "problems": n,
         "solved": len(solved),
         "physical": sum(1 for e in entries if e["status"] == "solved"),
-        "median_iterations": statistics.median(iterations) if iterations else None,
+        "median_iterations": round(statistics.median(iterations)) if iterations else None,
         "geomean_wall_s": round(math.exp(sum(map(math.log, walls)) / n), 2) if n else None,
     }
 
@@ -214,6 +214,10 @@ def render(stored: dict[str, Any]) -> str:
                 f"| `{e['name']}` | {e['status']} | {physical} | {_or_dash(e.get('iterations'))}{stages} "
                 f"| {e['wall_s']} s | {_or_dash(e['exit_code'])} | {', '.join(e.get('failed_checks', [])) or '—'} |"
             )
+    missing = [n for n in problems() if n not in stored["problems"]]
+    if missing:
+        names = ", ".join(f"`{n}`" for n in missing)
+        lines += ["", f"Not measured (the run was cut short; `--only NAME` adds one): {names}."]
     lines += ["", f"Measured {stored.get('date', '?')} on {stored.get('cpus', '?')} cores (Python "
               f"{stored.get('python', '?')}), timeout {stored.get('timeout_s', '?')} s per solve."]
     return "\n".join(lines) + "\n"
