@@ -347,7 +347,8 @@ def test_contacts_are_spheres_coloured_by_mode_with_force_arrows(tmp_path: Path,
 
 @pytest.mark.parametrize(
     ("forces", "scale"),
-    [([], 0.01), ([0.0], 0.01), ([1.0], 0.1), ([3.0], 0.02), ([0.4], 0.2), ([70.0, 80.0, 900.0, 0.001], 0.001)],
+    [([], 0.01), ([0.0], 0.01), ([1.0], 0.1), ([3.0], 0.02), ([0.4], 0.2), ([70.0, 80.0, 900.0, 0.001], 0.001),
+     ([math.nan, 3.0], 0.02), ([math.inf], 0.01)],  # a failed solve's iterate: its file is still written
 )
 def test_force_scale_draws_the_median_force_at_most_a_decimetre_long(forces: list[float], scale: float) -> None:
     force_world = np.zeros((1, 3, len(forces)))

@@ -157,8 +157,10 @@ def surfaces(record: RunRecord) -> list[SurfaceParams]:
 
 def force_scale(force_world: np.ndarray) -> float:
     """m/N: the largest 1, 2 or 5 × 10ⁿ that draws the median force ≤ TYPICAL_ARROW long, the
-    median over the forces above 5 % of the largest (0.01 when there is no force)."""
+    median over the forces above 5 % of the largest (0.01 when there is no force). Non-finite
+    forces (a failed solve's iterate) are left out: the file of a failed solve is still written."""
     norms = np.linalg.norm(force_world, axis=1)
+    norms = norms[np.isfinite(norms)]
     largest = float(np.max(norms, initial=0.0))
     if largest <= 1e-9:
         return 0.01
