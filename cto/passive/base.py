@@ -109,7 +109,9 @@ class Element(Protocol):
     stepper (:mod:`cto.sim.step`) takes the element: ``applied`` a force of its free step (by
     ``law``; springs, dampers), ``unilateral`` a row of its LCP (:meth:`lcp_row`, a tendon's
     complementarity), ``bilateral`` a constraint of its velocity (:meth:`closure`, a loop
-    closure: its force has no law, the dynamics decide it).
+    closure: its force has no law, the dynamics decide it). ``linear`` (bilateral elements): its
+    g is affine in q, so G is constant and the start too must hold G v_0 = 0 (a mimic coupling;
+    a four-bar's closure is curved).
     """
 
     name: str

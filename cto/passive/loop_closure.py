@@ -51,6 +51,7 @@ class LoopClosure(Unswitched):
     axes: tuple[int, ...]
     kind: str = "loop_closure"
     stepper: str = "bilateral"
+    linear: bool = False  # p_a − p_b is curved in q
 
     @property
     def variables(self) -> tuple[Variable, ...]:

@@ -80,6 +80,7 @@ class Mimic(Unswitched):
     ends: tuple[PointSpec, PointSpec]
     kind: str = "mimic"
     stepper: str = "bilateral"
+    linear: bool = True  # g is affine in q: G is constant
     variables: tuple[Variable, ...] = field(default=(Variable("force", 1, float("-inf"), float("inf"), True),))
 
     def _row(self, at: At) -> Any:

@@ -60,10 +60,13 @@ def variables(problem: Problem) -> list[tuple[str, Variable]]:
 
 def closure_rows(problem: Problem, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, float]:
     """The ``bilateral`` elements' equalities g(q_k) = 0 (m) at knots 1..N of q (nq, N+1), and
-    at knot 0 g(q_0) = 0 and G(q_0) v_0 = 0 (m/s; v (nv, N+1): a state of the mechanism moves
-    along its constraints, which the dynamics ask of knots 1..N only). A knot-0 row that the
-    initial state's given values make a number is left out: a row without variables would leave
-    Ipopt a rank-deficient Jacobian (q_0 given whole keeps no g(q_0) row)."""
+    at knot 0 g(q_0) = 0 and, for a ``linear`` element, G v_0 = 0 (m/s; v (nv, N+1)): with G
+    constant the scheme keeps G v_k = (g(q_k) − g(q_{k−1}))/h = 0 at knots 1..N, and the start
+    must move along the coupling too. A curved closure (a four-bar) keeps G(q_k) v_k = O(h)
+    only, so asking G(q_0) v_0 = 0 exactly of a gait whose start repeats its end would
+    overconstrain it: it gets no rate row. A knot-0 row that the initial state's given values
+    make a number is left out: a row without variables would leave Ipopt a rank-deficient
+    Jacobian (q_0 given whole keeps no g(q_0) row)."""
     robot = problem.robot
     bilateral = [e for e in problem.passive if e.stepper == "bilateral"]
     if not bilateral:
@@ -72,7 +75,9 @@ def closure_rows(problem: Problem, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, fl
     at = SymbolicAt(robot, qs, ca.SX.zeros(robot.nv))
     parts = [e.closure(at) for e in bilateral]
     g = ca.Function("closure", [qs], [ca.vertcat(*[r for gs, _ in parts for r in gs])])
-    rates = [ca.mtimes(ca.reshape(row, 1, robot.nv), vs) for _, rows in parts for row in rows]
+    rates = [
+        ca.mtimes(ca.reshape(row, 1, robot.nv), vs) for e, (_, rows) in zip(bilateral, parts) if e.linear for row in rows
+    ]
     g_dot = ca.Function("closure_rate", [qs, vs], [ca.vertcat(*rates)])
     q0, v0 = ca.SX(q[:, 0]), ca.SX(v[:, 0])
     for name, value in problem.initial.q.items():

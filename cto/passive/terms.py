@@ -208,11 +208,13 @@ def lcp_rows(m: PinocchioModel, problem: Model, q: np.ndarray) -> tuple[np.ndarr
     return np.array(a), np.array(g), np.array(k)
 
 
-def closures(m: PinocchioModel, problem: Model, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def closures(
+    m: PinocchioModel, problem: Model, q: np.ndarray, linear_only: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
     """The ``bilateral`` elements' equalities at q (:meth:`cto.passive.base.Element.closure`):
-    G (n, nv) and g (n,) m, stacked."""
+    G (n, nv) and g (n,) m, stacked (``linear_only``: of the ``linear`` elements alone)."""
     nv = problem.robot.nv
-    bilateral = [e for e in problem.passive if e.stepper == "bilateral"]
+    bilateral = [e for e in problem.passive if e.stepper == "bilateral" and (e.linear or not linear_only)]
     if not bilateral:
         return np.zeros((0, nv)), np.zeros(0)
     at = NumericAt(m, q, np.zeros(nv))
@@ -240,9 +242,10 @@ def closure_residual(m: PinocchioModel, problem: Model, q: np.ndarray) -> float:
 
 
 def closure_rate(m: PinocchioModel, problem: Model, q: np.ndarray, v: np.ndarray) -> float:
-    """max |G(q) v| of every ``bilateral`` element at the state (q, v), m/s (0 without any): the
-    rate at which it leaves its constraints (at knot 0; the dynamics keep it 0 at the others)."""
-    G, _ = closures(m, problem, q)
+    """max |G v| of every ``linear`` bilateral element at the state (q, v), m/s (0 without any):
+    the rate at which it leaves its coupling (at knot 0; the scheme keeps it 0 at the others;
+    a curved closure's is O(h) and not judged, :func:`cto.passive.symbolic.closure_rows`)."""
+    G, _ = closures(m, problem, q, linear_only=True)
     return float(np.max(np.abs(G @ v), initial=0.0))
 
 
