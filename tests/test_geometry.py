@@ -347,3 +347,16 @@ def test_box_tangent_hint_does_not_flip_on_round_off() -> None:
             normal[[i for i in range(3) if i != axis]] = noise
             np.testing.assert_array_equal(params.tangent_hint(normal), expected)
             np.testing.assert_array_equal(np.array(symbolic(normal)).ravel(), expected)
+
+
+@pytest.mark.parametrize("semi_axes", [*SEMI_AXES, (0.06, 0.06)])
+def test_a_point_at_the_ellipse_centre_has_finite_phi_and_gradient(semi_axes: tuple[float, float]) -> None:
+    """The centre has no nearest point (atan2(0, 0), and on a circle Newton's dg = 0): an
+    interpolated guess that passed a palm point through a ball's centre gave NaN rows. There φ is
+    still inside by about the smallest semi-axis, and every output and derivative is finite."""
+    robot, _, frame = static_ellipse(semi_axes)
+    centre = np.array([[ELLIPSE_CENTER[0], 0.0, ELLIPSE_CENTER[2]]])
+    outputs = evaluate(frame, brick_states(centre, np.random.default_rng(15)), np.zeros((1, robot.nv)))
+    assert all(np.all(np.isfinite(o)) for o in outputs)
+    phi = outputs[0][0, 0] + RADIUS
+    assert -max(semi_axes) - 1e-8 <= phi <= -min(semi_axes) + 1e-8

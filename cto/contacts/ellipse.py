@@ -34,6 +34,7 @@ if TYPE_CHECKING:  # CasADi is imported by the symbolic functions only: verify a
 
 
 NEWTON_STEPS = 6
+CENTRE = 1e-9  # m: a point this close to the centre is taken this far along x (see ellipse_frame)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -64,6 +65,11 @@ def ellipse_frame(kin: Kinematics, contact: ContactSpec, params: EllipseParams) 
     center = p + R @ ca.DM(params.center)
     tip = contact_point(kin, contact)
     local = R.T @ (tip - center)
+    # the centre has no nearest point: atan2(0, 0) and, on a circle, Newton's dg vanish there and
+    # give NaN derivatives (an interpolated guess that passes a contact point through a ball's
+    # centre); within CENTRE of it the point is taken at (CENTRE, 0), nowhere else is φ changed
+    near_centre = local[0] ** 2 + local[2] ** 2 < CENTRE**2
+    local = ca.vertcat(ca.if_else(near_centre, CENTRE, local[0]), local[1], ca.if_else(near_centre, 0.0, local[2]))
     s = closest_parameter(a, b, local[0], local[2])
     on_ellipse = ca.vertcat(a * ca.cos(s), 0, b * ca.sin(s))
     n_local = ca.vertcat(b * ca.cos(s), 0, a * ca.sin(s))
