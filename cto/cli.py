@@ -536,7 +536,7 @@ def _regress_cell(group: str, checks: list) -> Text:
         similarity = f"{first.measure:.2f}" if first.measure is not None else "same"
         text = ", ".join(c.quantity.removeprefix("modes.") for c in failed) if failed else similarity
     elif group == "wall_time":
-        text = f"{first.current:.2f} s ×{first.measure:.2g}"
+        text = f"{first.current:.3g}s ×{first.measure:.2g}"
     else:
         show = ("{:.6g}" if group == "objective" else "{}").format
         text = f"{show(first.baseline)} → {show(first.current)}" if first.changed else show(first.current)
