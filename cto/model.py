@@ -28,7 +28,7 @@ from cto.passive.terms import compile_passive
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot, read_urdf
 from cto.spec import ProblemFile, Where, parse_dataclass
-from cto.spec.model import Actuator, ContactSpec, FrictionSpec, PackageFile, RobotSpec
+from cto.spec.model import Actuator, BodyPair, ContactSpec, FrictionSpec, PackageFile, RobotSpec
 from cto.urdf_checks import check_urdf
 
 
@@ -40,6 +40,14 @@ class Contact:
     surface: SurfaceParams
     geometry: Geometry
     chain: np.ndarray
+
+
+@dataclass(frozen=True)
+class Surface:
+    """A surface of the environment: its parameters and numeric geometry."""
+
+    params: SurfaceParams
+    geometry: Geometry
 
 
 @dataclass(frozen=True)
@@ -67,6 +75,10 @@ class Model:
     # (element, predecessor): the element's state before knot 0 is the predecessor's over interval
     # N, a half gait closed on its mirror (the symmetric constraint's passive_pairs); else initial()
     wrap: tuple[tuple[str, str], ...] = ()
+    # every surface of the environment (a contact's among them), for the body check (cto.bodies)
+    surfaces: tuple[Surface, ...] = ()
+    # (link, surface or None for every surface): what environment.bodies.ignore lets through
+    body_ignore: tuple[tuple[str, str | None], ...] = ()
 
     @property
     def name(self) -> str:
@@ -150,6 +162,7 @@ def build_model(pf: ProblemFile) -> Model:
     ctx = Context(robot, *names, spec.horizon.steps, spec.environment.gravity)  # as Model.context
     limits = _limits(spec, robot, ctx, root.key("joint_limits"))
     passive = compile_passive(spec.passive, ctx, root)
+    body_ignore = _body_ignore(spec.environment.bodies.ignore, robot, surfaces, root.key("environment").key("bodies"))
     return Model(
         file=pf,
         robot=robot,
@@ -162,7 +175,26 @@ def build_model(pf: ProblemFile) -> Model:
         max_sliding_speed=spec.friction.max_sliding_speed,
         limits=limits,
         passive=passive,
+        surfaces=tuple(Surface(params, geometry) for params, geometry in surfaces.values()),
+        body_ignore=body_ignore,
     )
+
+
+def _body_ignore(
+    entries: tuple[str | BodyPair, ...], robot: Robot, surfaces: dict[str, Any], where: Where
+) -> tuple[tuple[str, str | None], ...]:
+    """``environment.bodies.ignore`` as (link, surface or None), every name checked."""
+    out = []
+    for i, entry in enumerate(entries):
+        at = where.key("ignore").index(i)
+        link, surface = (entry, None) if isinstance(entry, str) else (entry.link, entry.surface)
+        if link not in robot.link_index:
+            at = at if isinstance(entry, str) else at.key("link")
+            raise at.error(not_one_of_message(link, "link", robot.link_names, robot.name))
+        if surface is not None and surface not in surfaces:
+            raise at.key("surface").error(unknown_name_message("surface", surface, sorted(surfaces)))
+        out.append((link, surface))
+    return tuple(out)
 
 
 def _robot(spec: RobotSpec, where: Where) -> Robot:

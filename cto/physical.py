@@ -32,6 +32,9 @@ work Σ |u·Δ|, the tolerance on a leak is E_tol = 1e-4 E_ref + 0.01 W_act, and
   Steps next to a change of the set of loaded contacts, stops and tendons (a touch-down, a
   lift-off, a tendon going taut) are left out: there two first-order schemes may put the event
   in neighbouring steps.
+* a link through a surface (:mod:`cto.bodies`): no sample of a link's URDF geometry is deeper
+  than ``PENETRATION_DEPTH`` (5 mm) inside a surface of the environment, at a knot or at the
+  midpoint of a step; the worst link, surface, knot and depth are kept with the check.
 
 A result that solved but fails a check gets the status ``solved_unphysical``.
 """
@@ -43,6 +46,7 @@ from typing import Any
 
 import numpy as np
 
+from cto.bodies import PENETRATION_DEPTH, Penetration
 from cto.energy import EnergyAudit
 from cto.model import Model
 from cto.result import Result
@@ -56,19 +60,24 @@ REST_OF_THROUGHPUT = 0.05
 
 @dataclass(frozen=True)
 class Check:
-    """One physical check: ``value`` (``unit``) against ``limit``; ok when value ≤ limit."""
+    """One physical check: ``value`` (``unit``) against ``limit``; ok when value ≤ limit.
+    ``note``: the worst offender in one line, ``detail`` its numbers (both optional, stored only
+    when given)."""
 
     name: str
     value: float
     limit: float
     unit: str
+    note: str = ""
+    detail: dict[str, Any] | None = None
 
     @property
     def ok(self) -> bool:
         return bool(self.value <= self.limit)
 
     def as_dict(self) -> dict[str, Any]:
-        return asdict(self) | {"ok": self.ok}
+        out = asdict(self) | {"ok": self.ok}
+        return {k: v for k, v in out.items() if k not in ("note", "detail") or v}
 
 
 @dataclass(frozen=True)
@@ -103,9 +112,23 @@ def replay_ratios(problem: Model, result: Result) -> tuple[float, float]:
     return float(np.max(ratio_q, initial=0.0)), float(np.max(ratio_v, initial=0.0))
 
 
-def verdict(mass: float, gravity: np.ndarray, audit: EnergyAudit, replay_ratios: tuple[float, float] | None = None) -> Verdict:
+BODIES_CHECK = "a link through a surface"
+
+
+def bodies_check(worst: Penetration) -> Check:
+    """The body check of the module docstring, from the plan's deepest sample."""
+    return Check(BODIES_CHECK, max(worst.depth, 0.0), PENETRATION_DEPTH, "m", worst.line(), worst.as_dict())
+
+
+def verdict(
+    mass: float,
+    gravity: np.ndarray,
+    audit: EnergyAudit,
+    replay_ratios: tuple[float, float] | None = None,
+    bodies: Penetration | None = None,
+) -> Verdict:
     """The checks of the module docstring. ``replay_ratios``: the largest ratio_q and ratio_v
-    (None: no replay)."""
+    (None: no replay); ``bodies``: the deepest sample of the body check (None: not checked)."""
     tol = energy_tolerance(mass, gravity, audit)
     checks = [
         Check("floor work beyond the relaxation", audit.contact_normal_excess, tol, "J"),
@@ -119,4 +142,6 @@ def verdict(mass: float, gravity: np.ndarray, audit: EnergyAudit, replay_ratios:
             Check("replay one-step position ratio", replay_ratios[0], 1.0, "ratio"),
             Check("replay one-step velocity ratio", replay_ratios[1], 1.0, "ratio"),
         ]
+    if bodies is not None:
+        checks.append(bodies_check(bodies))
     return Verdict(tuple(checks))

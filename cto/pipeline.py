@@ -14,6 +14,7 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
+from cto.bodies import penetration
 from cto.constraints.stride import StrideParams
 from cto.energy import audit
 from cto.gait import feet_of, gait
@@ -137,7 +138,9 @@ def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, result: Result) -> 
     books = audit(problem, result)
     result.energy = books.as_dict()
     ratios = replay_ratios(problem, result) if problem.integrator.replayable else None
-    result.physical = verdict(problem.robot.total_mass, problem.gravity, books, ratios).as_list()
+    result.physical = verdict(
+        problem.robot.total_mass, problem.gravity, books, ratios, penetration(problem, result)
+    ).as_list()
     result.status = status(result)
 
 

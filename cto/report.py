@@ -136,10 +136,12 @@ def result_summary(result: Result) -> Group:
         w.add_row("swing clearance", ", ".join(f"{f} {1000 * c:.1f} mm" for f, c in g["swing_clearance"].items()))
         parts.append(w)
     if result.physical:
-        v = Table("check", "value", "limit", title="physical verdict (energy audit and replay)", title_justify="left")
+        v = Table("check", "value", "limit", title="physical verdict (energy audit, replay, bodies)", title_justify="left")
         for c in result.physical:
             unit = "" if c["unit"] == "ratio" else f" {c['unit']}"
             v.add_row(c["name"], Text(f"{c['value']:.3g}{unit}", style="green" if c["ok"] else "red"), f"≤ {c['limit']:.3g}{unit}")
+            if c.get("note"):
+                v.add_row(Text(f"  {c['note']}", style="green" if c["ok"] else "red"), "", "")
         parts.append(v)
     return Group(*(fit(p) for p in parts))
 

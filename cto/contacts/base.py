@@ -69,11 +69,20 @@ class NumericSurface(Protocol):
     ) -> tuple[float, np.ndarray, np.ndarray]: ...
 
 
+class NumericDistances(Protocol):
+    """The signed distances (n,) of many world points ``p_W`` (n, 3) at once, as
+    :class:`NumericSurface`'s first output point by point (a geometry may give it to make the
+    body check, :mod:`cto.bodies`, fast; without it the check calls ``distance`` per point)."""
+
+    def __call__(self, params: SurfaceParams, p_W: np.ndarray, surface_pose: tuple[np.ndarray, np.ndarray]) -> np.ndarray: ...
+
+
 @dataclass(frozen=True)
 class Geometry:
     params: type[SurfaceParams]
     frame: Callable[[Kinematics, ContactSpec, SurfaceParams], ContactFrame]
     distance: NumericSurface
+    distances: NumericDistances | None = None
 
 
 GEOMETRIES: Registry[Geometry] = Registry("surface kind")

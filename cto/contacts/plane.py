@@ -60,4 +60,11 @@ def plane_distance(
     return phi, n, p_W - phi * n
 
 
-GEOMETRIES.register("plane")(Geometry(PlaneParams, plane_frame, plane_distance))
+def plane_distances(params: PlaneParams, p_W: np.ndarray, surface: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """:func:`plane_distance`'s φ of points p_W (n, 3) at once (n,)."""
+    R, p = surface
+    n = R @ (np.asarray(params.normal) / np.linalg.norm(params.normal))
+    return (np.asarray(p_W) - (p + R @ np.asarray(params.point))) @ n
+
+
+GEOMETRIES.register("plane")(Geometry(PlaneParams, plane_frame, plane_distance, plane_distances))

@@ -65,7 +65,7 @@ from cto.contacts.terrain import TerrainParams
 from cto.errors import SpecError
 from cto.io.passive_scene import passive_messages
 from cto.io.record import RunRecord
-from cto.io.urdf_visuals import Geometry, UrdfVisuals, parse_urdf
+from cto.io.urdf_visuals import Geometry, UrdfVisuals, load_mesh, parse_urdf
 from cto.robot import Robot
 from cto.spec import Raw, Where, parse, parse_dataclass
 from cto.spec.load import SUFFIXES
@@ -240,29 +240,13 @@ def _shape(geometry: Geometry, pose: Pose, color: Color, mesh_dir: Path | None) 
         d = 2 * float(geometry.sphere.radius)
         return "spheres", SpherePrimitive(pose=pose, size=Vector3(x=d, y=d, z=d), color=color)
     if geometry.mesh is not None:
-        mesh = _load_mesh(geometry.mesh.filename, mesh_dir)
+        mesh = load_mesh(geometry.mesh.filename, mesh_dir)
         if mesh is None:
             return None
         scale = np.broadcast_to(np.asarray(1.0 if geometry.mesh.scale is None else geometry.mesh.scale, float), (3,))
         return "models", ModelPrimitive(pose=pose, scale=_vector(scale), color=color, override_color=True,
                                         media_type="model/gltf-binary", data=_glb_bytes(mesh))
     return None
-
-
-def _load_mesh(filename: str, mesh_dir: Path | None) -> Any:
-    """The mesh file of a URDF visual (relative paths from ``mesh_dir``, default the current
-    directory) as a ``trimesh.Trimesh``, or None when it cannot be found or read. yourdfpy and
-    trimesh (with scipy, ~0.9 s to import) are imported here, for a URDF with a mesh only."""
-    import trimesh
-    import yourdfpy
-
-    path = Path(yourdfpy.filename_handler_magic(filename, dir=str(mesh_dir or Path("."))))
-    if not path.is_file():
-        return None
-    try:
-        return trimesh.load(path, force="mesh")
-    except (ValueError, OSError):
-        return None
 
 
 def _glb_bytes(mesh: Any) -> bytes:

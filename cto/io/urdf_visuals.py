@@ -1,13 +1,15 @@
-"""The visuals of a URDF text, read with the standard library's XML parser.
+"""The visuals and collision geometry of a URDF text, read with the standard library's XML parser.
 
 The model has the shape of yourdfpy's (``robot.links[i].visuals[j].geometry.box.size``,
 ``visual.material.color.rgba``, ``robot.materials``, ``visual.origin`` a (4, 4) transform or
 None) and its values, bit for bit: the scene reads either the same way, and
 ``tests/test_urdf_visuals.py`` checks both give the same scene on every URDF at hand. Reading it
 costs milliseconds; yourdfpy pulls in trimesh, scipy and networkx (~0.9 s), which the scene
-still needs, lazily, for a mesh visual. Only what the scene draws is read: links (name,
-visuals) and the robot's named materials; a geometry of another kind than box, cylinder,
-sphere or mesh is kept empty (yourdfpy refuses the file) and draws nothing. XML that the
+still needs, lazily, for a mesh visual (:func:`load_mesh`). Only what the scene draws and the
+body check measures (:mod:`cto.bodies`) is read: links (name, visuals, collisions) and the
+robot's named materials; a capsule (urdfdom's extension, which yourdfpy does not read) is read
+for the body check and draws nothing; a geometry of another kind than box, cylinder, sphere,
+capsule or mesh is kept empty (yourdfpy refuses the file) and draws nothing. XML that the
 standard parser refuses but urdfdom reads (it is laxer) is read by lxml's recovering parser
 (yourdfpy's own attempt at such XML fails on a decoded text).
 """
@@ -17,6 +19,7 @@ from __future__ import annotations
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -41,6 +44,12 @@ class Sphere:
 
 
 @dataclass(frozen=True)
+class Capsule:
+    radius: float  # m; the axis is the local z
+    length: float  # m, between the centres of the end spheres
+
+
+@dataclass(frozen=True)
 class Mesh:
     filename: str | None
     scale: float | np.ndarray | None  # none, one factor or (3,)
@@ -54,6 +63,7 @@ class Geometry:
     cylinder: Cylinder | None = None
     sphere: Sphere | None = None
     mesh: Mesh | None = None
+    capsule: Capsule | None = None
 
 
 @dataclass(frozen=True)
@@ -75,9 +85,16 @@ class Visual:
 
 
 @dataclass(frozen=True)
+class Collision:
+    geometry: Geometry
+    origin: np.ndarray | None  # (4, 4) link → collision transform, None without <origin>
+
+
+@dataclass(frozen=True)
 class Link:
     name: str
     visuals: list[Visual] = field(default_factory=list)
+    collisions: list[Collision] = field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -95,7 +112,14 @@ def parse_urdf(text: str) -> UrdfVisuals:
     except ET.ParseError:
         root = _recovered(xml)
     return UrdfVisuals(
-        links=[Link(e.attrib["name"], [_visual(v) for v in e.findall("visual")]) for e in root.findall("link")],
+        links=[
+            Link(
+                e.attrib["name"],
+                [_visual(v) for v in e.findall("visual")],
+                [Collision(_geometry(c.find("geometry")), _origin(c.find("origin"))) for c in e.findall("collision")],
+            )
+            for e in root.findall("link")
+        ],
         materials=[_material(e) for e in root.findall("material")],
     )
 
@@ -126,6 +150,8 @@ def _geometry(element: ET.Element | None) -> Geometry:
         return Geometry(sphere=Sphere(float(child.attrib["radius"])))
     if tag == "mesh":
         return Geometry(mesh=Mesh(child.get("filename"), _scale(child.get("scale"))))
+    if tag == "capsule":
+        return Geometry(capsule=Capsule(float(child.attrib["radius"]), float(child.attrib["length"])))
     return Geometry()
 
 
@@ -169,3 +195,20 @@ def _visual(element: ET.Element) -> Visual:
     material = element.find("material")
     return Visual(_geometry(element.find("geometry")), _origin(element.find("origin")),
                   None if material is None else _material(material))
+
+
+def load_mesh(filename: str, mesh_dir: Path | None) -> Any:
+    """The mesh file of a URDF geometry (relative paths and ``package://`` from ``mesh_dir``,
+    default the current directory) as a ``trimesh.Trimesh``, or None when it cannot be found or
+    read. yourdfpy and trimesh (with scipy, ~0.9 s to import) are imported here, for a URDF with
+    a mesh only."""
+    import trimesh
+    import yourdfpy
+
+    path = Path(yourdfpy.filename_handler_magic(filename, dir=str(mesh_dir or Path("."))))
+    if not path.is_file():
+        return None
+    try:
+        return trimesh.load(path, force="mesh")
+    except (ValueError, OSError):
+        return None

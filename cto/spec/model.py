@@ -56,9 +56,26 @@ class RobotSpec:
 
 
 @dataclass(frozen=True, kw_only=True)
+class BodyPair:
+    """A link allowed through one surface (``surface``) by the body check."""
+
+    link: str
+    surface: str
+
+
+@dataclass(frozen=True, kw_only=True)
+class BodiesSpec:
+    """The body check (:mod:`cto.bodies`): ``ignore`` lists what may pass through a surface, a
+    link name (through every surface) or a ``{link, surface}`` pair."""
+
+    ignore: tuple[str | BodyPair, ...] = ()
+
+
+@dataclass(frozen=True, kw_only=True)
 class EnvironmentSpec:
     gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
     surfaces: tuple[Raw, ...] = field(default=(), metadata=check(non_empty=True))
+    bodies: BodiesSpec = BodiesSpec()
 
 
 @dataclass(frozen=True, kw_only=True)
