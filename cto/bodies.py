@@ -31,6 +31,8 @@ world surface, or a link against a surface it carries, is the problem's own scen
 
 * a link against the surface of one of its own contacts: the contact model is the authority
   there (a foot's collision sphere may differ a little from the contact's point and radius);
+  that contact's own sphere (point and radius) is checked instead, which matters between knots,
+  where complementarity holds nothing (a fast swing can carry a fingertip through the floor);
 * what the problem lets through: ``environment.bodies.ignore`` (a link, or a link and a surface).
 """
 
@@ -233,36 +235,44 @@ def configurations(model: Model, result: Result) -> list[tuple[float, np.ndarray
     return sorted(out, key=lambda c: c[0])
 
 
+def contact_probes(model: Model) -> list[tuple[str, Samples, Surface]]:
+    """Each contact's own sphere (its point and radius on its link) against its own surface: the
+    contact model holds φ ≥ 0 at the knots only, and a contact link may still swing through its
+    surface within a step."""
+    surfaces = {s.params.name: s for s in model.surfaces}
+    return [
+        (c.spec.link, Samples(np.asarray(c.spec.point, dtype=float)[None, :], np.array([c.spec.radius])),
+         surfaces[c.surface.name])
+        for c in model.contacts
+    ]
+
+
 def penetration(model: Model, result: Result) -> Penetration:
     """The deepest sample of any checked link in any surface over the plan's knots and step
-    midpoints (module docstring)."""
+    midpoints (module docstring), the contacts' own spheres included (:func:`contact_probes`)."""
     robot = model.robot
     samples, unread = link_samples(robot.urdf_text, str(robot.urdf.parent))
-    pairs = checked_pairs(model, samples)
-    if not pairs:
+    probes = [(link, samples[link], s) for link, s in checked_pairs(model, samples)] + contact_probes(model)
+    if not probes:
         return Penetration(unchecked=unread)
-    # a bounding sphere per link: a surface's φ is a distance (1-Lipschitz), so a link whose
+    # a bounding sphere per probe: a surface's φ is a distance (1-Lipschitz), so samples whose
     # sphere's centre is farther from the surface than its radius cannot touch it
-    spheres = {}
-    for link in {p[0] for p in pairs}:
-        s = samples[link]
+    spheres = []
+    for _, s, _ in probes:
         centre = s.points.mean(axis=0)
-        spheres[link] = (centre, float(np.max(np.linalg.norm(s.points - centre, axis=1) + s.radii)))
-    frames = {link: robot.link_frame_id(link) for link in spheres}
-    carriers = {s.params.link for _, s in pairs if s.params.link is not None}
-    frames |= {link: robot.link_frame_id(link) for link in carriers}
+        spheres.append((centre, float(np.max(np.linalg.norm(s.points - centre, axis=1) + s.radii))))
+    carriers = {link for link, _, _ in probes} | {s.params.link for _, _, s in probes if s.params.link is not None}
+    frames = {link: robot.link_frame_id(link) for link in carriers}
     data = robot.model.createData()
     worst = Penetration(unchecked=unread)
     for knot, q in configurations(model, result):
         pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(q))
         poses = {link: (data.oMf[f].rotation, data.oMf[f].translation) for link, f in frames.items()}
-        for link, surface in pairs:
+        for (link, s, surface), (centre, radius) in zip(probes, spheres):
             R, p = poses[link]
             pose = (np.eye(3), np.zeros(3)) if surface.params.link is None else poses[surface.params.link]
-            centre, radius = spheres[link]
             if surface.geometry.distance(surface.params, R @ centre + p, pose)[0] > radius:
                 continue
-            s = samples[link]
             p_W = s.points @ R.T + p
             if surface.geometry.distances is not None:
                 phi = np.asarray(surface.geometry.distances(surface.params, p_W, pose), dtype=float)

@@ -140,8 +140,9 @@ def result_summary(result: Result) -> Group:
         for c in result.physical:
             unit = "" if c["unit"] == "ratio" else f" {c['unit']}"
             v.add_row(c["name"], Text(f"{c['value']:.3g}{unit}", style="green" if c["ok"] else "red"), f"≤ {c['limit']:.3g}{unit}")
-            if c.get("note"):
-                v.add_row(Text(f"  {c['note']}", style="green" if c["ok"] else "red"), "", "")
+        notes = [c["note"] for c in result.physical if c.get("note") and not c["ok"]]  # the worst offender, one line each
+        if notes:
+            v.caption, v.caption_justify, v.caption_style = "\n".join(notes), "left", "red"
         parts.append(v)
     return Group(*(fit(p) for p in parts))
 
