@@ -12,6 +12,7 @@ from conftest import PROBLEMS, brick_data
 
 from cto.complementarity import FORMS
 from cto.modes import timeline
+from cto.physical import BODIES_CHECK
 from cto.pipeline import Plan, plan
 from cto.problem import load
 from cto.solve import extract
@@ -88,7 +89,11 @@ def test_sliding_block_stops_after_v0_squared_over_2_mu_g(write_problem: Callabl
 def test_finger_discovers_contact_and_spins_the_ellipse(name: str) -> None:
     p = plan(PROBLEMS / name)
     r = p.result
-    assert r.status == "solved", r.residuals
+    # a finding of the body check (issue 23): the contact is the fingertip point only, and the
+    # distal rod cuts a chord through the ellipse (20 mm deep) while its tip touches it; every
+    # residual and every other check holds
+    assert r.status == "solved_unphysical", r.residuals
+    assert [c["name"] for c in r.physical if not c["ok"]] == [BODIES_CHECK]
     tip = r.contact_names.index("fingertip")
     # the guess rests 1.2 cm above the ellipse with no force: contact is nowhere in it
     guess = extract(p.problem, p.nlp, p.nlp.x0, [], status="guess")
