@@ -321,10 +321,12 @@ def _failing(r) -> list[str]:
 def test_lift_is_solved_to_the_benchmark_tolerances(lift: Plan) -> None:
     """Ipopt converges and the residuals hold; under the seed's position-level condition (the
     discrete gradient does not converge here) the contacts do positive work, and the verdict
-    says so: the plan is solved_unphysical for that reason alone."""
+    says so; and the body check (issue 23) finds the left finger's rod through the ball (35 mm,
+    the contact is its tip only): the plan is solved_unphysical for these two reasons."""
     r = lift.result
     assert r.stages[-1].success and r.residuals is not None and r.residuals.worst() <= 1e-6
-    assert r.status == "solved_unphysical" and _failing(r) == ["floor work beyond the relaxation"]
+    assert r.status == "solved_unphysical"
+    assert _failing(r) == ["floor work beyond the relaxation", "a link through a surface"]
 
 
 @pytest.mark.slow
