@@ -143,6 +143,9 @@ def _read_result(path: Path) -> dict[str, Any]:
         "failed_checks": failed,
         "iterations": r.iterations,
         "stages": [s.iterations for s in r.stages],
+        # what each stage was and how it ended: ``1e-03 relaxed Solve_Succeeded``
+        "stage_status": [f"{s.parameter:.0e} {s.method} {s.status}" for s in r.stages],
+        "adaptations": list(getattr(r, "adaptations", [])),
         "objective": r.objective,
         "solve_s": round(r.solve_time, 2),
     }

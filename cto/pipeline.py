@@ -25,7 +25,7 @@ from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
 from cto.result import Result, StageStats, WorstRow
-from cto.solve import Building, Built, OnEvent, Solver, extract
+from cto.solve import ADAPTATION, Building, Built, OnEvent, Solver, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, WORST_ROWS, verify_rows
 
@@ -70,7 +70,7 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         on_event(Built(problem, nlp))
     x0 = nlp.x0
     if problem.refine is None:
-        solver = Solver(nlp, problem.ipopt, on_event)
+        solver = Solver(nlp, problem.ipopt, on_event, ADAPTATION if problem.adapt else None)
         x, stages, log = solver.solve(problem.schedule, x0, warm=problem.warm_start)
     else:
         refined = solve_refined(problem, nlp, on_event)

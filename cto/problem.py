@@ -60,6 +60,7 @@ class Problem(Model):
     guess: tuple[Kind[GuessBuild], Any]
     ipopt: dict[str, Any]
     refine: Refinement | None = None
+    adapt: bool = True  # complementarity.adapt: failed stages are answered (cto.solve.Adaptation)
     warm_start: bool = False  # the guess is near a solution: the first stage starts warm (cto/solve.py)
 
 
@@ -113,6 +114,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         guess=guess,
         ipopt=dict(spec.solver.ipopt),
         refine=refine,
+        adapt=spec.complementarity.adapt,
         warm_start=spec.solver.warm_start,
     )
 

@@ -47,7 +47,7 @@ from cto.kinds import Kind
 from cto.nlp import Nlp, set_time_steps, time_step_columns
 from cto.problem import Problem
 from cto.result import StageStats
-from cto.solve import Event, Iteration, OnEvent, Solver, StageFinished, StageStarted
+from cto.solve import ADAPTATION, Event, Iteration, OnEvent, Solver, StageFinished, StageStarted
 from cto.transcription import transcribe
 
 
@@ -82,7 +82,10 @@ def solve_refined(problem: Problem, fine_nlp: Nlp, on_event: OnEvent | None = No
             start_nlp = transcribe(level)
         schedule = problem.refine.schedule if warm else problem.schedule
         offset = len(stages)
-        solver = Solver(start_nlp, level.ipopt, _renumbered(on_event, offset, offset + sum(counts[i:])))
+        solver = Solver(
+            start_nlp, level.ipopt, _renumbered(on_event, offset, offset + sum(counts[i:])),
+            ADAPTATION if problem.adapt else None,
+        )
         x, level_stages, level_log = solver.solve(schedule, start_nlp.x0, warm=warm or problem.warm_start)
         label = f" N={steps}" if steps != problem.steps else ""
         stages += [replace(s, method=s.method + label) for s in level_stages]

@@ -77,6 +77,8 @@ def result_summary(result: Result) -> Group:
         head.add_row(f"  {name}", f"{value:.6g}")
     head.add_row("duration", f"{result.t[-1]:.4g} s over {result.N} steps")
     head.add_row("iterations", f"{result.iterations} Ipopt iterations")
+    for i, line in enumerate(result.adaptations):
+        head.add_row("adapted" if i == 0 else "", Text(line))
     head.add_row("time", f"build {result.build_time:.3f} s, solve {result.solve_time:.3f} s")
     stages = Table(
         "#", "ε or ρ", "method", "iter", "Ipopt", "objective", "max|αH|", "s",

@@ -61,6 +61,9 @@ class StageStats:
     objective: float
     complementarity: float
     method: str = "relaxed"  # or "active set": solved with each pair's zero side fixed
+    # why the schedule's adaptation (cto.solve.Adaptation) inserted this stage; "" for a stage
+    # of the schedule as written
+    adapted: str = ""
 
 
 @dataclass
@@ -184,6 +187,11 @@ class Result:
     def plan_stage_number(self) -> int:
         """The 1-based number of :attr:`plan_stats` in the schedule table."""
         return len(self.stages) if self.plan_stage is None else self.plan_stage + 1
+
+    @property
+    def adaptations(self) -> list[str]:
+        """Why stages were inserted into the schedule, once per rule that fired, in order."""
+        return list(dict.fromkeys(s.adapted for s in self.stages if s.adapted))
 
     @property
     def iterations(self) -> int:

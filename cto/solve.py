@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import casadi as ca
@@ -55,6 +55,48 @@ SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
 # multipliers and ran the whole max_iter = 3000 before the relaxed fallback, which starts from the
 # same point whatever the attempt did (bench/scaling.py, README "Scaling in N").
 ACTIVE_SET_MAX_ITER = 500
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """How the schedule answers a stage that fails; a stage that succeeds changes nothing, so a
+    schedule whose stages all succeed runs exactly as written. At most ``insertions`` stages are
+    inserted in one solve (the rules share them); past that a failure is handed on as before
+    (the next stage starts from the failed stage's end point).
+
+    - **backtrack** (a relaxed stage ε > 0 fails: infeasible, restoration failed, the iteration
+      cap): go back to the last stage that succeeded, at ε_good, and solve at √(ε_good ε) first,
+      then at ε again. A failed first stage has no good point: it is retried from the initial
+      guess at ``first_factor`` ε.
+    - **cap** (``relaxed_max_iter``): a relaxed stage ε > 0 is stopped after this many
+      iterations (Ipopt's ``max_iter`` still applies where smaller), so a stuck stage hands over
+      to backtracking early instead of running to max_iter; None: no cap of our own.
+    - **exact** (the active-set attempt at ε = 0 fails after a relaxed stage that succeeded at
+      ε_good): solve at ``exact_factor`` ε_good from that stage's end point and fix the active set
+      read off there; the plain relaxed ε = 0 fallback runs only once no insertion is left.
+    """
+
+    insertions: int = 3
+    relaxed_max_iter: int | None = 1000
+    first_factor: float = 10.0
+    exact_factor: float = 0.1
+
+    def backtrack(self, p: float, good: tuple[_Start, float] | None, stage: StageStats, inserted: int) -> float | None:
+        """The ε to insert before retrying the failed relaxed stage at ``p`` (None: no retry)."""
+        if stage.success or p <= 0 or inserted >= self.insertions:
+            return None
+        if good is None:
+            return self.first_factor * p
+        return float(np.sqrt(good[1] * p)) if good[1] > p else None
+
+    def smaller_before_exact(self, good: tuple[_Start, float] | None, inserted: int) -> float | None:
+        """The ε to solve at before retrying a failed active-set attempt (None: the fallback)."""
+        if good is None or good[1] <= 0 or inserted >= self.insertions:
+            return None
+        return self.exact_factor * good[1]
+
+
+ADAPTATION = Adaptation()
 
 
 @dataclass(frozen=True)
@@ -145,8 +187,13 @@ class _Progress(ca.Callback):
 class Solver:
     """The Ipopt instances of one NLP: ``cold`` for the first stage, ``warm`` for the rest."""
 
-    def __init__(self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None) -> None:
+    def __init__(
+        self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None, adapt: Adaptation | None = None
+    ) -> None:
+        """``adapt``: the rules that answer a failed stage (None: the schedule runs as written,
+        failures and all)."""
         self.nlp = nlp
+        self.adapt = adapt
         self.on_event = on_event
         self.options = {**IPOPT_DEFAULTS, **ipopt}
         self._stage = 0
@@ -192,31 +239,76 @@ class Solver:
         NLP from the same start. Without any pair (a contact-free problem without joint limits)
         there is no active set to fix.
 
+        Failed stages are answered by the rules of :attr:`adapt` (:class:`Adaptation`): each
+        stage it inserts carries its reason in ``StageStats.adapted``. A schedule whose stages
+        all succeed runs exactly as written.
+
         ``warm``: ``x0`` is already near a solution (a coarser grid's optimum, :mod:`cto.refine`,
         or a result under ``solver.warm_start``), so the first stage too uses the warm Ipopt
         options and may be the exact stage.
         """
         nlp = self.nlp
-        start = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
+        rules = self.adapt
+        initial = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
+        start = initial
+        # the last stage that Ipopt solved: (its end point, its parameter); None before any
+        good: tuple[_Start, float] | None = None
+        queue: list[tuple[float, str]] = [(p, "") for p in schedule]  # (parameter, why it was inserted)
+        inserted = 0
         stages: list[StageStats] = []
         log: list[dict[str, float]] = []
         self.iterates = []
-        for i, p in enumerate(schedule):
-            self._emit(StageStarted(i, len(schedule), p))
+        i = 0
+        while i < len(queue):
+            p, why = queue[i]
+            self._emit(StageStarted(i, len(queue), p))
             lbg, ubg = self._stage_bounds(p)
-            if (i > 0 or warm) and nlp.form.exact_at is not None and p == nlp.form.exact_at and nlp.pair_index.size:
+            cold = start is initial and not warm
+            exact = nlp.form.exact_at is not None and p == nlp.form.exact_at
+            if not cold and exact and nlp.pair_index.size:
                 ubx, fixed_lbg, fixed_ubg = self._fix_active_set(start.x, lbg, ubg)
-                end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, warm, ACTIVE_SET_MAX_ITER)
+                end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, cold, ACTIVE_SET_MAX_ITER)
+                stage = replace(stage, adapted=why)
                 if not stage.success or stage.complementarity > 1e-9:
                     stages.append(stage)
                     self.iterates.append(end.x)
-                    end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, warm)
+                    smaller = rules.smaller_before_exact(good, inserted) if rules is not None else None
+                    if smaller is not None:
+                        # rule "exact": a smaller relaxed stage first, then the active set again
+                        assert good is not None
+                        said = stage.status if not stage.success else f"complementarity {stage.complementarity:.0e}"
+                        note = (
+                            f"stage {len(stages)} (active set, ε {p:g}) failed ({said}); "
+                            f"inserted ε {smaller:.1e} after ε {good[1]:.1e} and retried the active set"
+                        )
+                        queue[i + 1 : i + 1] = [(smaller, note), (p, note)]
+                        inserted += 1
+                        start = good[0]
+                        i += 1
+                        continue
+                    end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold)
+                    stage = replace(stage, adapted=why)
             else:
-                end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, warm)
+                cap = rules.relaxed_max_iter if rules is not None and not exact else None
+                end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold, cap)
+                stage = replace(stage, adapted=why)
             stages.append(stage)
             self.iterates.append(end.x)
-            start = end
             self._emit(StageFinished(i, stage))
+            retry = rules.backtrack(p, good, stage, inserted) if rules is not None and not exact else None
+            if retry is not None:
+                # rule "backtrack": from the last good point at an ε between it and the failed one
+                where = f"after ε {good[1]:.1e}" if good is not None else "from the initial guess"
+                note = f"stage {len(stages)} (ε {p:.1e}) failed ({stage.status}); inserted ε {retry:.1e} {where} and retried"
+                queue[i + 1 : i + 1] = [(retry, note), (p, note)]
+                inserted += 1
+                start = good[0] if good is not None else initial
+                i += 1
+                continue
+            if stage.success:
+                good = (end, p)
+            start = end
+            i += 1
         return start.x, stages, log
 
     def _run(
@@ -228,12 +320,12 @@ class Solver:
         g_bounds: tuple[np.ndarray, np.ndarray],
         method: str,
         log: list,
-        warm: bool = False,
+        cold: bool = False,
         limit: int | None = None,
     ) -> tuple[_Start, StageStats]:
         nlp = self.nlp
         self._stage, self._parameter, self._iteration, self._trace, self._limit = i, p, 0, [], limit
-        solver = self.warm if i > 0 or warm else self.cold
+        solver = self.cold if cold else self.warm
         self._lbg, self._ubg = g_bounds
         t0 = time.perf_counter()
         sol = solver(x0=start.x, p=p, lbx=nlp.lbx, ubx=ubx, lbg=self._lbg, ubg=self._ubg, lam_x0=start.lam_x, lam_g0=start.lam_g)

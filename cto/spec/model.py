@@ -248,6 +248,9 @@ class ComplementaritySpec:
 
     form: str = "relaxed"
     schedule: tuple[float, ...] | None = None
+    # answer a failed stage by inserting stages (cto.solve.Adaptation); false: run the schedule
+    # exactly as written, failures and all
+    adapt: bool = True
 
 
 @dataclass(frozen=True, kw_only=True)
