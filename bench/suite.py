@@ -133,6 +133,8 @@ def solve(name: str, path: Path, variant: str, timeout: float) -> dict[str, Any]
 
 
 def _read_result(path: Path) -> dict[str, Any]:
+    if str(ROOT) not in sys.path:  # read with the code that wrote it (the children run with PYTHONPATH=ROOT)
+        sys.path.insert(0, str(ROOT))
     from cto.io.mcap_read import read_record
 
     r = read_record(path).result

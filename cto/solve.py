@@ -62,36 +62,43 @@ class Adaptation:
     """How the schedule answers a stage that fails; a stage that succeeds changes nothing, so a
     schedule whose stages all succeed runs exactly as written. At most ``insertions`` stages are
     inserted in one solve (the rules share them); past that a failure is handed on as before
-    (the next stage starts from the failed stage's end point).
+    (the next stage starts from the failed stage's end point). Measured with bench/suite.py on
+    the suite and the shipped files without their tuning (docs/suite.md, issue 21).
 
-    - **backtrack** (a relaxed stage ε > 0 fails: infeasible, restoration failed, the iteration
-      cap): go back to the last stage that succeeded, at ε_good, and solve at √(ε_good ε) first,
-      then at ε again. A failed first stage has no good point: it is retried from the initial
-      guess at ``first_factor`` ε.
+    - **backtrack** (a relaxed stage ε > 0 fails after one that succeeded at ε_good > ε:
+      infeasible, restoration failed, the iteration cap): go back to that stage's end point and
+      solve at √(ε_good ε) first, then at ε again. A failed first stage is handed on as before:
+      retrying it from the guess at 10 ε, 100 ε, … found go1_walk infeasible up to ε = 10 (its
+      infeasibility is not the relaxation's) and cost 3.6x the iterations.
     - **cap** (``relaxed_max_iter``): a relaxed stage ε > 0 is stopped after this many
       iterations (Ipopt's ``max_iter`` still applies where smaller), so a stuck stage hands over
       to backtracking early instead of running to max_iter; None: no cap of our own.
     - **exact** (the active-set attempt at ε = 0 fails after a relaxed stage that succeeded at
       ε_good): solve at ``exact_factor`` ε_good from that stage's end point and fix the active set
-      read off there; the plain relaxed ε = 0 fallback runs only once no insertion is left.
+      read off there, with at most ``exact_retry_max_iter`` iterations (a right active set took
+      5-12 on the suite), once per solve; then the plain relaxed ε = 0 fallback as before.
+      Repeating it (ε/10, /100, /1000) found no active set on box3d_slide_spin and finger_push
+      and cost 500 iterations each time. Measured once: box_push 1,532 → 294 iterations,
+      gripper_lift 1,338 → 548, tall_box_tip 191 → 158, arm_push_box solved (with backtrack);
+      but finger_push 1,046 → 1,446, box3d_slide_spin 529 → 644, box3d_tumble 1,053 → 1,147
+      (where the plain fallback is cheap). ``exact_retries = 0`` turns it off.
     """
 
     insertions: int = 3
     relaxed_max_iter: int | None = 1000
-    first_factor: float = 10.0
     exact_factor: float = 0.1
+    exact_retries: int = 1
+    exact_retry_max_iter: int = 100
 
     def backtrack(self, p: float, good: tuple[_Start, float] | None, stage: StageStats, inserted: int) -> float | None:
         """The ε to insert before retrying the failed relaxed stage at ``p`` (None: no retry)."""
-        if stage.success or p <= 0 or inserted >= self.insertions:
+        if stage.success or p <= 0 or inserted >= self.insertions or good is None or good[1] <= p:
             return None
-        if good is None:
-            return self.first_factor * p
-        return float(np.sqrt(good[1] * p)) if good[1] > p else None
+        return float(np.sqrt(good[1] * p))
 
-    def smaller_before_exact(self, good: tuple[_Start, float] | None, inserted: int) -> float | None:
+    def smaller_before_exact(self, good: tuple[_Start, float] | None, inserted: int, retried: int) -> float | None:
         """The ε to solve at before retrying a failed active-set attempt (None: the fallback)."""
-        if good is None or good[1] <= 0 or inserted >= self.insertions:
+        if good is None or good[1] <= 0 or inserted >= self.insertions or retried >= self.exact_retries:
             return None
         return self.exact_factor * good[1]
 
@@ -254,7 +261,7 @@ class Solver:
         # the last stage that Ipopt solved: (its end point, its parameter); None before any
         good: tuple[_Start, float] | None = None
         queue: list[tuple[float, str]] = [(p, "") for p in schedule]  # (parameter, why it was inserted)
-        inserted = 0
+        inserted = retried = 0  # stages inserted by any rule; retries of the active set
         stages: list[StageStats] = []
         log: list[dict[str, float]] = []
         self.iterates = []
@@ -267,12 +274,13 @@ class Solver:
             exact = nlp.form.exact_at is not None and p == nlp.form.exact_at
             if not cold and exact and nlp.pair_index.size:
                 ubx, fixed_lbg, fixed_ubg = self._fix_active_set(start.x, lbg, ubg)
-                end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, cold, ACTIVE_SET_MAX_ITER)
+                limit = ACTIVE_SET_MAX_ITER if not retried or rules is None else rules.exact_retry_max_iter
+                end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, cold, limit)
                 stage = replace(stage, adapted=why)
                 if not stage.success or stage.complementarity > 1e-9:
                     stages.append(stage)
                     self.iterates.append(end.x)
-                    smaller = rules.smaller_before_exact(good, inserted) if rules is not None else None
+                    smaller = rules.smaller_before_exact(good, inserted, retried) if rules is not None else None
                     if smaller is not None:
                         # rule "exact": a smaller relaxed stage first, then the active set again
                         assert good is not None
@@ -282,7 +290,7 @@ class Solver:
                             f"inserted ε {smaller:.1e} after ε {good[1]:.1e} and retried the active set"
                         )
                         queue[i + 1 : i + 1] = [(smaller, note), (p, note)]
-                        inserted += 1
+                        inserted, retried = inserted + 1, retried + 1
                         start = good[0]
                         i += 1
                         continue
@@ -298,11 +306,11 @@ class Solver:
             retry = rules.backtrack(p, good, stage, inserted) if rules is not None and not exact else None
             if retry is not None:
                 # rule "backtrack": from the last good point at an ε between it and the failed one
-                where = f"after ε {good[1]:.1e}" if good is not None else "from the initial guess"
-                note = f"stage {len(stages)} (ε {p:.1e}) failed ({stage.status}); inserted ε {retry:.1e} {where} and retried"
+                assert good is not None
+                note = f"stage {len(stages)} (ε {p:.1e}) failed ({stage.status}); inserted ε {retry:.1e} after ε {good[1]:.1e} and retried"
                 queue[i + 1 : i + 1] = [(retry, note), (p, note)]
                 inserted += 1
-                start = good[0] if good is not None else initial
+                start = good[0]
                 i += 1
                 continue
             if stage.success:

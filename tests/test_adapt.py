@@ -3,9 +3,11 @@ to fail, and a schedule whose stages all succeed left exactly as written."""
 
 from __future__ import annotations
 
-import numpy as np
+from collections.abc import Callable
+from pathlib import Path
+
 import pytest
-from conftest import PROBLEMS
+from conftest import PROBLEMS, brick_data
 
 import cto.solve as solve
 from cto.nlp import Nlp
@@ -40,3 +42,38 @@ def test_a_schedule_whose_stages_all_succeed_is_untouched(brick: tuple[Problem, 
     assert summary(adapted) == summary(plain)
     assert [s.objective for s in adapted] == [s.objective for s in plain]
     assert not any(s.adapted for s in adapted)
+
+
+def test_a_failed_active_set_attempt_is_preceded_by_a_smaller_relaxed_stage(
+    brick: tuple[Problem, Nlp], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The brick's active-set stage needs 15 iterations; stopped after 8 it fails. Without the
+    rule the plain relaxed ε = 0 fallback plans (72 iterations); with it, a stage at ε/10
+    (1e-4) and the active set read off there again: exact, and fewer iterations."""
+    monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
+    without = run(brick, Adaptation(insertions=0))
+    assert [(s.method, s.success) for s in without[2:]] == [("active set", False), ("relaxed", True)]
+    stages = run(brick, ADAPTATION)
+    assert [(s.parameter, s.method, s.success) for s in stages[2:]] == [
+        (0.0, "active set", False),
+        (1e-4, "relaxed", True),
+        (0.0, "active set", True),
+    ]
+    assert stages[-1].complementarity <= 1e-9
+    assert "inserted ε 1.0e-04 after ε 1.0e-03 and retried the active set" in stages[-1].adapted
+    assert sum(s.iterations for s in stages) < sum(s.iterations for s in without)
+
+
+def test_adapt_false_runs_the_schedule_as_written(
+    write_problem: Callable[..., Path], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``complementarity: {adapt: false}``: the failed active-set attempt goes straight to the
+    relaxed fallback, as before the rules; the plan still says nothing was adapted."""
+    monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
+    data = brick_data()
+    data["complementarity"]["adapt"] = False
+    p = plan(write_problem(data))
+    assert [s.method for s in p.result.stages] == ["relaxed", "relaxed", "active set", "relaxed"]
+    assert p.result.adaptations == []
+    adapted = plan(write_problem(brick_data(), "adapted.yaml"))  # the default: on
+    assert adapted.result.adaptations == [] and adapted.result.status == "solved"
