@@ -70,9 +70,11 @@ class Adaptation:
       solve at √(ε_good ε) first, then at ε again. A failed first stage is handed on as before:
       retrying it from the guess at 10 ε, 100 ε, … found go1_walk infeasible up to ε = 10 (its
       infeasibility is not the relaxation's) and cost 3.6x the iterations.
-    - **cap** (``relaxed_max_iter``): a relaxed stage ε > 0 is stopped after this many
-      iterations (Ipopt's ``max_iter`` still applies where smaller), so a stuck stage hands over
-      to backtracking early instead of running to max_iter; None: no cap of our own.
+    - **cap** (``relaxed_max_iter``): a relaxed stage ε > 0 after one that succeeded is stopped
+      after this many iterations (Ipopt's ``max_iter`` still applies where smaller), so a stuck
+      stage hands over to backtracking early instead of running to max_iter (arm_push_box's
+      ε = 1e-3 ran 3,000); None: no cap of our own. Not the first stage: there is nothing to go
+      back to, and box_drop's first stage converges after 2,253.
     - **exact** (the active-set attempt at ε = 0 fails after a relaxed stage that succeeded at
       ε_good): solve at ``exact_factor`` ε_good from that stage's end point and fix the active set
       read off there, with at most ``exact_retry_max_iter`` iterations (a right active set took
@@ -297,7 +299,9 @@ class Solver:
                     end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold)
                     stage = replace(stage, adapted=why)
             else:
-                cap = rules.relaxed_max_iter if rules is not None and not exact else None
+                # only where backtracking has a point to go back to: box_drop's first stage needs
+                # 2,253 iterations, and stopped at 1,000 the plan was not_converged
+                cap = rules.relaxed_max_iter if rules is not None and not exact and good is not None else None
                 end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold, cap)
                 stage = replace(stage, adapted=why)
             stages.append(stage)

@@ -68,7 +68,7 @@ def test_adapt_false_runs_the_schedule_as_written(
     write_problem: Callable[..., Path], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """``complementarity: {adapt: false}``: the failed active-set attempt goes straight to the
-    relaxed fallback, as before the rules; the plan still says nothing was adapted."""
+    relaxed fallback, as before the rules, and the plan says nothing was adapted."""
     monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
     data = brick_data()
     data["complementarity"]["adapt"] = False
@@ -76,4 +76,5 @@ def test_adapt_false_runs_the_schedule_as_written(
     assert [s.method for s in p.result.stages] == ["relaxed", "relaxed", "active set", "relaxed"]
     assert p.result.adaptations == []
     adapted = plan(write_problem(brick_data(), "adapted.yaml"))  # the default: on
-    assert adapted.result.adaptations == [] and adapted.result.status == "solved"
+    assert len(adapted.result.adaptations) == 1 and adapted.result.status == "solved"
+    assert adapted.result.stages[-1].method == "active set"
