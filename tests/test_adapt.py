@@ -78,3 +78,16 @@ def test_adapt_false_runs_the_schedule_as_written(
     adapted = plan(write_problem(brick_data(), "adapted.yaml"))  # the default: on
     assert len(adapted.result.adaptations) == 1 and adapted.result.status == "solved"
     assert adapted.result.stages[-1].method == "active set"
+
+
+def test_a_failed_relaxed_stage_is_retried_from_the_last_good_point(brick: tuple[Problem, Nlp]) -> None:
+    """ε 1e-2 → 1e-6 needs 54 iterations; stopped at 30 it fails, and without backtracking the
+    exact stage starts from that unconverged point. With it: back to ε 1e-2's end point, ε 1e-4
+    (the geometric mean; it too fails and is split at 1e-3), then 1e-4 and 1e-6 again, each solved."""
+    schedule = (1e-2, 1e-6, 0.0)
+    without = run(brick, Adaptation(relaxed_max_iter=30, insertions=0), schedule)
+    assert [(s.parameter, s.success) for s in without[:2]] == [(1e-2, True), (1e-6, False)]
+    stages = run(brick, Adaptation(relaxed_max_iter=30), schedule)
+    assert [s.parameter for s in stages] == pytest.approx([1e-2, 1e-6, 1e-4, 1e-3, 1e-4, 1e-6, 0.0])
+    assert [s.success for s in stages] == [True, False, False, True, True, True, True]
+    assert "stage 2 (ε 1.0e-06) failed (User_Requested_Stop); inserted ε 1.0e-04 after ε 1.0e-02" in stages[2].adapted
