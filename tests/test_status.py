@@ -48,7 +48,9 @@ def _solve(tmp_path: Path, path: Path, name: str = "out.mcap") -> tuple[int, str
 
 def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch) -> None:
     _exact_stages_fail(monkeypatch)
-    path = write_problem(brick_data())
+    data = brick_data()
+    data["complementarity"]["adapt"] = False  # the schedule as written: the adaptation would retry the failed exact stage
+    path = write_problem(data)
     code, output, result = _solve(tmp_path, path)
     assert code == 0, output
     assert result.status == "solved"
@@ -63,7 +65,9 @@ def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_pr
 
 def test_an_earlier_exact_iterate_is_kept_when_the_last_fails(tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch) -> None:
     _exact_stages_fail(monkeypatch, spoil_fallback=True)
-    path = write_problem(brick_data())
+    data = brick_data()
+    data["complementarity"]["adapt"] = False  # the schedule as written: the adaptation would retry the failed exact stage
+    path = write_problem(data)
     code, output, result = _solve(tmp_path, path)
     assert code == 0, output
     assert result.status == "solved"
