@@ -133,6 +133,8 @@ def solve(name: str, path: Path, variant: str, timeout: float) -> dict[str, Any]
 
 
 def _read_result(path: Path) -> dict[str, Any]:
+    if str(ROOT) not in sys.path:  # read with the code that wrote it (the children run with PYTHONPATH=ROOT)
+        sys.path.insert(0, str(ROOT))
     from cto.io.mcap_read import read_record
 
     r = read_record(path).result
@@ -143,6 +145,9 @@ def _read_result(path: Path) -> dict[str, Any]:
         "failed_checks": failed,
         "iterations": r.iterations,
         "stages": [s.iterations for s in r.stages],
+        # what each stage was and how it ended: ``1e-03 relaxed Solve_Succeeded``
+        "stage_status": [f"{s.parameter:.0e} {s.method} {s.status}" for s in r.stages],
+        "adaptations": list(getattr(r, "adaptations", [])),
         "objective": r.objective,
         "solve_s": round(r.solve_time, 2),
     }

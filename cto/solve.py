@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import casadi as ca
@@ -55,6 +55,57 @@ SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
 # multipliers and ran the whole max_iter = 3000 before the relaxed fallback, which starts from the
 # same point whatever the attempt did (bench/scaling.py, README "Scaling in N").
 ACTIVE_SET_MAX_ITER = 500
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """How the schedule answers a stage that fails; a stage that succeeds changes nothing, so a
+    schedule whose stages all succeed runs exactly as written. At most ``insertions`` stages are
+    inserted in one solve (the rules share them); past that a failure is handed on as before
+    (the next stage starts from the failed stage's end point). Measured with bench/suite.py on
+    the suite and the shipped files without their tuning (docs/suite.md, issue 21).
+
+    - **backtrack** (a relaxed stage ε > 0 fails after one that succeeded at ε_good > ε:
+      infeasible, restoration failed, the iteration cap): go back to that stage's end point and
+      solve at √(ε_good ε) first, then at ε again. A failed first stage is handed on as before:
+      retrying it from the guess at 10 ε, 100 ε, … found go1_walk infeasible up to ε = 10 (its
+      infeasibility is not the relaxation's) and cost 3.6x the iterations.
+    - **cap** (``relaxed_max_iter``): a relaxed stage ε > 0 after one that succeeded is stopped
+      after this many iterations (Ipopt's ``max_iter`` still applies where smaller), so a stuck
+      stage hands over to backtracking early instead of running to max_iter (arm_push_box's
+      ε = 1e-3 ran 3,000); None: no cap of our own. Not the first stage: there is nothing to go
+      back to, and box_drop's first stage converges after 2,253.
+    - **exact** (the active-set attempt at ε = 0 fails after a relaxed stage that succeeded at
+      ε_good): solve at ``exact_factor`` ε_good from that stage's end point and fix the active set
+      read off there, with at most ``exact_retry_max_iter`` iterations (a right active set took
+      5-12 on the suite), once per solve; then the plain relaxed ε = 0 fallback as before.
+      Repeating it (ε/10, /100, /1000) found no active set on box3d_slide_spin and finger_push
+      and cost 500 iterations each time. Measured once: box_push 1,532 → 294 iterations,
+      gripper_lift 1,338 → 548, tall_box_tip 191 → 158, arm_push_box solved (with backtrack);
+      but finger_push 1,046 → 1,446, box3d_slide_spin 529 → 644, box3d_tumble 1,053 → 1,147
+      (where the plain fallback is cheap). ``exact_retries = 0`` turns it off.
+    """
+
+    insertions: int = 3
+    relaxed_max_iter: int | None = 1000
+    exact_factor: float = 0.1
+    exact_retries: int = 1
+    exact_retry_max_iter: int = 100
+
+    def backtrack(self, p: float, good: tuple[_Start, float] | None, stage: StageStats, inserted: int) -> float | None:
+        """The ε to insert before retrying the failed relaxed stage at ``p`` (None: no retry)."""
+        if stage.success or p <= 0 or inserted >= self.insertions or good is None or good[1] <= p:
+            return None
+        return float(np.sqrt(good[1] * p))
+
+    def smaller_before_exact(self, good: tuple[_Start, float] | None, inserted: int, retried: int) -> float | None:
+        """The ε to solve at before retrying a failed active-set attempt (None: the fallback)."""
+        if good is None or good[1] <= 0 or inserted >= self.insertions or retried >= self.exact_retries:
+            return None
+        return self.exact_factor * good[1]
+
+
+ADAPTATION = Adaptation()
 
 
 @dataclass(frozen=True)
@@ -145,8 +196,13 @@ class _Progress(ca.Callback):
 class Solver:
     """The Ipopt instances of one NLP: ``cold`` for the first stage, ``warm`` for the rest."""
 
-    def __init__(self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None) -> None:
+    def __init__(
+        self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None, adapt: Adaptation | None = None
+    ) -> None:
+        """``adapt``: the rules that answer a failed stage (None: the schedule runs as written,
+        failures and all)."""
         self.nlp = nlp
+        self.adapt = adapt
         self.on_event = on_event
         self.options = {**IPOPT_DEFAULTS, **ipopt}
         self._stage = 0
@@ -192,31 +248,79 @@ class Solver:
         NLP from the same start. Without any pair (a contact-free problem without joint limits)
         there is no active set to fix.
 
+        Failed stages are answered by the rules of :attr:`adapt` (:class:`Adaptation`): each
+        stage it inserts carries its reason in ``StageStats.adapted``. A schedule whose stages
+        all succeed runs exactly as written.
+
         ``warm``: ``x0`` is already near a solution (a coarser grid's optimum, :mod:`cto.refine`,
         or a result under ``solver.warm_start``), so the first stage too uses the warm Ipopt
         options and may be the exact stage.
         """
         nlp = self.nlp
-        start = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
+        rules = self.adapt
+        initial = _Start(x0, np.zeros_like(x0), np.zeros(nlp.g.shape[0]))
+        start = initial
+        # the last stage that Ipopt solved: (its end point, its parameter); None before any
+        good: tuple[_Start, float] | None = None
+        queue: list[tuple[float, str]] = [(p, "") for p in schedule]  # (parameter, why it was inserted)
+        inserted = retried = 0  # stages inserted by any rule; retries of the active set
         stages: list[StageStats] = []
         log: list[dict[str, float]] = []
         self.iterates = []
-        for i, p in enumerate(schedule):
-            self._emit(StageStarted(i, len(schedule), p))
+        i = 0
+        while i < len(queue):
+            p, why = queue[i]
+            self._emit(StageStarted(i, len(queue), p))
             lbg, ubg = self._stage_bounds(p)
-            if (i > 0 or warm) and nlp.form.exact_at is not None and p == nlp.form.exact_at and nlp.pair_index.size:
+            cold = start is initial and not warm
+            exact = nlp.form.exact_at is not None and p == nlp.form.exact_at
+            if not cold and exact and nlp.pair_index.size:
                 ubx, fixed_lbg, fixed_ubg = self._fix_active_set(start.x, lbg, ubg)
-                end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, warm, ACTIVE_SET_MAX_ITER)
+                limit = ACTIVE_SET_MAX_ITER if not retried or rules is None else rules.exact_retry_max_iter
+                end, stage = self._run(i, p, start, ubx, (fixed_lbg, fixed_ubg), "active set", log, cold, limit)
+                stage = replace(stage, adapted=why)
                 if not stage.success or stage.complementarity > 1e-9:
                     stages.append(stage)
                     self.iterates.append(end.x)
-                    end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, warm)
+                    smaller = rules.smaller_before_exact(good, inserted, retried) if rules is not None else None
+                    if smaller is not None:
+                        # rule "exact": a smaller relaxed stage first, then the active set again
+                        assert good is not None
+                        said = stage.status if not stage.success else f"complementarity {stage.complementarity:.0e}"
+                        note = (
+                            f"stage {len(stages)} (active set, ε {p:g}) failed ({said}); "
+                            f"inserted ε {smaller:.1e} after ε {good[1]:.1e} and retried the active set"
+                        )
+                        queue[i + 1 : i + 1] = [(smaller, note), (p, note)]
+                        inserted, retried = inserted + 1, retried + 1
+                        start = good[0]
+                        i += 1
+                        continue
+                    end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold)
+                    stage = replace(stage, adapted=why)
             else:
-                end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, warm)
+                # only where backtracking has a point to go back to: box_drop's first stage needs
+                # 2,253 iterations, and stopped at 1,000 the plan was not_converged
+                cap = rules.relaxed_max_iter if rules is not None and not exact and good is not None else None
+                end, stage = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold, cap)
+                stage = replace(stage, adapted=why)
             stages.append(stage)
             self.iterates.append(end.x)
-            start = end
             self._emit(StageFinished(i, stage))
+            retry = rules.backtrack(p, good, stage, inserted) if rules is not None and not exact else None
+            if retry is not None:
+                # rule "backtrack": from the last good point at an ε between it and the failed one
+                assert good is not None
+                note = f"stage {len(stages)} (ε {p:.1e}) failed ({stage.status}); inserted ε {retry:.1e} after ε {good[1]:.1e} and retried"
+                queue[i + 1 : i + 1] = [(retry, note), (p, note)]
+                inserted += 1
+                start = good[0]
+                i += 1
+                continue
+            if stage.success:
+                good = (end, p)
+            start = end
+            i += 1
         return start.x, stages, log
 
     def _run(
@@ -228,12 +332,12 @@ class Solver:
         g_bounds: tuple[np.ndarray, np.ndarray],
         method: str,
         log: list,
-        warm: bool = False,
+        cold: bool = False,
         limit: int | None = None,
     ) -> tuple[_Start, StageStats]:
         nlp = self.nlp
         self._stage, self._parameter, self._iteration, self._trace, self._limit = i, p, 0, [], limit
-        solver = self.warm if i > 0 or warm else self.cold
+        solver = self.cold if cold else self.warm
         self._lbg, self._ubg = g_bounds
         t0 = time.perf_counter()
         sol = solver(x0=start.x, p=p, lbx=nlp.lbx, ubx=ubx, lbg=self._lbg, ubg=self._ubg, lam_x0=start.lam_x, lam_g0=start.lam_g)

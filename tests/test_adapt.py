@@ -1,0 +1,93 @@
+"""The schedule's adaptation (cto.solve.Adaptation): each rule on a brick whose stage is made
+to fail, and a schedule whose stages all succeed left exactly as written."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+from conftest import PROBLEMS, brick_data
+
+import cto.solve as solve
+from cto.nlp import Nlp
+from cto.pipeline import plan
+from cto.problem import Problem, load
+from cto.result import StageStats
+from cto.solve import ADAPTATION, Adaptation, Solver
+from cto.transcription import transcribe
+
+SCHEDULE = (1e-2, 1e-3, 0.0)
+
+
+@pytest.fixture(scope="module")
+def brick() -> tuple[Problem, Nlp]:
+    problem = load(PROBLEMS / "brick.yaml")
+    return problem, transcribe(problem)
+
+
+def run(brick: tuple[Problem, Nlp], adapt: Adaptation | None, schedule: tuple[float, ...] = SCHEDULE) -> list[StageStats]:
+    problem, nlp = brick
+    _, stages, _ = Solver(nlp, problem.ipopt, adapt=adapt).solve(schedule, nlp.x0)
+    return stages
+
+
+def summary(stages: list[StageStats]) -> list[tuple[float, str, int, str]]:
+    return [(s.parameter, s.method, s.iterations, s.status) for s in stages]
+
+
+def test_a_schedule_whose_stages_all_succeed_is_untouched(brick: tuple[Problem, Nlp]) -> None:
+    plain, adapted = run(brick, None), run(brick, ADAPTATION)
+    assert all(s.success for s in plain)
+    assert summary(adapted) == summary(plain)
+    assert [s.objective for s in adapted] == [s.objective for s in plain]
+    assert not any(s.adapted for s in adapted)
+
+
+def test_a_failed_active_set_attempt_is_preceded_by_a_smaller_relaxed_stage(
+    brick: tuple[Problem, Nlp], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The brick's active-set stage needs 15 iterations; stopped after 8 it fails. Without the
+    rule the plain relaxed ε = 0 fallback plans (72 iterations); with it, a stage at ε/10
+    (1e-4) and the active set read off there again: exact, and fewer iterations."""
+    monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
+    without = run(brick, Adaptation(insertions=0))
+    assert [(s.method, s.success) for s in without[2:]] == [("active set", False), ("relaxed", True)]
+    stages = run(brick, ADAPTATION)
+    assert [(s.parameter, s.method, s.success) for s in stages[2:]] == [
+        (0.0, "active set", False),
+        (1e-4, "relaxed", True),
+        (0.0, "active set", True),
+    ]
+    assert stages[-1].complementarity <= 1e-9
+    assert "inserted ε 1.0e-04 after ε 1.0e-03 and retried the active set" in stages[-1].adapted
+    assert sum(s.iterations for s in stages) < sum(s.iterations for s in without)
+
+
+def test_adapt_false_runs_the_schedule_as_written(
+    write_problem: Callable[..., Path], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``complementarity: {adapt: false}``: the failed active-set attempt goes straight to the
+    relaxed fallback, as before the rules, and the plan says nothing was adapted."""
+    monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
+    data = brick_data()
+    data["complementarity"]["adapt"] = False
+    p = plan(write_problem(data))
+    assert [s.method for s in p.result.stages] == ["relaxed", "relaxed", "active set", "relaxed"]
+    assert p.result.adaptations == []
+    adapted = plan(write_problem(brick_data(), "adapted.yaml"))  # the default: on
+    assert len(adapted.result.adaptations) == 1 and adapted.result.status == "solved"
+    assert adapted.result.stages[-1].method == "active set"
+
+
+def test_a_failed_relaxed_stage_is_retried_from_the_last_good_point(brick: tuple[Problem, Nlp]) -> None:
+    """ε 1e-2 → 1e-6 needs 54 iterations; stopped at 30 it fails, and without backtracking the
+    exact stage starts from that unconverged point. With it: back to ε 1e-2's end point, ε 1e-4
+    (the geometric mean; it too fails and is split at 1e-3), then 1e-4 and 1e-6 again, each solved."""
+    schedule = (1e-2, 1e-6, 0.0)
+    without = run(brick, Adaptation(relaxed_max_iter=30, insertions=0), schedule)
+    assert [(s.parameter, s.success) for s in without[:2]] == [(1e-2, True), (1e-6, False)]
+    stages = run(brick, Adaptation(relaxed_max_iter=30), schedule)
+    assert [s.parameter for s in stages] == pytest.approx([1e-2, 1e-6, 1e-4, 1e-3, 1e-4, 1e-6, 0.0])
+    assert [s.success for s in stages] == [True, False, False, True, True, True, True]
+    assert "stage 2 (ε 1.0e-06) failed (User_Requested_Stop); inserted ε 1.0e-04 after ε 1.0e-02" in stages[2].adapted
