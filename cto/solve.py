@@ -83,13 +83,16 @@ class Adaptation:
       and cost 500 iterations each time. Measured once: box_push 1,532 → 294 iterations,
       gripper_lift 1,338 → 548, tall_box_tip 191 → 158, arm_push_box solved (with backtrack);
       but finger_push 1,046 → 1,446, box3d_slide_spin 529 → 644, box3d_tumble 1,053 → 1,147
-      (where the plain fallback is cheap). ``exact_retries = 0`` turns it off.
+      (where the plain fallback is cheap). Off by default (``exact_retries = 0``): it helps three
+      problems and hurts three, and a retried active set may end at Ipopt's acceptable level,
+      a less exact plan than the fallback's (the passive tipping box's normal-work identity held
+      to 5e-7 J instead of 1e-9).
     """
 
     insertions: int = 3
     relaxed_max_iter: int | None = 1000
     exact_factor: float = 0.1
-    exact_retries: int = 1
+    exact_retries: int = 0
     exact_retry_max_iter: int = 100
 
     def backtrack(self, p: float, good: tuple[_Start, float] | None, stage: StageStats, inserted: int) -> float | None:

@@ -48,12 +48,13 @@ def test_a_failed_active_set_attempt_is_preceded_by_a_smaller_relaxed_stage(
     brick: tuple[Problem, Nlp], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """The brick's active-set stage needs 15 iterations; stopped after 8 it fails. Without the
-    rule the plain relaxed ε = 0 fallback plans (72 iterations); with it, a stage at ε/10
-    (1e-4) and the active set read off there again: exact, and fewer iterations."""
+    rule (off by default: ADAPTATION) the plain relaxed ε = 0 fallback plans (72 iterations);
+    with it, a stage at ε/10 (1e-4) and the active set read off there again: exact, and fewer
+    iterations."""
     monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
-    without = run(brick, Adaptation(insertions=0))
+    without = run(brick, ADAPTATION)
     assert [(s.method, s.success) for s in without[2:]] == [("active set", False), ("relaxed", True)]
-    stages = run(brick, ADAPTATION)
+    stages = run(brick, Adaptation(exact_retries=1))
     assert [(s.parameter, s.method, s.success) for s in stages[2:]] == [
         (0.0, "active set", False),
         (1e-4, "relaxed", True),
@@ -67,17 +68,21 @@ def test_a_failed_active_set_attempt_is_preceded_by_a_smaller_relaxed_stage(
 def test_adapt_false_runs_the_schedule_as_written(
     write_problem: Callable[..., Path], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """``complementarity: {adapt: false}``: the failed active-set attempt goes straight to the
-    relaxed fallback, as before the rules, and the plan says nothing was adapted."""
-    monkeypatch.setattr(solve, "ACTIVE_SET_MAX_ITER", 8)
+    """``complementarity: {adapt: false}``: no cap and no inserted stage, the schedule as written,
+    and the plan says nothing was adapted; by default the capped ε = 1e-6 stage fails and is
+    retried after an inserted ε = 1e-4."""
+    monkeypatch.setattr("cto.pipeline.ADAPTATION", Adaptation(relaxed_max_iter=30))
     data = brick_data()
+    data["complementarity"]["schedule"] = [1e-2, 1e-6, 0.0]
     data["complementarity"]["adapt"] = False
     p = plan(write_problem(data))
-    assert [s.method for s in p.result.stages] == ["relaxed", "relaxed", "active set", "relaxed"]
+    assert [s.parameter for s in p.result.stages] == [1e-2, 1e-6, 0.0]
     assert p.result.adaptations == []
-    adapted = plan(write_problem(brick_data(), "adapted.yaml"))  # the default: on
-    assert len(adapted.result.adaptations) == 1 and adapted.result.status == "solved"
-    assert adapted.result.stages[-1].method == "active set"
+    del data["complementarity"]["adapt"]  # the default: on
+    adapted = plan(write_problem(data, "adapted.yaml"))
+    # as in the test below: 1e-4 too fails at the cap and is split at 1e-3
+    assert [s.parameter for s in adapted.result.stages] == pytest.approx([1e-2, 1e-6, 1e-4, 1e-3, 1e-4, 1e-6, 0.0])
+    assert len(adapted.result.adaptations) >= 1 and adapted.result.status == "solved"
 
 
 def test_a_failed_relaxed_stage_is_retried_from_the_last_good_point(brick: tuple[Problem, Nlp]) -> None:
