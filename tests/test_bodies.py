@@ -1,5 +1,5 @@
 """The body check (cto.bodies): every link's URDF geometry against every surface, at the knots and
-the midpoints of the steps, on hand-built trajectories whose depths are known exactly."""
+the chords between knots, on hand-built trajectories whose depths are known exactly."""
 
 from __future__ import annotations
 
@@ -98,18 +98,22 @@ def test_a_contact_link_is_checked_against_its_own_surface_by_its_contact_only(m
     assert (sunk.link, sunk.surface, sunk.knot) == ("box", "ground", 1.0) and sunk.depth == pytest.approx(0.02, abs=1e-12)
 
 
-def test_a_pendulum_through_the_floor_between_knots_only_is_flagged(model_of: Callable[..., Model]) -> None:
+def test_between_knots_the_chord_is_judged_not_the_midpoint_configuration(model_of: Callable[..., Model]) -> None:
     """Swinging from −0.6 rad to 0.6 rad, the straight double pendulum (1 m, a 3 cm tip sphere)
-    clears a floor at −0.95 m at both knots; at the midpoint it hangs straight down, its tip 8 cm
-    through."""
+    clears a floor at −0.95 m at both knots. Its midpoint configuration hangs straight down, the
+    tip 8 cm through the floor, but that is the rotation's sagitta: the tip's chord clears the
+    floor, and nothing is flagged. A ball of radius 5 cm at the chord's middle (0, −0.825) is
+    clear of the tip at both knots and in the midpoint configuration, but the chord goes
+    through it: the tip 8 cm deep at knot 0.5."""
     floor = {"name": "ground", "kind": "plane", "point": [0, 0, -0.95], "normal": [0, 0, 1]}
-    model = model_of(problem(ROBOTS / "double_pendulum.urdf", surfaces=[floor]))
     q = np.array([[-0.6, 0.6], [0.0, 0.0]])
-    knots_only = [penetration(model, trajectory(model, q[:, [k, k]])).depth for k in (0, 1)]
-    assert max(knots_only) == 0.0
+    model = model_of(problem(ROBOTS / "double_pendulum.urdf", surfaces=[floor]))
+    assert penetration(model, trajectory(model, q)).depth <= 0.0
+    ball = {"name": "ball", "kind": "ellipse", "center": [0, 0, -float(np.cos(0.6))], "semi_axes": [0.05, 0.05]}
+    model = model_of(problem(ROBOTS / "double_pendulum.urdf", surfaces=[ball]))
     worst = penetration(model, trajectory(model, q))
-    assert (worst.link, worst.knot) == ("tip", 0.5) and worst.depth == pytest.approx(0.08, abs=1e-9)
-    assert bodies_check(worst).note == "link tip through ground: 80 mm between knots 0 and 1"
+    assert worst.knot == 0.5 and worst.link == "tip" and worst.depth == pytest.approx(0.08, abs=1e-6)
+    assert bodies_check(worst).note == "link tip through ball: 80 mm between knots 0 and 1"
 
 
 def test_links_fixed_in_the_world_are_the_scene_not_the_plan(tmp_path: Path, model_of: Callable[..., Model]) -> None:
