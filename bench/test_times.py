@@ -33,6 +33,7 @@ TOP = 12
 
 def run(suite: str, hog: bool) -> dict[str, object]:
     """One `pytest` run of ``suite``: its wall time, outcome counts, and per-test times (s)."""
+    load = os.getloadavg()[0]  # what else the machine was doing (1-minute load average)
     with tempfile.TemporaryDirectory() as tmp:
         report = Path(tmp) / "report.xml"
         command = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *SUITES[suite], f"--junitxml={report}"]
@@ -60,6 +61,7 @@ def run(suite: str, hog: bool) -> dict[str, object]:
         "slowest_tests": [[n, round(s, 2)] for n, s in sorted(tests.items(), key=lambda i: -i[1])[:TOP]],
         "slowest_files": [[n, round(s, 1)] for n, s in sorted(files.items(), key=lambda i: -i[1])[:TOP]],
         "cpus": os.cpu_count(),
+        "load_before": round(load, 1),
         "python": platform.python_version(),
         "date": time.strftime("%Y-%m-%d"),
     }
@@ -95,17 +97,17 @@ def render(entries: list[dict[str, object]]) -> str:
         "(a line the child prints, a server that holds its last frame) with generous timeouts, so a",
         "busy machine makes them slower, never red. CI runs the fast loop beside a CPU hog.",
         "",
-        "| suite | load | tests | wall time | sum of test times | result | date, cores |",
-        "|---|---|---|---|---|---|---|",
+        "| suite | hog | load average before | tests | wall time | sum of test times | result | date, cores |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for e in entries:
-        load = f"beside {e.get('hogs', _hogs())} busy process(es)" if e["hog"] else "quiet"
+        hog = f"{e.get('hogs', _hogs())} busy process(es)" if e["hog"] else "none"
         lines.append(
-            f"| {e['suite']} | {load} | {e['tests']} | {e['wall_s']} s | {e['test_time_s']} s | {e['summary']} "
-            f"| {e['date']}, {e['cpus']} |"
+            f"| {e['suite']} | {hog} | {e.get('load_before', '—')} | {e['tests']} | {e['wall_s']} s | {e['test_time_s']} s "
+            f"| {e['summary']} | {e['date']}, {e['cpus']} |"
         )
     for e in entries:
-        lines += ["", f"## Slowest of the {e['suite']} suite ({'beside a hog' if e['hog'] else 'quiet'})", ""]
+        lines += ["", f"## Slowest of the {e['suite']} suite ({'beside a hog' if e['hog'] else 'no hog'})", ""]
         lines += ["| file | s |", "|---|---|"] + [f"| `{n}` | {s} |" for n, s in e["slowest_files"]]  # type: ignore[union-attr]
         lines += ["", "| test | s |", "|---|---|"] + [f"| `{n}` | {s} |" for n, s in e["slowest_tests"]]  # type: ignore[union-attr]
     return "\n".join(lines) + "\n"
