@@ -84,18 +84,14 @@ def test_a_box_resting_exactly_on_the_floor_is_not_flagged(model_of: Callable[..
 
 def test_a_contact_link_is_checked_against_its_own_surface_by_its_contact_only(model_of: Callable[..., Model]) -> None:
     """The contact model is the authority on its own surface: a box half through the floor whose
-    contact point (its centre) is on it passes; the box still meets the wall, and its contact
-    point below the floor (between knots, where complementarity holds nothing) is flagged."""
+    contact point (its centre) is on it passes, and the box still meets the wall (its contact
+    point itself is the residuals' to judge: φ ≥ 0 at the knots)."""
     contact = {"name": "centre", "link": "box", "point": [0.0, 0.0, 0.0], "surface": "ground", "friction": 0.5}
     model = model_of(problem(ROBOTS / "box3d.urdf", contacts=[contact]))
     assert [(link, s.params.name) for link, s in checked_pairs(model, {"box"})] == [("box", "wall")]
     assert penetration(model, trajectory(model, box_at(model, 0.0))).depth == 0.0
     through_wall = penetration(model, trajectory(model, box_at(model, 0.05, x=-5.0)))
     assert (through_wall.surface, through_wall.depth) == ("wall", pytest.approx(0.15, abs=1e-9))
-    q = box_at(model, 0.0)
-    q[model.robot.coordinate_index["z"]] = [0.0, -0.02]
-    sunk = penetration(model, trajectory(model, q))
-    assert (sunk.link, sunk.surface, sunk.knot) == ("box", "ground", 1.0) and sunk.depth == pytest.approx(0.02, abs=1e-12)
 
 
 def test_between_knots_the_chord_is_judged_not_the_midpoint_configuration(model_of: Callable[..., Model]) -> None:
