@@ -46,11 +46,16 @@ def _solve(tmp_path: Path, path: Path, name: str = "out.mcap") -> tuple[int, str
     return r.exit_code, r.output, read_record(out).result
 
 
+def _as_written() -> dict:
+    """The brick with its schedule run as written (no adaptation may insert a stage)."""
+    data = brick_data()
+    data["complementarity"]["adapt"] = False
+    return data
+
+
 def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch) -> None:
     _exact_stages_fail(monkeypatch)
-    data = brick_data()
-    data["complementarity"]["adapt"] = False  # the schedule as written: the adaptation would retry the failed exact stage
-    path = write_problem(data)
+    path = write_problem(_as_written())
     code, output, result = _solve(tmp_path, path)
     assert code == 0, output
     assert result.status == "solved"
@@ -65,9 +70,7 @@ def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_pr
 
 def test_an_earlier_exact_iterate_is_kept_when_the_last_fails(tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch) -> None:
     _exact_stages_fail(monkeypatch, spoil_fallback=True)
-    data = brick_data()
-    data["complementarity"]["adapt"] = False  # the schedule as written: the adaptation would retry the failed exact stage
-    path = write_problem(data)
+    path = write_problem(_as_written())
     code, output, result = _solve(tmp_path, path)
     assert code == 0, output
     assert result.status == "solved"

@@ -184,6 +184,23 @@ class Unswitched:
         return None
 
 
+class Bilateral(Unswitched):
+    """What a ``bilateral`` element (a constraint of the mechanism, :meth:`Element.closure`)
+    answers besides its closure and force: no complementarity pair, no law (its force is the
+    dynamics' to decide), no stored energy."""
+
+    stepper = "bilateral"
+
+    def pairs(self, at: At, x: Mapping[str, Any]) -> list[Pair]:
+        return []
+
+    def law(self, at: At) -> dict[str, float]:
+        return {}
+
+    def energy(self, at: At, x: Mapping[str, Any]) -> Any:
+        return 0.0
+
+
 PassiveBuild = Callable[[Any, Robot, str], tuple[Element, ...]]
 
 

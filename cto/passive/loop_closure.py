@@ -25,9 +25,9 @@ from typing import Any, Literal
 import numpy as np
 
 from cto.arraymath import is_symbolic
-from cto.friction import Pair, Variable
+from cto.friction import Variable
 from cto.kinds import Context
-from cto.passive.base import PASSIVE, At, Forces, PassiveKind, PassiveParams, PointSpec, Unswitched, check_line
+from cto.passive.base import PASSIVE, At, Bilateral, Forces, PassiveKind, PassiveParams, PointSpec, check_line
 from cto.robot import Robot
 from cto.spec.parse import Where, check
 
@@ -42,7 +42,7 @@ class LoopClosureParams(PassiveParams):
 
 
 @dataclass(frozen=True)
-class LoopClosure(Unswitched):
+class LoopClosure(Bilateral):
     """``axes``: the held world components (indices 0–2)."""
 
     name: str
@@ -50,7 +50,6 @@ class LoopClosure(Unswitched):
     b: PointSpec
     axes: tuple[int, ...]
     kind: str = "loop_closure"
-    stepper: str = "bilateral"
     linear: bool = False  # p_a − p_b is curved in q
 
     @property
@@ -68,15 +67,6 @@ class LoopClosure(Unswitched):
         for j, row in enumerate(self._rows(at)):
             tau = tau + force[j] * row.T
         return Forces(elastic=tau, damping=at.zeros())
-
-    def pairs(self, at: At, x: Mapping[str, Any]) -> list[Pair]:
-        return []
-
-    def law(self, at: At) -> dict[str, float]:
-        return {}
-
-    def energy(self, at: At, x: Mapping[str, Any]) -> Any:
-        return 0.0
 
     def anchors(self, at: At) -> tuple[Any, Any]:
         return at.position(self.a), at.position(self.b)

@@ -35,17 +35,17 @@ from typing import Any
 import numpy as np
 
 from cto.arraymath import is_symbolic
-from cto.friction import Pair, Variable
+from cto.friction import Variable
 from cto.kinds import Context
 from cto.passive.base import (
     PASSIVE,
     At,
+    Bilateral,
     Element,
     Forces,
     PassiveKind,
     PassiveParams,
     PointSpec,
-    Unswitched,
     body_anchors,
     check_one_dof_joint,
 )
@@ -64,7 +64,7 @@ class MimicParams(PassiveParams):
 
 
 @dataclass(frozen=True)
-class Mimic(Unswitched):
+class Mimic(Bilateral):
     """A resolved coupling q_f = m q_l + o: coordinates ``follower_q``, ``leader_q`` and velocities
     ``follower_v``, ``leader_v`` of the two joints."""
 
@@ -79,7 +79,6 @@ class Mimic(Unswitched):
     leader_v: int
     ends: tuple[PointSpec, PointSpec]
     kind: str = "mimic"
-    stepper: str = "bilateral"
     linear: bool = True  # g is affine in q: G is constant
     variables: tuple[Variable, ...] = field(default=(Variable("force", 1, float("-inf"), float("inf"), True),))
 
@@ -90,15 +89,6 @@ class Mimic(Unswitched):
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces:
         force = x["force"] if is_symbolic(x["force"]) else float(np.ravel(x["force"])[0])
         return Forces(elastic=force * self._row(at), damping=at.zeros())
-
-    def pairs(self, at: At, x: Mapping[str, Any]) -> list[Pair]:
-        return []
-
-    def law(self, at: At) -> dict[str, float]:
-        return {}
-
-    def energy(self, at: At, x: Mapping[str, Any]) -> Any:
-        return 0.0
 
     def anchors(self, at: At) -> tuple[Any, Any]:
         return at.position(self.ends[0]), at.position(self.ends[1])
