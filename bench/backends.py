@@ -227,7 +227,7 @@ def bench(path: Path, names: list[str], repeat: int, limit: float) -> list[Run]:
     for name in [n for n in names if n in results]:
         x, stages = results[name]
         result = extract(problem, nlp, x, stages, "pending")
-        check_physics(problem, nlp, x, result)
+        result = check_physics(problem, nlp, x, result)
         now = entry(result, timeline(result), problem.file.sha256, runs[name].wall)
         run = runs[name]
         run.iterations = [s.iterations for s in stages]

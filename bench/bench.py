@@ -37,7 +37,7 @@ def bench(path: Path, repeat: int) -> dict[str, str]:
         setups.append(t2 - t1)
         solves.append(t3 - t2)
     result = extract(problem, nlp, x, stages, "pending")
-    check_physics(problem, nlp, x, result)
+    result = check_physics(problem, nlp, x, result)
     s = nlp.sizes
     return {
         "problem": path.name,
@@ -52,7 +52,7 @@ def bench(path: Path, repeat: int) -> dict[str, str]:
         "iterations (per stage)": f"{sum(st.iterations for st in stages)} ({' + '.join(str(st.iterations) for st in stages)})",
         "status": result.status,
         "max residual": f"{result.residuals.worst():.1e}",
-        "floor work J": f"{result.energy['contact_normal_excess']:.2g}",
+        "floor work J": f"{result.energy.contact_normal_excess:.2g}",
     }
 
 

@@ -134,7 +134,7 @@ def run(problem: Problem) -> dict[str, Any]:
         wall = time.perf_counter() - t0
         nlp, x, stages = refined.nlp, refined.x, refined.stages
     result = extract(problem, nlp, x, stages, "pending")
-    check_physics(problem, nlp, x, result)
+    result = check_physics(problem, nlp, x, result)
     return {"setup": setup, "wall": wall, "linear": linear, "stages": stages, "result": result, "sizes": nlp.sizes}
 
 

@@ -47,7 +47,7 @@ nlp = transcribe(problem); mark("build the NLP")
 solver = Solver(nlp, problem.ipopt); mark("Ipopt set-up (derivatives, 2 nlpsol)")
 x, stages, log = solver.solve(problem.schedule, nlp.x0); mark("Ipopt, 3 stages")
 result = extract(problem, nlp, x, stages, status="pending")
-check_physics(problem, nlp, x, result); mark("physics check (residuals, energy, replay)")
+result = check_physics(problem, nlp, x, result); mark("physics check (residuals, energy, replay)")
 from cto.modes import timeline
 from cto.pipeline import Plan
 record = Plan(problem, nlp, result, timeline(result), log, solver.options).record()

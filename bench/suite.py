@@ -138,7 +138,7 @@ def _read_result(path: Path) -> dict[str, Any]:
     from cto.io.mcap_read import read_record
 
     r = read_record(path).result
-    failed = [c.get("name", "?") for c in r.physical if not c["ok"]]
+    failed = [c.name for c in r.verdict.failing()]
     return {
         "status": r.status,
         "physical": not failed,

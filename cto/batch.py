@@ -242,7 +242,7 @@ def _outcome(name: str, result: Result, seed: str = "", resumed: bool = False) -
         solve_time=float(result.solve_time),
         seed=seed,
         resumed=resumed,
-        failed_checks=tuple(c["name"] for c in result.physical if not c["ok"]) if result.physical else None,
+        failed_checks=tuple(c.name for c in result.verdict.failing()) if result.verdict.checks else None,
     )
 
 

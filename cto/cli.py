@@ -191,6 +191,8 @@ def solve(
     the build and every stage; the output is not touched; --keep-best writes the last iterate,
     status interrupted, beside it).
     """
+    from dataclasses import replace
+
     from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
     from cto.io import write_record
     from cto.paths import check_output_file, safe_name
@@ -210,7 +212,7 @@ def solve(
             result = plan(compiled, on_event=interrupt.watch(progress))
         if interrupt.requested:
             target = interrupted_path(target)
-            result.result.status = "interrupted"
+            result = replace(result, result=replace(result.result, status="interrupted"))
         write_record(target, result.record(), mesh_dir=compiled.robot.urdf.parent)
     except CtoError as e:
         raise _fail(e, debug) from None

@@ -138,7 +138,7 @@ def failure(result: Result) -> Failure | None:
         first=not earlier,
         previous_ok=bool(earlier) and earlier[-1].success,
         schedule=tuple(dict.fromkeys(s.parameter for s in result.stages)),
-        saturated=tuple(result.saturated),
+        saturated=result.saturated,
         first_failed=0 if failed is None else failed + 1,
         first_ipopt="" if first is None else first.status,
         first_parameter=0.0 if first is None else first.parameter,
@@ -153,8 +153,8 @@ def next_steps(f: Failure) -> list[str]:
 
 def worst_rows(result: Result, count: int = MAX_ROWS) -> list[str]:
     """The worst named rows beyond tolerance, one short line each: ``dynamics: momentum x at 12: 3.2e-02``."""
-    rows = [r for r in result.worst_rows if r["value"] > RESIDUAL_TOLERANCE][:count]
-    return [f"{r['kind']}: {r['name']}" + (f" at {r['step']}" if r["step"] is not None else "") + f": {r['value']:.1e}" for r in rows]
+    rows = [r for r in result.worst_rows if r.value > RESIDUAL_TOLERANCE][:count]
+    return [f"{r.kind}: {r.name}" + (f" at {r.step}" if r.step is not None else "") + f": {r.value:.1e}" for r in rows]
 
 
 def stage_line(result: Result) -> str:

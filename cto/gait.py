@@ -7,33 +7,11 @@ its contacts is closed (stick or slide).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-
 import numpy as np
 
 from cto.modes import Timeline
-from cto.result import Result
+from cto.result import GaitSummary, Result
 from cto.robot import Robot
-
-
-@dataclass(frozen=True)
-class GaitSummary:
-    stride: float  # m, advance of the base coordinate
-    duration: float  # s
-    speed: float  # m/s
-    stance: dict[str, float]  # fraction of steps each foot is in stance
-    single_support: float  # fraction of steps with exactly one foot in stance
-    flight: float  # fraction of steps with no foot in stance
-    sliding_steps: int  # steps in which a closed contact slides
-    swing_clearance: dict[str, float]  # m, highest gap of each foot while it swings
-    distinct_modes: int
-
-    def as_dict(self) -> dict:
-        return asdict(self)
-
-    def alternates(self) -> bool:
-        """Every foot is both in stance and in the air at some step."""
-        return all(0.0 < s < 1.0 for s in self.stance.values())
 
 
 def gait(result: Result, timeline: Timeline, feet: dict[str, list[str]], base: str = "base_x") -> GaitSummary:

@@ -41,58 +41,18 @@ A result that solved but fails a check gets the status ``solved_unphysical``.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-from typing import Any
-
 import numpy as np
 
 from cto.bodies import PENETRATION_DEPTH, Penetration
 from cto.energy import EnergyAudit
 from cto.model import Model
-from cto.result import Result
+from cto.result import Check, Result, Verdict
 from cto.sim.replay import event_steps, one_step
 
 LEAK_OF_REFERENCE = 1e-4  # of m |g| · 1 m
 STANDARD_GRAVITY = 9.81  # m/s²: the least |g| of E_ref, so that without gravity round-off is no leak
 LEAK_OF_ACTUATOR_WORK = 0.01
 REST_OF_THROUGHPUT = 0.05
-
-
-@dataclass(frozen=True)
-class Check:
-    """One physical check: ``value`` (``unit``) against ``limit``; ok when value ≤ limit.
-    ``note``: the worst offender in one line, ``detail`` its numbers (both optional, stored only
-    when given)."""
-
-    name: str
-    value: float
-    limit: float
-    unit: str
-    note: str = ""
-    detail: dict[str, Any] | None = None
-
-    @property
-    def ok(self) -> bool:
-        return bool(self.value <= self.limit)
-
-    def as_dict(self) -> dict[str, Any]:
-        out = asdict(self) | {"ok": self.ok}
-        return {k: v for k, v in out.items() if k not in ("note", "detail") or v}
-
-
-@dataclass(frozen=True)
-class Verdict:
-    checks: tuple[Check, ...]
-
-    @property
-    def ok(self) -> bool:
-        return all(c.ok for c in self.checks)
-
-    def failing(self) -> list[Check]:
-        return [c for c in self.checks if not c.ok]
-
-    def as_list(self) -> list[dict[str, Any]]:
-        return [c.as_dict() for c in self.checks]
 
 
 def energy_tolerance(mass: float, gravity: np.ndarray, audit: EnergyAudit) -> float:

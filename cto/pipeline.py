@@ -6,7 +6,7 @@ This is the library's front door (the CLI, the benchmarks and the regression run
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib.metadata import version
 from pathlib import Path
 
@@ -86,16 +86,17 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         if STATUS_RANK[other.status] > STATUS_RANK[result.status]:
             result = other
     guess = nlp.layout.unpack(x0)
-    result.extras |= {
-        "com": problem.robot.centre_of_mass(result.q),
-        "guess_com": problem.robot.centre_of_mass(guess["q"]),
-        "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(x0)).ravel())]),
-    }
     modes = timeline(result, passive=passive_modes(problem, result))
     base = _advancing_joint(problem)
-    if base is not None and len(problem.contacts) > 1:
-        feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts])
-        result.gait = gait(result, modes, feet, base).as_dict()
+    walks = base is not None and len(problem.contacts) > 1
+    feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts]) if walks else {}
+    result = replace(
+        result,
+        com=problem.robot.centre_of_mass(result.q),
+        guess_com=problem.robot.centre_of_mass(guess["q"]),
+        guess_t=np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(x0)).ravel())]),
+        gait=gait(result, modes, feet, base) if walks else None,
+    )
     return Plan(problem, nlp, result, modes, log, solver.options)
 
 
@@ -114,10 +115,8 @@ def _exact_iterates(nlp: Nlp, stages: list[StageStats], iterates: list[np.ndarra
 
 def _checked(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats], index: int) -> Result:
     """The result of end point ``x`` of stage ``index``, with its physics checked."""
-    result = extract(problem, nlp, x, stages, status="pending")
-    result.plan_stage = index
-    check_physics(problem, nlp, x, result)
-    return result
+    trajectory = extract(problem, nlp, x, stages, status="pending", plan_stage=index)
+    return check_physics(problem, nlp, x, trajectory)
 
 
 def _advancing_joint(problem: Problem) -> str | None:
@@ -125,23 +124,24 @@ def _advancing_joint(problem: Problem) -> str | None:
     return next((p.joint for _, p in problem.constraints if isinstance(p, StrideParams) and p.joint), None)
 
 
-def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, result: Result) -> None:
-    """Fill in the residuals (with the worst named rows), the energy audit, the physical verdict
-    and the status of ``result``."""
+def check_physics(problem: Problem, nlp: Nlp, x: np.ndarray, trajectory: Result) -> Result:
+    """``trajectory`` (the arrays of end point ``x``, not yet judged) with its residuals (and the
+    worst named rows), the saturated actuators, the energy audit, the physical verdict and the
+    status."""
     bounds = bounds_rows(problem, nlp, x)
     tasks = [WorstRow("constraints", name, value, step) for name, (value, step) in nlp.task_violations(x).items()]
-    residuals, rows = verify_rows(problem, result, max((r.value for r in bounds), default=0.0))
-    residuals.constraints = max((r.value for r in tasks), default=0.0)
-    result.residuals = residuals
-    result.worst_rows = [r.as_dict() for r in sorted(rows + bounds + tasks, key=lambda r: -r.value)[:WORST_ROWS]]
-    result.saturated = saturated(problem, result)
-    books = audit(problem, result)
-    result.energy = books.as_dict()
-    ratios = replay_ratios(problem, result) if problem.integrator.replayable else None
-    result.physical = verdict(
-        problem.robot.total_mass, problem.gravity, books, ratios, penetration(problem, result)
-    ).as_list()
-    result.status = status(result)
+    residuals, rows = verify_rows(problem, trajectory, max((r.value for r in bounds), default=0.0))
+    books = audit(problem, trajectory)
+    ratios = replay_ratios(problem, trajectory) if problem.integrator.replayable else None
+    judged = replace(
+        trajectory,
+        residuals=replace(residuals, constraints=max((r.value for r in tasks), default=0.0)),
+        worst_rows=tuple(sorted(rows + bounds + tasks, key=lambda r: -r.value)[:WORST_ROWS]),
+        saturated=tuple(saturated(problem, trajectory)),
+        energy=books,
+        verdict=verdict(problem.robot.total_mass, problem.gravity, books, ratios, penetration(problem, trajectory)),
+    )
+    return replace(judged, status=status(judged))
 
 
 def bounds_rows(problem: Problem, nlp: Nlp, x: np.ndarray) -> list[WorstRow]:
@@ -183,4 +183,4 @@ def status(result: Result) -> str:
         return "not_converged"
     if result.residuals.worst() > TOLERANCE:
         return "inaccurate" if stage.success else "not_converged"
-    return "solved" if all(c["ok"] for c in result.physical) else "solved_unphysical"
+    return "solved" if result.verdict.ok else "solved_unphysical"

@@ -57,7 +57,7 @@ class PlotError(CtoError):
 
 def plot_record(record: RunRecord, directory: Path) -> list[Path]:
     """Write ``modes.png``, ``joints.png``, ``forces.png`` (when there are contacts) and ``com.png``
-    (when ``extras["com"]`` holds the CoM; with the guess's, ``extras["guess_com"]``) into ``directory``,
+    (when the result holds its centre of mass ``com``; with the guess's, ``guess_com``) into ``directory``,
     created if needed. Returns the written paths in that order; PlotError if they cannot be written."""
     directory = Path(directory)
     r = record.result
@@ -67,7 +67,7 @@ def plot_record(record: RunRecord, directory: Path) -> list[Path]:
     }
     if r.contact_names:
         figures["forces.png"] = forces_figure(r, record.timeline)
-    if "com" in r.extras:
+    if r.com.size:
         figures["com.png"] = com_figure(r)
     try:
         directory.mkdir(parents=True, exist_ok=True)
@@ -277,10 +277,10 @@ def com_figure(r: Result) -> Figure:
     """CoM height of the optimum, and of the initial guess when the result holds it (seed Fig. 5b)."""
     fig = _figure(3.2)
     ax = fig.add_subplot()
-    if "guess_com" in r.extras:
-        t = r.extras.get("guess_t", r.t)
-        ax.plot(t, r.extras["guess_com"][2], color="0.5", linestyle="--", label="initial guess", **MARKERS)
-    ax.plot(r.t, r.extras["com"][2], color="C0", label="optimized", **MARKERS)
+    if r.guess_com.size:
+        t = r.guess_t if r.guess_t.size else r.t
+        ax.plot(t, r.guess_com[2], color="0.5", linestyle="--", label="initial guess", **MARKERS)
+    ax.plot(r.t, r.com[2], color="C0", label="optimized", **MARKERS)
     ax.set_ylabel("CoM height z (m)")
     ax.set_xlabel("time (s)")
     ax.set_xlim(r.t[0], r.t[-1])

@@ -82,7 +82,7 @@ def entry(result: Result, timeline: Timeline, problem_sha256: str, wall_time: fl
             row: " ".join(f"{s.mode}*{s.last_step - s.first_step + 1}" for s in segments)
             for row, segments in timeline.segments().items()
         },
-        physical={c["name"]: bool(c["ok"]) for c in result.physical},
+        physical={c.name: c.ok for c in result.verdict.checks},
         iterations=result.iterations,
         wall_time=_round(wall_time, _DIGITS["time"]),
     )

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import fields
 from typing import TYPE_CHECKING
 
 from rich.console import Group
@@ -12,7 +11,7 @@ from rich.text import Text
 from cto.diagnosis import failure, next_steps, stage_line, worst_rows
 from cto.modes import Timeline
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
-from cto.result import EnergyAudit, Result
+from cto.result import Result
 
 if TYPE_CHECKING:  # problem_summary's arguments; a result's summary needs neither (no CasADi)
     from cto.nlp import Nlp
@@ -122,27 +121,26 @@ def result_summary(result: Result) -> Group:
         for i, line in enumerate(next_steps(found)):
             d.add_row("next steps" if i == 0 else "", Text(line))  # Text: u[x] is no markup
         parts.append(d)
-    if result.energy:
+    if result.energy is not None:
         e = Table("energy (J)", "value", title="energy audit: ΔKE + ΔPE + ΔE_elastic = work − damping − step dissipation + discretisation", title_justify="left")
-        for name in (f.name for f in fields(EnergyAudit)):
-            if name in result.energy:
-                e.add_row(name.replace("_", " "), f"{result.energy[name]:.4g}")
+        for name, value in result.energy.as_dict().items():
+            e.add_row(name.replace("_", " "), f"{value:.4g}")
         parts.append(e)
-    if result.gait:
+    if result.gait is not None:
         g = result.gait
         w = Table(show_header=False, title="gait", title_justify="left")
-        w.add_row("stride, speed", f"{g['stride']:.3g} m in {g['duration']:.3g} s, {g['speed']:.3g} m/s")
-        w.add_row("stance", ", ".join(f"{f} {100 * s:.0f} %" for f, s in g["stance"].items()))
-        w.add_row("single support, flight", f"{100 * g['single_support']:.0f} %, {100 * g['flight']:.0f} % of the steps")
-        w.add_row("sliding steps", str(g["sliding_steps"]))
-        w.add_row("swing clearance", ", ".join(f"{f} {1000 * c:.1f} mm" for f, c in g["swing_clearance"].items()))
+        w.add_row("stride, speed", f"{g.stride:.3g} m in {g.duration:.3g} s, {g.speed:.3g} m/s")
+        w.add_row("stance", ", ".join(f"{f} {100 * s:.0f} %" for f, s in g.stance.items()))
+        w.add_row("single support, flight", f"{100 * g.single_support:.0f} %, {100 * g.flight:.0f} % of the steps")
+        w.add_row("sliding steps", str(g.sliding_steps))
+        w.add_row("swing clearance", ", ".join(f"{f} {1000 * c:.1f} mm" for f, c in g.swing_clearance.items()))
         parts.append(w)
-    if result.physical:
+    if result.verdict.checks:
         v = Table("check", "value", "limit", title="physical verdict (energy audit, replay, bodies)", title_justify="left")
-        for c in result.physical:
-            unit = "" if c["unit"] == "ratio" else f" {c['unit']}"
-            v.add_row(c["name"], Text(f"{c['value']:.3g}{unit}", style="green" if c["ok"] else "red"), f"≤ {c['limit']:.3g}{unit}")
-        notes = [c["note"] for c in result.physical if c.get("note") and not c["ok"]]  # the worst offender, one line each
+        for c in result.verdict.checks:
+            unit = "" if c.unit == "ratio" else f" {c.unit}"
+            v.add_row(c.name, Text(f"{c.value:.3g}{unit}", style="green" if c.ok else "red"), f"≤ {c.limit:.3g}{unit}")
+        notes = [c.note for c in result.verdict.failing() if c.note]  # the worst offender, one line each
         if notes:
             v.caption, v.caption_justify, v.caption_style = "\n".join(notes), "left", "red"
         parts.append(v)

@@ -7,7 +7,8 @@ backward Euler). Arrays are (rows named by ``*_names``, columns over knots or in
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -48,8 +49,87 @@ class EnergyAudit:
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
 
+    @classmethod
+    def from_dict(cls, data: Mapping[str, float]) -> EnergyAudit:
+        """The inverse of :meth:`as_dict` (keys of no field are left out)."""
+        names = {f.name for f in fields(cls)}
+        return cls(**{k: float(v) for k, v in data.items() if k in names})
 
-@dataclass
+
+@dataclass(frozen=True)
+class Check:
+    """One physical check (:mod:`cto.physical`): ``value`` (``unit``) against ``limit``; ok when
+    value ≤ limit. ``note``: the worst offender in one line, ``detail`` its numbers (both
+    optional, stored only when given)."""
+
+    name: str
+    value: float
+    limit: float
+    unit: str
+    note: str = ""
+    detail: dict[str, Any] | None = None
+
+    @property
+    def ok(self) -> bool:
+        return bool(self.value <= self.limit)
+
+    def as_dict(self) -> dict[str, Any]:
+        out = asdict(self) | {"ok": self.ok}
+        return {k: v for k, v in out.items() if k not in ("note", "detail") or v}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Check:
+        """The inverse of :meth:`as_dict` (``ok`` is recomputed)."""
+        return cls(**{k: v for k, v in data.items() if k != "ok"})
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The physical checks of a result (:func:`cto.physical.verdict`); no checks: not judged."""
+
+    checks: tuple[Check, ...] = ()
+
+    @property
+    def ok(self) -> bool:
+        return all(c.ok for c in self.checks)
+
+    def failing(self) -> list[Check]:
+        return [c for c in self.checks if not c.ok]
+
+    def check(self, name: str) -> Check:
+        """The check called ``name`` (KeyError if there is none)."""
+        found = next((c for c in self.checks if c.name == name), None)
+        if found is None:
+            raise KeyError(f"no physical check {name!r} (checks: {', '.join(c.name for c in self.checks)})")
+        return found
+
+    def as_list(self) -> list[dict[str, Any]]:
+        return [c.as_dict() for c in self.checks]
+
+
+@dataclass(frozen=True)
+class GaitSummary:
+    """Gait measures of a locomotion result (:func:`cto.gait.gait`)."""
+
+    stride: float  # m, advance of the base coordinate
+    duration: float  # s
+    speed: float  # m/s
+    stance: dict[str, float]  # fraction of steps each foot is in stance
+    single_support: float  # fraction of steps with exactly one foot in stance
+    flight: float  # fraction of steps with no foot in stance
+    sliding_steps: int  # steps in which a closed contact slides
+    swing_clearance: dict[str, float]  # m, highest gap of each foot while it swings
+    distinct_modes: int
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+    def alternates(self) -> bool:
+        """Every foot is both in stance and in the air at some step."""
+        return all(0.0 < s < 1.0 for s in self.stance.values())
+
+
+@dataclass(frozen=True)
 class StageStats:
     """One stage of the relaxation schedule."""
 
@@ -66,7 +146,7 @@ class StageStats:
     adapted: str = ""
 
 
-@dataclass
+@dataclass(frozen=True)
 class Residuals:
     """Physics residuals computed by :mod:`cto.verify`, independently of the solver.
 
@@ -105,15 +185,25 @@ class WorstRow:
         return asdict(self)
 
 
-@dataclass
+# the keys of the on-disk ``extras`` that are named fields of :class:`Result`
+_NAMED_EXTRAS = ("com", "guess_com", "guess_t")
+
+
+@dataclass(frozen=True)
 class Result:
-    """A trajectory of one problem. See the module docstring for the array conventions.
+    """A trajectory of one problem, judged. See the module docstring for the array conventions.
+
+    Immutable: :func:`cto.pipeline.plan` builds it once from the solver's end point and its
+    checks (a changed copy is ``dataclasses.replace(result, field=...)``; the arrays and the
+    mappings are not to be written to).
 
     ``joint_names`` name q's rows (the robot's coordinate names: its joints when every joint
     has one degree of freedom, ``root_joint.x`` … ``root_joint.qw`` for a floating base) and
     ``velocity_names`` v's (``root_joint.vx`` … ``root_joint.wz``; the same as ``joint_names``
     in files written before floating bases). ``floating_base``: the robot was loaded with
     one (``Robot(urdf, floating_base=True)``), so a reader can rebuild it from the URDF.
+    ``extras``: the variables of the friction model and the passive elements, by block name
+    (``friction``, ``knee.engagement``: (rows, N) each).
     """
 
     problem: str
@@ -140,12 +230,12 @@ class Result:
     stages: list[StageStats]
     residuals: Residuals | None = None
     nlp_size: dict[str, int] = field(default_factory=dict)
-    build_time: float = 0.0
-    solve_time: float = 0.0
+    build_time: float = 0.0  # s
+    solve_time: float = 0.0  # s, the solver's wall time over all stages
     extras: dict[str, np.ndarray] = field(default_factory=dict)
-    energy: dict[str, float] = field(default_factory=dict)  # cto.energy.EnergyAudit, J
-    physical: list[dict[str, Any]] = field(default_factory=list)  # cto.physical.Check.as_dict() each
-    gait: dict[str, Any] = field(default_factory=dict)  # cto.gait.GaitSummary of a locomotion problem
+    energy: EnergyAudit | None = None  # None: not audited
+    verdict: Verdict = Verdict()  # the physical checks; none: not judged
+    gait: GaitSummary | None = None  # of a locomotion problem (a stride constraint, several contacts)
     # (nc, 3, N+1) m/s, the relative tangential velocity in world coordinates; empty in files
     # written before it was stored
     slip_velocity: np.ndarray = field(default_factory=lambda: np.zeros(0))
@@ -154,19 +244,23 @@ class Result:
     # the index in ``stages`` of the stage whose iterate is this trajectory (None: the last, as in
     # files written before it was stored)
     plan_stage: int | None = None
-    # the worst named rows of the physics check and the task rows (WorstRow.as_dict each), worst first
-    worst_rows: list[dict[str, Any]] = field(default_factory=list)
-    # the actuators at their effort limit in some interval, ``u[x] (20 N)`` each
-    saturated: list[str] = field(default_factory=list)
+    # the worst named rows of the physics check and the task rows, worst first
+    worst_rows: tuple[WorstRow, ...] = ()
+    # the actuators at their effort limit in some interval, ``u[x] (effort 20)`` each
+    saturated: tuple[str, ...] = ()
+    com: np.ndarray = field(default_factory=lambda: np.zeros((3, 0)))  # (3, N+1) m, the centre of mass
+    guess_com: np.ndarray = field(default_factory=lambda: np.zeros((3, 0)))  # (3, N+1) m, that of the initial guess
+    guess_t: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (N+1,) s, the initial guess's knot times
 
     def __post_init__(self) -> None:
+        # the one normalisation of a frozen instance: defaults that depend on other fields
         if not self.velocity_names:
-            self.velocity_names = list(self.joint_names)
+            object.__setattr__(self, "velocity_names", list(self.joint_names))
         # a planar result may give slip and tangential force without their basis axis (nc, K)
         for name in ("slip", "tangent_force"):
             a = np.asarray(getattr(self, name))
             if a.ndim == 2:
-                setattr(self, name, a[:, None, :])
+                object.__setattr__(self, name, a[:, None, :])
 
     @property
     def N(self) -> int:
@@ -206,16 +300,32 @@ class Result:
         return self.velocity_names.index(name)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain JSON-able data (arrays as nested lists)."""
-        out = asdict(self)
+        """Plain JSON-able data (arrays as nested lists), in the result files' layout: the energy
+        audit, the verdict (``physical``, one dict per check) and the gait as plain dicts, the
+        centres of mass and the guess's times among ``extras``."""
+        out = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in _NAMED_EXTRAS}
         for k, v in list(out.items()):
             if isinstance(v, np.ndarray):
                 out[k] = _encode(v)
-        out["extras"] = {k: _encode(np.asarray(v)) for k, v in self.extras.items()}
+        named = {k: getattr(self, k) for k in _NAMED_EXTRAS if getattr(self, k).size}
+        out |= {
+            "stages": [asdict(s) for s in self.stages],
+            "residuals": asdict(self.residuals) if self.residuals is not None else None,
+            "extras": {k: _encode(np.asarray(v)) for k, v in (dict(self.extras) | named).items()},
+            "energy": self.energy.as_dict() if self.energy is not None else {},
+            "physical": self.verdict.as_list(),
+            "gait": self.gait.as_dict() if self.gait is not None else {},
+            "worst_rows": [r.as_dict() for r in self.worst_rows],
+            "saturated": list(self.saturated),
+            "costs": dict(self.costs),
+            "nlp_size": dict(self.nlp_size),
+        }
+        del out["verdict"]
         return out
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Result:
+        """The inverse of :meth:`to_dict`, reading the files of every earlier version too."""
         arrays = {k for k, f in cls.__dataclass_fields__.items() if f.type == "np.ndarray"}
         values = dict(data)
         for k in arrays:
@@ -223,7 +333,14 @@ class Result:
                 values[k] = _decode(values[k])
         values["stages"] = [StageStats(**s) for s in values["stages"]]
         values["residuals"] = Residuals(**values["residuals"]) if values.get("residuals") else None
-        values["extras"] = {k: _decode(v) for k, v in values.get("extras", {}).items()}
+        extras = {k: _decode(v) for k, v in values.get("extras", {}).items()}
+        values |= {k: extras.pop(k) for k in _NAMED_EXTRAS if k in extras}
+        values["extras"] = extras
+        values["energy"] = EnergyAudit.from_dict(values["energy"]) if values.get("energy") else None
+        values["verdict"] = Verdict(tuple(Check.from_dict(c) for c in values.pop("physical", [])))
+        values["gait"] = GaitSummary(**values["gait"]) if values.get("gait") else None
+        values["worst_rows"] = tuple(WorstRow(**r) for r in values.get("worst_rows", []))
+        values["saturated"] = tuple(values.get("saturated", []))
         _upgrade(values)
         return cls(**values)
 

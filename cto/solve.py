@@ -425,8 +425,10 @@ def _iteration_log(stage: int, parameter: float, stats: dict[str, Any], trace: l
     ]
 
 
-def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats], status: str) -> Result:
-    """Named arrays of a solution vector."""
+def extract(
+    problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats], status: str, plan_stage: int | None = None
+) -> Result:
+    """Named arrays of a solution vector, the end point of ``stages[plan_stage]`` (None: the last)."""
     vals = nlp.layout.unpack(x)
     N = problem.steps
     h = np.array(nlp.time_steps(x)).ravel()
@@ -474,4 +476,5 @@ def extract(problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats],
         build_time=nlp.build_time,
         solve_time=sum(s.wall_time for s in stages),
         extras=contact | passive_extras(problem, vals),
+        plan_stage=plan_stage,
     )

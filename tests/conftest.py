@@ -62,7 +62,7 @@ def solve(plans: Callable[[str, dict[str, Any]], Any]) -> Callable[[str, dict[st
 
     def run(key: str, data: dict[str, Any]) -> Any:
         p = plans(key, data)
-        assert p.result.status == "solved", (p.result.status, p.result.residuals, p.result.physical)
+        assert p.result.status == "solved", (p.result.status, p.result.residuals, p.result.verdict)
         return p
 
     return run

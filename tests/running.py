@@ -32,8 +32,8 @@ def ballistic_accelerations(r: Result, urdf: Path, weight: float) -> list[tuple[
 
 def assert_solved_and_physical(r: Result) -> None:
     """Ipopt's status is solved and every check of the physical verdict (energy audit, replay) holds."""
-    assert r.status == "solved", (r.residuals, r.physical)
-    assert all(c["ok"] for c in r.physical), r.physical
+    assert r.status == "solved", (r.residuals, r.verdict)
+    assert r.verdict.ok, r.verdict
 
 
 def assert_no_floor_work(energy: dict[str, float]) -> None:

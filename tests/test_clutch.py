@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -125,8 +126,8 @@ def test_a_plan_engages_the_clutch_only_at_rest_and_lets_the_spring_stop_the_car
     assert r.objective == pytest.approx(best, rel=1e-9)
     assert r.objective < 2e-3 * unclutched
     # the books: switching at rest stores nothing, and the midpoint rule keeps the spring's energy
-    assert r.energy["switching"] <= 1e-12
-    assert abs(r.energy["discretisation"]) <= 1e-12
+    assert r.energy.switching <= 1e-12
+    assert abs(r.energy.discretisation) <= 1e-12
     steps = energy_steps(p.problem, r)
     dx = np.diff(r.q[0])
     np.testing.assert_allclose(steps.elastic, c * 0.5 * K * (r.q[0, 1:] ** 2 - r.q[0, :-1] ** 2), atol=1e-14)
@@ -180,7 +181,7 @@ def test_a_deflected_spring_cannot_be_engaged_and_the_actuator_pays(
     assert r.objective == pytest.approx(hand, rel=1e-9)
     other = least_effort([float(not engaged)] * N_RELEASE, (X_RELEASE, 0.0), [(N_RELEASE, 0, 0.0)])
     assert (hand < 1e-3 * other) if engaged else (hand > 1e3 * other)
-    assert r.energy["switching"] == 0.0
+    assert r.energy.switching == 0.0
 
 
 # ---------------------------------------------------------------------------------------------
@@ -230,11 +231,8 @@ def test_the_replay_applies_the_plans_engagement(solve: Callable[..., Plan]) -> 
     steps = energy_steps(p.problem, r)
     np.testing.assert_allclose(steps.rest, -c * 0.5 * K * np.diff(r.q[0]) ** 2, atol=1e-12)
     assert np.max(one_step(p.problem, r).velocity_error) <= 1e-12
-    r.extras["knee.engagement"] = np.zeros_like(r.extras["knee.engagement"])
-    try:
-        missed = one_step(p.problem, r).velocity_error
-    finally:
-        r.extras["knee.engagement"] = c[None, :]
+    never_engaged = replace(r, extras=r.extras | {"knee.engagement": np.zeros_like(r.extras["knee.engagement"])})
+    missed = one_step(p.problem, never_engaged).velocity_error
     np.testing.assert_allclose(missed, math.sqrt(M) * c * H * K * np.abs(r.q[0, 1:]) / M, atol=1e-12)
     assert np.max(missed) > 0.01
 

@@ -170,7 +170,7 @@ def test_unpaired_the_twins_release_a_loaded_spring_at_the_wrap_which_the_paired
     np.testing.assert_allclose(cb, 0.0, atol=1e-9)
     unpaired = best_hand(A0, B0, None, None) + best_hand(B0, A0, None, None)
     assert r.objective == pytest.approx(unpaired, rel=1e-9)
-    assert r.energy["switching"] == 0.0  # unpaired, nothing precedes knot 0
+    assert r.energy.switching == 0.0  # unpaired, nothing precedes knot 0
     paired = load(twins(tmp_path, paired=True))
     assert energy_steps(paired, r).switching[0] == pytest.approx(0.5 * K * A0[0] ** 2, rel=1e-9)
     books = audit(paired, r)
@@ -188,14 +188,14 @@ def test_paired_the_twins_switch_at_the_wrap_only_where_the_spring_is_at_rest(tm
     ends at a local optimum (143.8, B engaged over the first steps)."""
     r = plan(twins(tmp_path, paired=True)).result
     assert r.status == "solved"
-    assert all(c["ok"] for c in r.physical), r.physical
+    assert r.verdict.ok, r.verdict
     ca_, cb = np.round(r.extras["clutch_a.engagement"][0]), np.round(r.extras["clutch_b.engagement"][0])
     np.testing.assert_allclose(r.extras["clutch_a.engagement"][0], ca_, atol=1e-9)
     assert ca_[0] == cb[-1]
     for c, row in ((ca_, 0), (cb, 1)):
         for k in np.flatnonzero(np.abs(np.diff(c)) > 0.5) + 1:
             assert abs(r.q[row, k]) <= 1e-9
-    assert r.energy["switching"] <= 1e-12
+    assert r.energy.switching <= 1e-12
     own = hand(ca_, A0, B0) + hand(cb, B0, A0)
     assert r.objective == pytest.approx(own, rel=1e-9)
     best = min(best_hand(A0, B0, s, None) + best_hand(B0, A0, None, s) for s in (0.0, 1.0))

@@ -16,8 +16,8 @@ Backward Euler is exact for a constant deceleration: v_k = v_{k−1} − h a, q_
 
 from __future__ import annotations
 
-import copy
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -130,10 +130,10 @@ def test_the_planar_brick_is_the_two_edge_cone(tmp_path: Path) -> None:
     planar = plan(write(tmp_path, data)).result
     data["name"], data["friction"] = "brick_cone", {"model": "polyhedral", "directions": 4}
     path = write(tmp_path, data)
-    as_cone = copy.deepcopy(planar)
     lam_pos, lam_neg = np.split(planar.extras["friction"], 2)
     none = np.zeros_like(lam_pos)
-    as_cone.extras["friction"] = np.vstack([lam_pos, none, lam_neg, none])  # edges +x, +y, −x, −y
+    edges = np.vstack([lam_pos, none, lam_neg, none])  # edges +x, +y, −x, −y
+    as_cone = replace(planar, extras=planar.extras | {"friction": edges})
     assert verify(load(path), as_cone, bounds_violation=0.0).worst() <= TOLERANCE
     cone = plan(path).result
     assert planar.status == cone.status == "solved"
@@ -269,7 +269,7 @@ def test_a_ball_hitting_a_free_cube_shares_its_momentum(tmp_path: Path) -> None:
                     "v": {"px": 0.5, "py": 0.0, "pz": 0.0, "cx": 0.0, "cy": 0.0, "cz": 0.0, "cyaw": 0.0, "cpitch": 0.0, "croll": 0.0}},
     }
     r = plan(write(tmp_path, data)).result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     shared = 0.2 * 0.5 / 0.7
     after = r.t > 0.05  # the gap of 1 cm closes in the second step
     np.testing.assert_allclose(r.v[r.joint("px"), after], shared, atol=1e-8)

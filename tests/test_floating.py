@@ -85,7 +85,7 @@ def invariants(q: np.ndarray, v: np.ndarray, gravity: float) -> dict[str, np.nda
 def solved(write_problem: Callable, data: dict[str, Any], name: str = "problem.yaml") -> tuple[Problem, Any]:
     problem = load(write_problem(data, name))
     result = plan(problem).result
-    assert result.status == "solved", result.physical
+    assert result.status == "solved", result.verdict
     return problem, result
 
 
@@ -143,7 +143,7 @@ def test_midpoint_keeps_the_kinetic_energy_and_nearly_the_momentum(write_problem
         inv = invariants(r.q, r.v, 0.0)
         assert np.ptp(inv["kinetic"]) < 1e-12
         drifts.append(np.max(np.ptp(inv["L"], axis=1)))
-        assert abs(r.energy["kinetic_change"]) < 1e-12 and abs(r.energy["discretisation"]) < 1e-12
+        assert abs(r.energy.kinetic_change) < 1e-12 and abs(r.energy.discretisation) < 1e-12
     assert drifts[0] / drifts[1] == pytest.approx(4.0, rel=0.05)
     assert drifts[1] < 2e-5
 
@@ -190,7 +190,7 @@ def test_dropped_box_comes_to_rest_flat_at_half_its_height(dropped: tuple[Path, 
     it lost is its fall, m g (0.2 − 0.05) m = 2.94 J, through the impact and the friction."""
     r = dropped[2]
     assert r.status == "solved"
-    assert all(c["ok"] for c in r.physical)
+    assert r.verdict.ok
     assert r.q[2, -1] == pytest.approx(0.05, abs=1e-9)
     roll, pitch, _ = pin.rpy.matrixToRpy(rotation(r.q[:, -1]))
     assert abs(roll) < 1e-9 and abs(pitch) < 1e-9
@@ -301,7 +301,7 @@ def test_final_pose_is_reached_whichever_sign_its_quaternion_has(write_problem: 
     data["final"] = {"q": {"root_joint": {"position": [0.2, 0, 0], "quaternion": (-turn).tolist()}}}
     data["costs"] = [{"kind": "joint_velocity", "weight": 1.0, "joints": list(TWIST)}]
     r = plan(load(write_problem(data))).result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     q_N = r.q[3:7, -1]
     assert min(np.linalg.norm(q_N - turn), np.linalg.norm(q_N + turn)) < 1e-8
     assert np.max(np.abs(np.linalg.norm(r.q[3:7], axis=0) - 1.0)) < 1e-12
@@ -315,7 +315,7 @@ def test_a_free_initial_quaternion_gets_unit_length(write_problem: Callable) -> 
     data["initial"] = {"q": {"root_joint": {"position": [0, 0, 1]}}, "v": TWIST}
     data["final"] = {"q": {"root_joint": {"rpy": [0.4, 0.0, 0.0]}}}
     r = plan(load(write_problem(data))).result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     assert np.max(np.abs(np.linalg.norm(r.q[3:7], axis=0) - 1.0)) < 1e-12
     assert pin.rpy.matrixToRpy(rotation(r.q[:, -1]))[0] == pytest.approx(0.4, abs=1e-8)
 

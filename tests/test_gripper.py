@@ -314,7 +314,7 @@ def lift() -> Plan:
 
 
 def _failing(r) -> list[str]:
-    return [c["name"] for c in r.physical if not c["ok"]]
+    return [c.name for c in r.verdict.failing()]
 
 
 @pytest.mark.slow
@@ -384,7 +384,7 @@ def test_hit_strikes_the_ball_into_the_air(lift: Plan) -> None:
     # under the position-level condition the palm's push does positive work, and the verdict says so
     assert r.stages[-1].success and r.residuals is not None and r.residuals.worst() <= 1e-6
     assert r.status == "solved_unphysical" and "floor work beyond the relaxation" in _failing(r)
-    assert r.energy["contact_normal_excess"] > 0.5 * (r.energy["actuator_positive"] - r.energy["actuator_negative"])
+    assert r.energy.contact_normal_excess > 0.5 * (r.energy.actuator_positive - r.energy.actuator_negative)
     assert r.q[r.joint("ball_z"), -1] == pytest.approx(0.20, abs=1e-8)
     g = grasp(p.problem, r, p.timeline, "ball")
     assert not g.carried and g.supports[r.N] == []

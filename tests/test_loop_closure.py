@@ -77,7 +77,7 @@ def test_four_bar_stays_closed_and_moves_with_one_degree_of_freedom(plans: Calla
     hand assembly of the knot's θ₂ on the start's branch (1e-8 rad): the plan moves along the
     linkage's one degree of freedom, and it does move (the crank swings by more than 0.5 rad)."""
     r = plans(f"fb_{integrator}", four_bar(0.005, 100, integrator)).result
-    assert r.status == "solved", (r.residuals, r.physical)
+    assert r.status == "solved", (r.residuals, r.verdict)
     assert r.residuals.dynamics <= 1e-10
     theta2, theta3, theta4 = r.q
     assert np.ptp(theta2) > 0.5
@@ -114,12 +114,12 @@ def test_four_bar_energy_and_replay(plans: Callable[..., Plan]) -> None:
     stays closed within 1e-5 m; the velocities differ from the plan's by the O(h²) of two
     first-order schemes (the crank whirls at 9 rad/s): the verdict's ratio halves with h."""
     mid = plans("fb_midpoint", four_bar(0.005, 100, "midpoint")).result
-    assert abs(mid.energy["discretisation"]) <= 0.01 * mid.energy["throughput"]
+    assert abs(mid.energy.discretisation) <= 0.01 * mid.energy.throughput
     ratios, opened = [], []
     for h, steps in ((0.005, 100), (0.0025, 200)):
         p = plans(f"fb_be_{steps}", four_bar(h, steps, "backward_euler"))
         r = p.result
-        assert r.status == "solved", (r.residuals, r.physical)
+        assert r.status == "solved", (r.residuals, r.verdict)
         ratios.append(max(replay_ratios(p.problem, r)))
         run = replay(p.problem, r)
         m = PinocchioModel(p.problem)

@@ -37,7 +37,7 @@ def pushed():
 
 def test_the_finger_pushes_the_cube_to_its_goal(pushed) -> None:
     r = pushed.result
-    assert r.status == "solved", [c for c in r.physical if not c["ok"]]
+    assert r.status == "solved", r.verdict.failing()
     cube = lambda s: r.q[r.joint(f"cube.{s}")]
     np.testing.assert_allclose([cube("x")[-1], cube("y")[-1], cube("z")[-1]], [0.06, -0.05945, HALF], atol=1e-6)
     np.testing.assert_allclose(

@@ -58,8 +58,8 @@ def _rows(plan: Plan) -> tuple[int, int]:
 
 def _holds(plan: Plan) -> None:
     r = plan.result
-    assert r.status == "solved", (r.status, r.residuals, r.physical)
-    assert all(check["ok"] for check in r.physical), r.physical
+    assert r.status == "solved", (r.status, r.residuals, r.verdict)
+    assert r.verdict.ok, r.verdict
 
 
 def test_the_urdf_mimic_is_an_element_without_a_problem_entry(tmp_path: Path) -> None:

@@ -163,10 +163,6 @@ def pivot_ode(omega: float, T: float, dt: float = 1e-4) -> tuple[np.ndarray, np.
     return np.array(ts), np.array(ths), 0.5 * integral
 
 
-def check(result_physical: list[dict[str, Any]], name: str) -> dict[str, Any]:
-    return next(c for c in result_physical if c["name"] == name)
-
-
 # ---------------------------------------------------------------------------------------------
 # 1. per-step normal work of the three contact conditions (tall box tipping over, ω = 2 rad/s)
 
@@ -174,8 +170,8 @@ def check(result_physical: list[dict[str, Any]], name: str) -> dict[str, Any]:
 def test_tipping_discrete_gradient_normal_work_is_lambda_dphi(solve: Callable[..., Plan]) -> None:
     p = solve("tip_dg", tall_box("discrete_gradient", 2.0, 60))
     r = p.result
-    assert r.status == "solved", r.physical
-    assert all(c["ok"] for c in r.physical)
+    assert r.status == "solved", r.verdict
+    assert r.verdict.ok
     # the gaps the result reports are the hand geometry's
     phi = np.array([corner_gap(r.q, c) for c in TALL_CORNERS])
     np.testing.assert_allclose(r.gap, phi, atol=1e-12)
@@ -218,9 +214,9 @@ def test_tipping_velocity_condition_sinks_and_works_from_below(solve: Callable[.
     assert np.sum(below) >= 40
     assert np.all(s.normal[below] > 0.0)
     excess = float(np.sum(np.maximum(s.normal - np.maximum(lam * gap, 0.0), 0.0)))
-    floor = check(r.physical, "floor work beyond the relaxation")
-    assert floor["value"] == pytest.approx(excess, abs=1e-9)
-    assert not floor["ok"]
+    floor = r.verdict.check("floor work beyond the relaxation")
+    assert floor.value == pytest.approx(excess, abs=1e-9)
+    assert not floor.ok
     assert r.status == "solved_unphysical"
 
 
@@ -240,8 +236,8 @@ def test_tipping_position_condition_floor_works(solve: Callable[..., Plan]) -> N
     assert np.sum(turning) >= 40
     np.testing.assert_allclose(s.normal[PIVOT][turning], -lam[PIVOT][turning] * rest[turning], atol=1e-9)
     assert np.all(s.normal[PIVOT][turning] > 1e-6)
-    floor = check(r.physical, "floor work beyond the relaxation")
-    assert not floor["ok"]
+    floor = r.verdict.check("floor work beyond the relaxation")
+    assert not floor.ok
     assert r.status == "solved_unphysical"
 
 
@@ -253,7 +249,7 @@ def test_brick_slides_to_rest_with_coulomb_deceleration(write_problem: Callable[
     mu, h, v0 = 0.5, 0.05, 1.0
     p = plan(write_problem(passive_brick({"x": 0.0, "z": 0.05, "theta": 0.0}, {"x": v0}, 10, h, mu=mu)))
     r = p.result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     # backward Euler, m (v_k − v_{k−1}) = −h μ m g while sliding, and it stays stopped
     v = [v0]
     for _ in range(r.N):
@@ -283,7 +279,7 @@ def test_brick_falls_freely_lands_and_rests(write_problem: Callable[..., Path]) 
     h, z0, steps = 0.02, 0.3, 20
     p = plan(write_problem(passive_brick({"x": 0.0, "z": z0, "theta": 0.0}, {}, steps, h)))
     r = p.result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     # free fall, backward Euler: v_k = v_{k−1} − g h, z_k = z_{k−1} + h v_k, until the recursion
     # would put the bottom face (z − 0.05) below the floor
     z, v = [z0], [0.0]
@@ -339,7 +335,7 @@ def test_brick_stays_on_a_20_degree_incline(write_problem: Callable[..., Path]) 
     assert math.tan(alpha) < mu
     p = plan(write_problem(incline(alpha, 10, 0.05)))
     r = p.result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     assert np.max(np.abs(r.v)) < 1e-6
     np.testing.assert_allclose(r.q, r.q[:, :1] * np.ones((1, r.N + 1)), atol=1e-6)
     # static: N = m g cos α, |F_t| = m g sin α ≤ μ N
@@ -352,7 +348,7 @@ def test_brick_slides_down_a_35_degree_incline(write_problem: Callable[..., Path
     assert math.tan(alpha) > mu
     p = plan(write_problem(incline(alpha, steps, h)))
     r = p.result
-    assert r.status == "solved", r.physical
+    assert r.status == "solved", r.verdict
     # constant force along the slope: backward Euler's speed is exactly s_k = k h g (sin α − μ cos α)
     a = G * (math.sin(alpha) - mu * math.cos(alpha))
     k = np.arange(steps + 1)
@@ -386,7 +382,7 @@ def test_tall_box_rocks_back_onto_its_base(solve: Callable[..., Plan]) -> None:
     h = 0.01
     p = solve("rock", tall_box("discrete_gradient", omega, 25, h))
     r = p.result
-    assert r.status == "solved", (r.physical, [(s.method, s.status) for s in r.stages])
+    assert r.status == "solved", (r.verdict, [(s.method, s.status) for s in r.stages])
     th = r.q[2]
     # the energy bound: ½ I_p ω² = m g (r cos(β − θ_max) − 0.2)
     ke = 0.5 * I_PIVOT * omega**2
@@ -472,7 +468,7 @@ def test_backward_euler_dissipation_is_first_order_while_pivoting(solve: Callabl
         N = round(T / h)
         p = solve(f"pivot_{N}", tall_box("discrete_gradient", 2.0, N, h))
         r = p.result
-        assert r.status == "solved", r.physical
+        assert r.status == "solved", r.verdict
         lam = r.normal_force
         assert np.all(lam[PIVOT] > 1.0) and np.all(lam[[0, 2, 3]] <= 1e-6)  # one smooth phase
         assert np.max(np.abs(r.slip[PIVOT])) <= 1e-6

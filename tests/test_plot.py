@@ -64,7 +64,7 @@ def make_result(com: bool = False, scale: float = 1.0) -> Result:
         costs={"effort": 1.0},
         objective=1.0,
         stages=[StageStats(0.0, 10, "Solve_Succeeded", True, 0.1, 1.0, 0.0)],
-        extras={"com": np.vstack([q[0], np.zeros(N + 1), 0.9 + 0.02 * scale * np.cos(8 * t)])} if com else {},
+        com=np.vstack([q[0], np.zeros(N + 1), 0.9 + 0.02 * scale * np.cos(8 * t)]) if com else np.zeros((3, 0)),
     )
 
 
@@ -127,7 +127,7 @@ def test_modes_picture_shows_the_mode_colours(plots: list[Path]) -> None:
 
 def test_com_picture_with_the_guess(tmp_path: Path) -> None:
     result, guess = make_result(com=True), make_result(com=True, scale=3.0)
-    result.extras |= {"guess_com": guess.extras["com"], "guess_t": guess.t}
+    result = dataclasses.replace(result, guess_com=guess.com, guess_t=guess.t)
     written = plot_record(make_record(result), tmp_path)
     assert [p.name for p in written] == ["modes.png", "joints.png", "forces.png", "com.png"]
     assert_png(written[-1])

@@ -30,7 +30,7 @@ def test_solo12_trots() -> None:
     diagonals take turns; every foot both stands and swings clear of the floor."""
     p = plan(PROBLEM)
     r = p.result
-    assert r.status == "solved" and all(c["ok"] for c in r.physical)
+    assert r.status == "solved" and r.verdict.ok
     modes = p.timeline.contacts
     assert not any(m.startswith("slide") for row in modes.values() for m in row)
     down = {c: (r.gap[i, 1:] <= GAP) & (r.normal_force[i] > 1e-3) for i, c in enumerate(r.contact_names)}

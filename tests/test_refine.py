@@ -101,7 +101,7 @@ def test_refinement_cuts_the_fine_grids_iterations_and_keeps_its_optimum(refined
     solve takes ~1000, see the slow test below)."""
     r = refined_80.result
     assert r.status == "solved"
-    assert all(check["ok"] for check in r.physical)
+    assert r.verdict.ok
     coarse = [s for s in r.stages if s.method.endswith("N=20")]
     fine = [s for s in r.stages if s not in coarse]
     assert len(coarse) == 3 and all(s.success for s in coarse)

@@ -58,7 +58,7 @@ def run(request: pytest.FixtureRequest) -> Plan:
 def test_it_is_solved_physical_and_the_replay_agrees(run: Plan) -> None:
     r = run.result
     assert_solved_and_physical(r)
-    ratios = {c["name"]: c["value"] for c in r.physical if c["name"].startswith("replay one-step")}
+    ratios = {c.name: c.value for c in r.verdict.checks if c.name.startswith("replay one-step")}
     assert len(ratios) == 2 and all(v <= 1.0 for v in ratios.values()), ratios
 
 
@@ -98,7 +98,7 @@ def test_the_floor_does_no_work(run: Plan) -> None:
     """Normal work Σ_k f_n,k (φ_k+1 − φ_k) (the force of interval k times the gap's change over it)
     and friction power f_t · slip at every step, from the arrays: neither may be positive."""
     r = run.result
-    gross = run.result.energy["actuator_positive"] - run.result.energy["actuator_negative"]  # J
+    gross = run.result.energy.actuator_positive - run.result.energy.actuator_negative  # J
     assert np.sum(r.normal_force * np.diff(r.gap, axis=1)) <= 1e-6 * gross
     power = np.sum(r.tangent_force * r.slip[:, :, 1:], axis=1)  # (nc, N) W
     assert np.all(power * np.diff(r.t) <= 1e-6 * gross)

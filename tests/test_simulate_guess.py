@@ -113,7 +113,7 @@ def test_passive_tipping_box_solves_from_its_simulation(tmp_path: Path) -> None:
     data = tall_box("discrete_gradient", 2.0, 70) | {"initial_guess": {"kind": "simulate"}}
     p = plan(_write(data, tmp_path))
     assert p.result.status == "solved"
-    assert all(c["ok"] for c in p.result.physical), p.result.physical
+    assert p.result.verdict.ok, p.result.verdict
     assert p.result.iterations <= 250
     assert p.result.q[2, -1] > 0.5  # it did tip over (θ past the balance angle 0.245 rad)
     # the guess was at the answer up to the two schemes' O(h²)-per-step difference, which the

@@ -93,7 +93,7 @@ def test_finger_discovers_contact_and_spins_the_ellipse(name: str) -> None:
     # distal rod cuts a chord through the ellipse (20 mm deep) while its tip touches it; every
     # residual and every other check holds
     assert r.status == "solved_unphysical", r.residuals
-    assert [c["name"] for c in r.physical if not c["ok"]] == [BODIES_CHECK]
+    assert [c.name for c in r.verdict.failing()] == [BODIES_CHECK]
     tip = r.contact_names.index("fingertip")
     # the guess rests 1.2 cm above the ellipse with no force: contact is nowhere in it
     guess = extract(p.problem, p.nlp, p.nlp.x0, [], status="guess")

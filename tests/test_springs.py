@@ -149,7 +149,7 @@ def test_midpoint_spring_mass_keeps_its_energy_and_the_audit_closes(solve: Calla
     np.testing.assert_allclose(s.elastic, 0.5 * K_SPRING * np.diff(r.q[0] ** 2), atol=1e-12)
     assert np.max(np.abs(s.rest)) <= 1e-10
     assert np.max(np.abs(s.dissipation)) <= 1e-12
-    assert abs(r.energy["elastic_change"] + r.energy["kinetic_change"]) <= 1e-10
+    assert abs(r.energy.elastic_change + r.energy.kinetic_change) <= 1e-10
 
 
 # ---------------------------------------------------------------------------------------------
@@ -277,7 +277,7 @@ def test_a_tilted_free_box_swinging_on_a_spring_verifies_and_replays(solve: Call
     assert np.ptp(r.q[r.joint("root_joint.x")]) > 0.005  # it does swing
     assert replay(p.problem, r).check().consistent
     assert max(replay_ratios(p.problem, r)) <= 0.1
-    assert r.energy["discretisation"] <= 0.0 <= -r.energy["discretisation"] <= 0.05 * r.energy["throughput"]
+    assert r.energy.discretisation <= 0.0 <= -r.energy.discretisation <= 0.05 * r.energy.throughput
 
 
 # ---------------------------------------------------------------------------------------------
@@ -364,9 +364,9 @@ def test_audit_closes_to_second_order_with_gravity_and_every_kind(solve: Callabl
     for h, steps in ((0.02, 50), (0.01, 100)):
         r = solve(f"pendulum_{steps}", pendulum(h, steps)).result
         assert r.residuals.dynamics <= 1e-9
-        assert r.energy["passive_damping"] > 0
-        rests.append(abs(r.energy["discretisation"]))
-        assert rests[-1] <= 0.01 * r.energy["throughput"]
+        assert r.energy.passive_damping > 0
+        rests.append(abs(r.energy.discretisation))
+        assert rests[-1] <= 0.01 * r.energy.throughput
     assert 2.5 <= rests[0] / rests[1] <= 5.5
 
 

@@ -64,7 +64,7 @@ def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_pr
     assert "Error_In_Step_Computation" in output and "why it failed" not in output
     # the physics, checked again from the file: every residual and verdict line holds
     assert verify(load(path), result, 0.0).worst() <= RESIDUAL_TOLERANCE
-    assert all(c["ok"] for c in result.physical)
+    assert result.verdict.ok
     assert abs(result.q[0, -1] - 0.5) < 1e-6
 
 
@@ -109,13 +109,13 @@ def test_an_impossible_push_names_the_weak_actuator(tmp_path: Path, write_proble
     data["robot"]["actuators"][0]["effort"] = 1.0
     code, output, result = _solve(tmp_path, write_problem(data))
     assert code == 1 and result.status in ("not_converged", "inaccurate")
-    assert result.saturated == ["u[x] (effort 1)"]
+    assert result.saturated == ("u[x] (effort 1)",)
     assert "first failure" in output and "Infeasible_Problem_Detected" in output
     assert "the boundary states (initial, final) may" in output
     found = failure(result)
     assert found is not None and found.first_ipopt == "Infeasible_Problem_Detected" and found.first_parameter == 1e-2
     assert "or the actuators are too weak: raise their effort (at their limit: u[x] (effort 1))" in next_steps(found)
-    kinds = {r["kind"] for r in result.worst_rows if r["value"] > RESIDUAL_TOLERANCE}
+    kinds = {r.kind for r in result.worst_rows if r.value > RESIDUAL_TOLERANCE}
     assert kinds & {"dynamics", "complementarity", "min_gap"}
 
 
@@ -161,4 +161,4 @@ def test_a_result_without_a_plan_stage_reads_as_the_last_stage(tmp_path: Path, w
     old["residuals"].pop("constraints")
     back = Result.from_dict(old)
     assert back.plan_stats == back.stages[-1] and back.plan_stage_number == len(back.stages)
-    assert back.worst_rows == [] and back.residuals is not None and back.residuals.constraints == 0.0
+    assert back.worst_rows == () and back.residuals is not None and back.residuals.constraints == 0.0

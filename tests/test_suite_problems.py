@@ -65,7 +65,7 @@ def fast_plans() -> dict[str, Any]:
 @pytest.mark.parametrize("name", bench_suite.FAST)
 def test_fast_subset_solves_physically(name: str, fast_plans: dict[str, Any]) -> None:
     r = fast_plans[name]
-    assert r.status == "solved", (name, r.status, [c for c in r.physical if not c["ok"]])
+    assert r.status == "solved", (name, r.status, r.verdict.failing())
 
 
 @pytest.mark.slow

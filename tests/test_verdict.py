@@ -99,4 +99,4 @@ def test_a_spurious_root_is_refused(write_problem: Callable[..., Path]) -> None:
     r = plan(write_problem(data, "dp.yaml")).result
     assert r.stages[-1].success and r.residuals.worst() <= 1e-6
     assert r.status == "solved_unphysical"
-    assert "energy from the discretisation" in [c["name"] for c in r.physical if not c["ok"]]
+    assert "energy from the discretisation" in [c.name for c in r.verdict.failing()]

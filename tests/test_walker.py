@@ -33,7 +33,7 @@ def test_walker_from_the_step_guess_walks(step: Plan) -> None:
     assert g.sliding_steps == 0
     assert min(g.swing_clearance.values()) > 0.0
     assert g.swing_clearance["left"] > 0.005  # the swinging foot lifts more than 5 mm
-    assert step.result.gait["stance"] == {"foot_left": g.stance["left"], "foot_right": g.stance["right"]}  # as printed
+    assert step.result.gait.stance == {"foot_left": g.stance["left"], "foot_right": g.stance["right"]}  # as printed
 
 
 def test_walker_energy_books_balance(step: Plan) -> None:
@@ -55,7 +55,7 @@ def test_walker_from_the_stand_guess_walks_on_its_own_work(stand: Plan) -> None:
     flight, no loaded foot slides, the floor does no work, and the discretisation creates no
     energy beyond 5 % of the gross actuator work."""
     r = stand.result
-    assert r.status == "solved", (r.residuals, r.physical)
+    assert r.status == "solved", (r.residuals, r.verdict)
     g = gait(r, stand.timeline, FEET)
     assert g.stride >= 0.30 - 1e-9
     assert g.alternates() and g.single_support >= 0.9
@@ -86,7 +86,7 @@ def test_the_seeds_position_condition_hops_on_floor_work(write_problem) -> None:
     e = r.energy
     assert r.status == "solved_unphysical"
     assert e["contact_normal_excess"] > e["actuator_positive"] - e["actuator_negative"]
-    assert not next(c for c in r.physical if c["name"] == "floor work beyond the relaxation")["ok"]
+    assert not r.verdict.check("floor work beyond the relaxation").ok
 
 
 def test_no_foot_is_ever_supported_over_the_gap() -> None:

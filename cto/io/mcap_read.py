@@ -119,13 +119,13 @@ def _result(contents: _Contents, path: Path) -> Result:
     """The result attachment with the wall times of the ``cto.timing`` metadata put back."""
     if TIMING_METADATA not in contents.metadata:
         raise _incomplete(path, f"'{TIMING_METADATA}' metadata")
-    result = Result.from_dict(json.loads(_attachment(contents, RESULT_ATTACHMENT, path)))
+    data = json.loads(_attachment(contents, RESULT_ATTACHMENT, path))
     timing = contents.metadata[TIMING_METADATA]
-    result.build_time = float(timing["build_time"])
-    result.solve_time = float(timing["solve_time"])
-    for stage, wall_time in zip(result.stages, json.loads(timing["stage_wall_times"]), strict=True):
-        stage.wall_time = float(wall_time)
-    return result
+    data["build_time"] = float(timing["build_time"])
+    data["solve_time"] = float(timing["solve_time"])
+    for stage, wall_time in zip(data["stages"], json.loads(timing["stage_wall_times"]), strict=True):
+        stage["wall_time"] = float(wall_time)
+    return Result.from_dict(data)
 
 
 def _timeline(topics: Topics, result: Result, path: Path) -> Timeline:
