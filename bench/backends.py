@@ -4,7 +4,7 @@
     python bench/backends.py problems/brick.yaml --backends mumps,metis,fatrop --repeat 5
 
 Each problem is built once; every backend then solves the whole ε schedule from the same guess
-with cto's stage logic (:class:`cto.solve.Solver`: cold first stage, warm later stages, the
+with cto's stage logic (:class:`cto.solver.Solver`: cold first stage, warm later stages, the
 active-set ε = 0 stage). Backends are interleaved within each round (this machine is shared:
 wall times are the minimum over ``--repeat`` rounds). "linear %" and "functions %" are the
 shares of the solver's time spent in the KKT solves and in the NLP function evaluations: for
@@ -41,7 +41,7 @@ from cto.nlp import Nlp
 from cto.pipeline import check_physics
 from cto.problem import Problem, load
 from cto.regress import Tolerances, compare, entry
-from cto.solve import IPOPT_WARM, Solver, StageFinished, extract
+from cto.solver import IPOPT_WARM, Solver, StageFinished, extract
 from cto.transcription import transcribe
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -16,7 +16,7 @@ from pathlib import Path
 
 from cto.pipeline import check_physics
 from cto.problem import load
-from cto.solve import Solver, extract
+from cto.solver import Solver, extract
 from cto.transcription import transcribe
 
 ROOT = Path(__file__).resolve().parent.parent

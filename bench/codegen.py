@@ -3,7 +3,7 @@
     python bench/codegen.py                                  # brick and walker, -O0 and -O1
     python bench/codegen.py problems/brick.yaml --levels 0 1 2 --repeat 3
 
-Each problem is solved as ``cto solve`` does (:class:`cto.solve.Solver`), once with CasADi's
+Each problem is solved as ``cto solve`` does (:class:`cto.solver.Solver`), once with CasADi's
 virtual machine evaluating f, g and the derivative functions (today), and once with every one of
 them JIT-compiled by CasADi's ``shell`` compiler (the system's ``cc``) with the given flags.
 Reported: the compile time (the Ipopt set-up, which the compilation is part of), the solve's
@@ -25,9 +25,9 @@ from typing import Any
 
 import casadi as ca
 
-import cto.solve
+import cto.solver
 from cto.problem import Problem, load
-from cto.solve import Solver
+from cto.solver import Solver
 from cto.transcription import transcribe
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -55,7 +55,7 @@ class Recorder:
 def compiled(flags: str) -> Iterator[None]:
     """Solvers built inside get every NLP function JIT-compiled with ``flags`` (sources and
     objects in a temporary folder; the loaded libraries outlive it)."""
-    derivatives, nlpsol, cwd = cto.solve.derivatives, ca.nlpsol, os.getcwd()
+    derivatives, nlpsol, cwd = cto.solver.derivatives, ca.nlpsol, os.getcwd()
     tmp = tempfile.TemporaryDirectory()
     jit_options = {"flags": flags.split(), "directory": tmp.name + os.sep, "cleanup": False}
     jit = {"jit": True, "compiler": "shell", "jit_options": jit_options, "jit_cleanup": False}  # the folder goes
@@ -67,13 +67,13 @@ def compiled(flags: str) -> Iterator[None]:
             out[key] = ca.Function(fn.name(), args, fn.call(args), fn.name_in(), fn.name_out(), jit)
         return out
 
-    cto.solve.derivatives = compiled_derivatives
+    cto.solver.derivatives = compiled_derivatives
     ca.nlpsol = lambda name, plugin, problem, options: nlpsol(name, plugin, problem, {**options, **jit})  # f and g
     os.chdir(tmp.name)  # the generated C files are written to the working folder
     try:
         yield
     finally:
-        cto.solve.derivatives, ca.nlpsol = derivatives, nlpsol
+        cto.solver.derivatives, ca.nlpsol = derivatives, nlpsol
         os.chdir(cwd)
         tmp.cleanup()
 

@@ -1,4 +1,4 @@
-"""cto's NLP in the stage-by-stage form of fatrop, and a solver over it for :class:`cto.solve.Solver`.
+"""cto's NLP in the stage-by-stage form of fatrop, and a solver over it for :class:`cto.solver.Solver`.
 
 fatrop (CasADi's ``nlpsol`` plugin) is an interior-point method whose linear algebra is a
 Riccati recursion over the stages of an optimal control problem. It needs the NLP written as

@@ -45,7 +45,7 @@ from cto.batch import apply_overrides
 from cto.pipeline import check_physics
 from cto.problem import Problem, compile_problem
 from cto.refine import solve_refined
-from cto.solve import Solver, extract
+from cto.solver import Solver, extract
 from cto.spec.load import load_problem, read_data
 from cto.spec.parse import Where
 from cto.transcription import transcribe

@@ -37,7 +37,7 @@ import pydantic; mark("import pydantic (typer's argument coercion)")
 import foxglove, mcap.reader; mark("import foxglove, mcap")
 from cto.pipeline import check_physics
 from cto.problem import load
-from cto.solve import Solver, extract
+from cto.solver import Solver, extract
 from cto.transcription import transcribe
 from cto.io import write_record
 from cto.report import problem_summary

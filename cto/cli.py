@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from rich.table import Table
 
     from cto.problem import Problem
-    from cto.solve import Event
+    from cto.solver import Event
 
 app = typer.Typer(
     help="Contact-implicit trajectory optimization: plan through contact without a mode schedule.",
@@ -126,7 +126,7 @@ class _Progress:
     def __call__(self, event: Event) -> None:
         # CasADi and pinocchio: not for `cto --help`
         from cto.report import problem_summary
-        from cto.solve import Building, Built, Iteration, StageFinished, StageStarted
+        from cto.solver import Building, Built, Iteration, StageFinished, StageStarted
 
         if isinstance(event, Building):
             self.console.print(f"building the NLP of {event.problem} …")
@@ -191,13 +191,9 @@ def solve(
     the build and every stage; the output is not touched; --keep-best writes the last iterate,
     status interrupted, beside it).
     """
-    from dataclasses import replace
-
+    from cto.api import load, solve
     from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
-    from cto.io import write_record
     from cto.paths import check_output_file, safe_name
-    from cto.pipeline import plan
-    from cto.problem import load
     from cto.report import result_summary, timeline_summary
     from cto.size import check_size, max_memory, max_variables
 
@@ -209,11 +205,11 @@ def solve(
             check_size(compiled, max_variables(max_vars), max_memory(max_mem))
             _warn(compiled)
             target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
-            result = plan(compiled, on_event=interrupt.watch(progress))
+            run = solve(compiled, on_event=interrupt.watch(progress))
         if interrupt.requested:
             target = interrupted_path(target)
-            result = replace(result, result=replace(result.result, status="interrupted"))
-        write_record(target, result.record(), mesh_dir=compiled.robot.urdf.parent)
+            run = run.with_status("interrupted")
+        run.save(target)
     except CtoError as e:
         raise _fail(e, debug) from None
     except Exception:
@@ -225,12 +221,12 @@ def solve(
     if interrupt.requested:
         typer.echo(f"interrupted: last iterate (not a solution) written to {target}", err=True)
         raise typer.Exit(EXIT_INTERRUPTED)
-    r = result.result
+    r = run.result
     if quiet:
         out.print(f"{r.problem}: {r.status}, objective {r.objective:.6g}, {r.iterations} iterations, {r.solve_time:.2f} s → {target}")
     else:
         out.print(result_summary(r))
-        out.print(timeline_summary(result.timeline))
+        out.print(timeline_summary(run.timeline))
         out.print(f"wrote {target}")
     accepted = r.status == "solved" or (r.status == "solved_unphysical" and not strict)
     raise typer.Exit(EXIT_SOLVED if accepted else EXIT_NOT_SOLVED)
@@ -318,6 +314,34 @@ def plot(
         raise _fail(e, debug) from None
     for path in written:
         out.print(str(path), markup=False, soft_wrap=True)
+
+
+@app.command()
+def export(
+    result_file: Annotated[Path, typer.Argument(help="Result MCAP written by `cto solve`.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="The file to write: out.npz (named arrays) or out.csv (a row per knot).")],
+    debug: Debug = False,
+) -> None:
+    """Export a result file's arrays for other tools, by the output's suffix (replacing it atomically).
+
+    .npz: every array of the result under its name in its shape (t (N+1,), q (nq, N+1), u (nu, N),
+    normal_force (nc, N), gap (nc, N+1), ...), the row names and the modes per step
+    (contact_modes (nc, N), ...); np.load reads it without pickles.
+    .csv: a header and one row per knot: t, q, v and u by name, and per contact its normal
+    force, world force, gap and mode (a value of interval k on row k, row 0 empty).
+
+    Exit status: 0 written, 2 missing or bad result file, another suffix, or a file that cannot be written.
+    """
+    from cto.io import read_record
+    from cto.io.export import write_export
+    from cto.paths import check_output_file
+
+    try:
+        target = check_output_file(output, [result_file])
+        write_export(read_record(result_file), target)
+    except CtoError as e:
+        raise _fail(e, debug) from None
+    out.print(f"wrote {target}", markup=False, soft_wrap=True)
 
 
 @app.command()

@@ -33,7 +33,7 @@ class Rows:
 
 class Form(Protocol):
     """A relaxation. ``exact_at``: the parameter value whose stage is solved with the active set
-    fixed (see :mod:`cto.solve`), with the form's rows released. ``refine_schedule``: the
+    fixed (see :mod:`cto.solver`), with the form's rows released. ``refine_schedule``: the
     default schedule of a grid started from a coarser grid's optimum (:mod:`cto.refine`);
     None: the last value of the problem's schedule."""
 

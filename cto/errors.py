@@ -24,3 +24,7 @@ class RobotError(CtoError):
 
 class ResultFileError(CtoError):
     """A result file (MCAP) is missing, unreadable or not written by cto."""
+
+
+class ExportError(CtoError):
+    """A result cannot be exported as asked (e.g. an output format cto does not write)."""

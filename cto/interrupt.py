@@ -24,7 +24,7 @@ from types import FrameType, TracebackType
 from typing import Self
 
 from cto.paths import release_locks
-from cto.solve import Event, Iteration, OnEvent, StageStarted
+from cto.solver import Event, Iteration, OnEvent, StageStarted
 
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a Ctrl-C
 GRACE = 1.0  # s from Ctrl-C to a forced exit while the run does not unwind

@@ -26,7 +26,7 @@ from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
 from cto.result import Result, StageStats, WorstRow
-from cto.solve import ADAPTATION, Building, Built, OnEvent, Solver, extract
+from cto.solver import ADAPTATION, Building, Built, OnEvent, Solver, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, WORST_ROWS, verify_rows
 

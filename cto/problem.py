@@ -60,8 +60,8 @@ class Problem(Model):
     guess: tuple[Kind[GuessBuild], Any]
     ipopt: dict[str, Any]
     refine: Refinement | None = None
-    adapt: bool = True  # complementarity.adapt: failed stages are answered (cto.solve.Adaptation)
-    warm_start: bool = False  # the guess is near a solution: the first stage starts warm (cto/solve.py)
+    adapt: bool = True  # complementarity.adapt: failed stages are answered (cto.solver.Adaptation)
+    warm_start: bool = False  # the guess is near a solution: the first stage starts warm (cto/solver.py)
 
 
 def load(path: str | Path) -> Problem:

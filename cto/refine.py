@@ -47,7 +47,7 @@ from cto.kinds import Kind
 from cto.nlp import Nlp, set_time_steps, time_step_columns
 from cto.problem import Problem
 from cto.result import StageStats
-from cto.solve import ADAPTATION, Event, Iteration, OnEvent, Solver, StageFinished, StageStarted
+from cto.solver import ADAPTATION, Event, Iteration, OnEvent, Solver, StageFinished, StageStarted
 from cto.transcription import transcribe
 
 

@@ -141,7 +141,7 @@ class StageStats:
     objective: float
     complementarity: float
     method: str = "relaxed"  # or "active set": solved with each pair's zero side fixed
-    # why the schedule's adaptation (cto.solve.Adaptation) inserted this stage; "" for a stage
+    # why the schedule's adaptation (cto.solver.Adaptation) inserted this stage; "" for a stage
     # of the schedule as written
     adapted: str = ""
 

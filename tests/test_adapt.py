@@ -1,4 +1,4 @@
-"""The schedule's adaptation (cto.solve.Adaptation): each rule on a brick whose stage is made
+"""The schedule's adaptation (cto.solver.Adaptation): each rule on a brick whose stage is made
 to fail, and a schedule whose stages all succeed left exactly as written."""
 
 from __future__ import annotations
@@ -9,12 +9,12 @@ from pathlib import Path
 import pytest
 from conftest import PROBLEMS, brick_data
 
-import cto.solve as solve
+import cto.solver as solve
 from cto.nlp import Nlp
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.result import StageStats
-from cto.solve import ADAPTATION, Adaptation, Solver
+from cto.solver import ADAPTATION, Adaptation, Solver
 from cto.transcription import transcribe
 
 SCHEDULE = (1e-2, 1e-3, 0.0)

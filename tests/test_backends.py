@@ -14,7 +14,7 @@ sys.path.insert(0, str(ROOT / "bench"))  # the lift is a bench tool: cto does no
 from fatrop_lift import LiftedSolver, NotStaged, fatrop_options, lift
 
 from cto.problem import load
-from cto.solve import IPOPT_DEFAULTS
+from cto.solver import IPOPT_DEFAULTS
 from cto.transcription import transcribe
 
 

@@ -105,7 +105,7 @@ def test_progress_in_a_log_is_a_line_every_ten_seconds() -> None:
     from rich.console import Console
 
     from cto.cli import _Progress
-    from cto.solve import Iteration, StageStarted
+    from cto.solver import Iteration, StageStarted
 
     now = [0.0]
     buffer = io.StringIO()

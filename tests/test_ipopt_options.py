@@ -12,7 +12,7 @@ import pytest
 
 from cto.errors import SpecError
 from cto.ipopt_options import check_ipopt_options, ipopt_options
-from cto.solve import IPOPT_DEFAULTS, IPOPT_WARM
+from cto.solver import IPOPT_DEFAULTS, IPOPT_WARM
 from cto.spec import Where
 
 AT = Where("p.yaml", "solver.ipopt")

@@ -16,7 +16,7 @@ from cto.constraints.waypoint import WaypointParams
 from cto.pipeline import Plan, plan
 from cto.problem import load
 from cto.refine import coarsen, regrid_params, remap_intervals, remap_knots, transfer
-from cto.solve import Solver
+from cto.solver import Solver
 from cto.timesteps import FreeCommonParams
 from cto.transcription import transcribe
 

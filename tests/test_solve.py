@@ -15,7 +15,7 @@ from cto.modes import timeline
 from cto.physical import BODIES_CHECK
 from cto.pipeline import Plan, plan
 from cto.problem import load
-from cto.solve import extract
+from cto.solver import extract
 from cto.transcription import transcribe
 
 TESTS = Path(__file__).resolve().parent

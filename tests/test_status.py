@@ -11,7 +11,7 @@ import pytest
 from conftest import ROOT, brick_data
 from typer.testing import CliRunner
 
-import cto.solve
+import cto.solver
 from cto.cli import app
 from cto.diagnosis import RULES, Failure, failure, next_steps, troubleshooting_markdown, worst_rows
 from cto.io import read_record
@@ -27,7 +27,7 @@ def _exact_stages_fail(monkeypatch: pytest.MonkeyPatch, spoil_fallback: bool = F
     """Every run at ε = 0 keeps its end point but reports Error_In_Step_Computation (the measured
     failure of an active-set stage at a point whose residuals all hold); ``spoil_fallback``: the
     relaxed fallback's end point is moved off the plan too (a failure that is one)."""
-    run = cto.solve.Solver._run
+    run = cto.solver.Solver._run
 
     def failing(self, i, p, start, *args, **kwargs):  # noqa: ANN001, ANN202
         end, stage = run(self, i, p, start, *args, **kwargs)
@@ -37,7 +37,7 @@ def _exact_stages_fail(monkeypatch: pytest.MonkeyPatch, spoil_fallback: bool = F
             end = dataclasses.replace(end, x=end.x + 0.3)
         return end, dataclasses.replace(stage, status="Error_In_Step_Computation", success=False)
 
-    monkeypatch.setattr(cto.solve.Solver, "_run", failing)
+    monkeypatch.setattr(cto.solver.Solver, "_run", failing)
 
 
 def _solve(tmp_path: Path, path: Path, name: str = "out.mcap") -> tuple[int, str, Result]:

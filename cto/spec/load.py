@@ -122,8 +122,13 @@ def load_problem(path: str | Path, data: Any | None = None) -> ProblemFile:
     """
     path = Path(path)
     text, file_data = read_data(path)
-    if data is None:
-        data = file_data
+    return parse_problem(file_data if data is None else data, path, text)
+
+
+def parse_problem(data: Any, path: Path, text: str) -> ProblemFile:
+    """Validate the plain data of a problem whose file is (or would be) ``path``: its name is
+    the errors' first word and its folder where the data's relative paths start; ``text`` is
+    kept as the problem's text."""
     where = Where(path.name, "", path.parent.resolve())
     spec = parse_dataclass(ProblemSpec, data if data is not None else {}, where)
     return ProblemFile(path=path, text=text, spec=spec)

@@ -265,7 +265,7 @@ class ComplementaritySpec:
 
     form: str = "relaxed"
     schedule: tuple[float, ...] | None = None
-    # answer a failed stage by inserting stages (cto.solve.Adaptation); false: run the schedule
+    # answer a failed stage by inserting stages (cto.solver.Adaptation); false: run the schedule
     # exactly as written, failures and all
     adapt: bool = True
 
@@ -289,7 +289,7 @@ class SolverSpec:
     the same or a neighbouring problem), so the first stage too runs with Ipopt's warm-start
     options (small barrier parameter and bound pushes, which keep the guess instead of pushing
     it into the interior) and, if the schedule starts at the exact value (ε = 0), it is the
-    exact stage with the active set read off the guess (see cto/solve.py)."""
+    exact stage with the active set read off the guess (see cto/solver.py)."""
 
     ipopt: dict[str, Any] = field(default_factory=dict)
     refine: RefineSpec | None = None
