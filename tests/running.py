@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from cto.result import Result
+from cto.result import EnergyAudit, Result
 
 G = 9.81  # m/s²
 
@@ -36,12 +36,12 @@ def assert_solved_and_physical(r: Result) -> None:
     assert r.verdict.ok, r.verdict
 
 
-def assert_no_floor_work(energy: dict[str, float]) -> None:
+def assert_no_floor_work(energy: EnergyAudit) -> None:
     """The audit's normal work of the floor beyond the relaxation and its positive friction work
     are within 1e-6 of the actuators' gross work (J)."""
-    gross = energy["actuator_positive"] - energy["actuator_negative"]
-    assert energy["contact_normal_excess"] <= 1e-6 * gross
-    assert energy["friction_positive"] <= 1e-6 * gross
+    gross = energy.actuator_positive - energy.actuator_negative
+    assert energy.contact_normal_excess <= 1e-6 * gross
+    assert energy.friction_positive <= 1e-6 * gross
 
 
 def assert_nominal_boundary_states(r: Result, nominal: Result, rise: float = 0.0) -> None:

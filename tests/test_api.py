@@ -59,13 +59,6 @@ def test_import_cto_solves_the_brick_in_five_lines(tmp_path: Path) -> None:
     assert np.max(np.abs(arrays["u"])) > 0.5 * 1.0 * G
 
 
-def test_import_cto_loads_neither_casadi_nor_pinocchio(tmp_path: Path) -> None:
-    code = "import sys, cto; print(sorted({'casadi', 'pinocchio', 'cto.api'} & set(sys.modules)))"
-    done = _python("-c", code, cwd=tmp_path)
-    assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "[]"
-
-
 def test_the_run_gives_arrays_by_name_and_a_typed_verdict_and_audit(run: cto.Run) -> None:
     r, N, nc = run.result, run.result.N, len(run.result.contact_names)
     assert run.time.shape == (N + 1,) and run.q.shape == (3, N + 1) and run.u.shape == (1, N)

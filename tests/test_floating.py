@@ -155,8 +155,8 @@ def test_backward_euler_dissipates_what_its_audit_says(write_problem: Callable) 
     energy = invariants(r.q, r.v, G)["energy"]
     assert np.all(np.diff(energy) < 0)
     a = r.energy
-    assert energy[-1] - energy[0] == pytest.approx(-a["step_dissipation"] + a["discretisation"], abs=1e-9)
-    assert a["step_dissipation"] > 0.5
+    assert energy[-1] - energy[0] == pytest.approx(-a.step_dissipation + a.discretisation, abs=1e-9)
+    assert a.step_dissipation > 0.5
 
 
 # --- the box dropped on the floor -----------------------------------------------------------
@@ -196,9 +196,9 @@ def test_dropped_box_comes_to_rest_flat_at_half_its_height(dropped: tuple[Path, 
     assert abs(roll) < 1e-9 and abs(pitch) < 1e-9
     assert np.max(np.abs(r.v[:, -1])) < 1e-9
     e = r.energy
-    assert e["potential_change"] == pytest.approx(-MASS * G * 0.15, rel=1e-9)
-    assert e["kinetic_change"] == pytest.approx(0.0, abs=1e-9)
-    assert e["contact_normal_excess"] < 1e-9 and e["friction_positive"] < 1e-9
+    assert e.potential_change == pytest.approx(-MASS * G * 0.15, rel=1e-9)
+    assert e.kinetic_change == pytest.approx(0.0, abs=1e-9)
+    assert e.contact_normal_excess < 1e-9 and e.friction_positive < 1e-9
     assert np.all(r.normal_force[:, -1] > 0)  # resting on all four corners
     assert abs(np.sum(r.normal_force[:, -1]) - MASS * G) < 1e-6
 

@@ -156,10 +156,10 @@ def test_the_climb_pays_for_its_height_and_leaps_onto_the_step(up: Plan) -> None
     r, energy = up.result, up.result.energy
     m = up.problem.robot.total_mass
     # the end state is the start shifted 0.2 m up at the same speed: ΔPE = m g Δz, ΔKE = 0
-    assert energy["potential_change"] == pytest.approx(m * G * RISE, rel=1e-6)
-    assert abs(energy["kinetic_change"]) <= 1e-6 * m * G * RISE
+    assert energy.potential_change == pytest.approx(m * G * RISE, rel=1e-6)
+    assert abs(energy.kinetic_change) <= 1e-6 * m * G * RISE
     # what the hips put in net pays the height; the rest goes to friction, impacts and the scheme
-    assert energy["actuator_positive"] + energy["actuator_negative"] >= m * G * RISE
+    assert energy.actuator_positive + energy.actuator_negative >= m * G * RISE
     peak = np.max(np.abs(r.u))  # N m
     assert 150.0 < peak <= 200.0 + 1e-6  # within its hips' bound, and beyond runner_point's
     # a leap: the longest run of intervals with both feet unloaded after the first stance, over

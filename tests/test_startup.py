@@ -35,6 +35,11 @@ def test_importing_the_cli_loads_no_numerics_and_no_mesh_library() -> None:
     assert loaded_after("import cto.cli") == []
 
 
+def test_import_cto_loads_nothing_heavy() -> None:
+    """The Python API (cto.load, cto.solve, ...) is imported on first use."""
+    assert loaded_after("import cto") == []
+
+
 def test_help_loads_no_numerics_and_no_mesh_library() -> None:
     assert loaded_after(cli("--help")) == []
 
@@ -50,6 +55,16 @@ def test_inspecting_a_result_loads_no_casadi_and_no_pinocchio(tmp_path: Path) ->
     out = tmp_path / "brick.mcap"
     loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
     assert set(loaded_after(cli("inspect", str(out)))).isdisjoint(["casadi", "pinocchio", "foxglove"] + MESH + OTHER)
+
+
+def test_reading_and_exporting_a_result_load_no_casadi_and_no_pinocchio(tmp_path: Path) -> None:
+    """`cto export` and the API's read and export are numpy and the MCAP reader, as `cto inspect` is."""
+    out = tmp_path / "brick.mcap"
+    loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
+    heavy = ["casadi", "pinocchio", "foxglove", "yaml"] + MESH + OTHER
+    assert set(loaded_after(cli("export", str(out), "-o", str(tmp_path / "brick.npz")))).isdisjoint(heavy)
+    api = f"import cto\nrun = cto.read({str(out)!r})\nrun.to_npz({str(tmp_path / 'a.npz')!r})\nrun.to_csv({str(tmp_path)!r})"
+    assert set(loaded_after(api)).isdisjoint(heavy)
 
 
 def test_replaying_a_result_loads_no_casadi(tmp_path: Path) -> None:

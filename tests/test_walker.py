@@ -40,8 +40,8 @@ def test_walker_energy_books_balance(step: Plan) -> None:
     """The energy audit adds up: its discretisation term is the O(h²) rest, small against the
     energy that flows (work done plus energy removed by the steps)."""
     e = step.result.energy
-    flow = e["actuator_positive"] - e["actuator_negative"] + abs(e["contact_normal"]) + e["step_dissipation"]
-    assert abs(e["discretisation"]) <= 0.2 * flow
+    flow = e.actuator_positive - e.actuator_negative + abs(e.contact_normal) + e.step_dissipation
+    assert abs(e.discretisation) <= 0.2 * flow
 
 
 @pytest.fixture(scope="module")
@@ -68,10 +68,10 @@ def test_walker_from_the_stand_guess_walks_on_its_own_work(stand: Plan) -> None:
             if mode.startswith("slide"):
                 assert r.normal_force[i, k - 1] < 0.05 * weight, (c, k)
     e = r.energy
-    gross = e["actuator_positive"] - e["actuator_negative"]
-    assert e["contact_normal_excess"] <= 0.01 * gross
-    assert abs(e["contact_normal"]) <= 0.01 * gross
-    assert e["discretisation"] <= 0.05 * gross  # no energy from the discretisation
+    gross = e.actuator_positive - e.actuator_negative
+    assert e.contact_normal_excess <= 0.01 * gross
+    assert abs(e.contact_normal) <= 0.01 * gross
+    assert e.discretisation <= 0.05 * gross  # no energy from the discretisation
 
 
 def test_the_seeds_position_condition_hops_on_floor_work(write_problem) -> None:
@@ -85,7 +85,7 @@ def test_the_seeds_position_condition_hops_on_floor_work(write_problem) -> None:
     r = plan(write_problem(data, "walker_position.yaml")).result
     e = r.energy
     assert r.status == "solved_unphysical"
-    assert e["contact_normal_excess"] > e["actuator_positive"] - e["actuator_negative"]
+    assert e.contact_normal_excess > e.actuator_positive - e.actuator_negative
     assert not r.verdict.check("floor work beyond the relaxation").ok
 
 
