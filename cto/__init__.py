@@ -15,15 +15,14 @@ The Python API (:mod:`cto.api`)::
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
-
+TYPE_CHECKING = False  # typing.TYPE_CHECKING without importing typing (~10 ms); type checkers know the name
 if TYPE_CHECKING:
     from cto.api import Run, load, read, solve
 
 __all__ = ["Run", "load", "read", "solve"]
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> object:
     if name in __all__:
         from cto import api
 

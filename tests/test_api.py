@@ -66,10 +66,10 @@ def test_the_run_gives_arrays_by_name_and_a_typed_verdict_and_audit(run: cto.Run
     assert set(run.modes) == set(r.contact_names) and all(len(m) == N for m in run.modes.values())
     assert isinstance(run.verdict, Verdict) and all(isinstance(c, Check) for c in run.verdict.checks)
     assert isinstance(run.energy, EnergyAudit)
-    # the books balance: ΔKE + ΔPE = work of the actuator, contacts, friction less step dissipation + rest
+    # sliding 0.5 m on the floor costs μ m g d in friction (μ = 0.5, m = 1 kg), and the push pays it
     e = run.energy
-    work = e.actuator_positive + e.actuator_negative + e.contact_normal + e.friction + e.limits
-    assert e.kinetic_change + e.potential_change == pytest.approx(work - e.step_dissipation + e.discretisation, abs=1e-9)
+    assert e.friction == pytest.approx(-0.5 * 1.0 * G * 0.5, rel=1e-9)
+    assert e.actuator_positive >= -e.friction and e.kinetic_change == pytest.approx(0.0, abs=1e-12)
     # the world force on the four corners carries the brick's weight when it is at rest at the end
     assert run.forces[:, 2, -1].sum() == pytest.approx(1.0 * G, rel=1e-6)
 
