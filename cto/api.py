@@ -167,11 +167,9 @@ def solve(problem: Problem | str | Path, *, on_event: OnEvent | None = None) -> 
     The size limits and the lints of ``cto check`` are not applied here (:func:`cto.size.check_size`,
     :func:`cto.lint.check`)."""
     from cto.pipeline import plan
-    from cto.problem import Problem
-    from cto.problem import load as load_file
 
-    compiled = problem if isinstance(problem, Problem) else load_file(problem)
-    return Run(plan(compiled, on_event).record(), mesh_dir=compiled.robot.urdf.parent)
+    planned = plan(problem, on_event)
+    return Run(planned.record(), mesh_dir=planned.problem.robot.urdf.parent)
 
 
 def read(path: str | Path) -> Run:
