@@ -160,6 +160,30 @@ class _Progress:
             )
 
 
+def _both(*consumers: Callable[[Event], None] | None) -> Callable[[Event], None]:
+    """One event consumer that hands each event to every given one."""
+    present = [c for c in consumers if c is not None]
+
+    def emit(event: Event) -> None:
+        for c in present:
+            c(event)
+
+    return emit
+
+
+def _profile_table(data: dict) -> Table:
+    from rich.table import Table
+
+    from cto.phases import profile_rows
+
+    table = Table(title="where the time went", title_justify="left")
+    for column, justify in (("phase", "left"), ("wall s", "right"), ("share", "right"), ("CPU s", "right")):
+        table.add_column(column, justify=justify)
+    for row in profile_rows(data):
+        table.add_row(*row)
+    return table
+
+
 @app.command()
 def solve(
     problem: Annotated[Path, typer.Argument(help="Problem file (.yaml, .yml or .toml).")],
@@ -181,6 +205,14 @@ def solve(
         bool,
         typer.Option("--keep-best", help="On Ctrl-C, write the last iterate to <output stem>.interrupted.mcap."),
     ] = False,
+    profile: Annotated[
+        bool, typer.Option("--profile", help="Print where the wall time went: start-up, load, build, set-up, iterations (by NLP function, callback, Ipopt), checks, write.")
+    ] = False,
+    profile_json: Annotated[Path | None, typer.Option("--profile-json", help="Write that breakdown as JSON to this file.")] = None,
+    ipopt: Annotated[
+        list[str] | None,
+        typer.Option("--ipopt", metavar="NAME=VALUE", help="An Ipopt option over the file's solver.ipopt (repeatable), e.g. --ipopt max_iter=500."),
+    ] = None,
     debug: Debug = False,
 ) -> None:
     """Solve a problem and write the trajectory and its mode timeline to an MCAP file.
@@ -193,25 +225,41 @@ def solve(
     """
     from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
     from cto.io import write_record
-    from cto.paths import check_output_file, safe_name
+    import dataclasses
+    import json
+
+    from cto.ipopt_options import ipopt_overrides
+    from cto.paths import check_output_file, safe_name, write_text
+    from cto.phases import Profile
     from cto.pipeline import plan
     from cto.problem import load
     from cto.report import result_summary, timeline_summary
     from cto.size import check_size, max_memory, max_variables
 
+    clock = Profile()
+    clock.enter()
     progress = None if quiet else _Progress(err)
     interrupt = Interrupt(finish=keep_best)
     try:
+        if profile_json is not None:
+            profile_json = check_output_file(profile_json, [problem])
+        overrides = ipopt_overrides(ipopt or [])
         with interrupt:
             compiled = load(problem)
+            if overrides:
+                compiled = dataclasses.replace(compiled, ipopt={**compiled.ipopt, **overrides})
             check_size(compiled, max_variables(max_vars), max_memory(max_mem))
             _warn(compiled)
             target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
-            result = plan(compiled, on_event=interrupt.watch(progress))
+            result = plan(compiled, on_event=interrupt.watch(_both(progress, clock)))
+        clock.mark("planned")
         if interrupt.requested:
             target = interrupted_path(target)
             result.result.status = "interrupted"
         write_record(target, result.record(), mesh_dir=compiled.robot.urdf.parent)
+        clock.mark("written")
+        if profile_json is not None:
+            write_text(profile_json, json.dumps(clock.as_dict(), indent=1) + "\n")
     except CtoError as e:
         raise _fail(e, debug) from None
     except Exception:
@@ -230,6 +278,8 @@ def solve(
         out.print(result_summary(r))
         out.print(timeline_summary(result.timeline))
         out.print(f"wrote {target}")
+    if profile:
+        out.print(_profile_table(clock.as_dict()))
     accepted = r.status == "solved" or (r.status == "solved_unphysical" and not strict)
     raise typer.Exit(EXIT_SOLVED if accepted else EXIT_NOT_SOLVED)
 

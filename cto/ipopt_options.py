@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
+from cto.errors import SpecError
 from cto.registry import did_you_mean
 from cto.spec.parse import Where
 
@@ -138,6 +139,28 @@ def check_ipopt_options(given: Mapping[str, Any], where: Where) -> None:
             raise at.error(problem)
     if isinstance(given.get("linear_solver"), str):
         _check_linear_solver(given["linear_solver"], given, known, where.key("linear_solver"))
+
+
+def ipopt_overrides(given: list[str]) -> dict[str, Any]:
+    """``NAME=VALUE`` strings (the CLI's ``--ipopt``) as checked options: a value that reads as
+    an integer or a real is one, else it is a string."""
+    options: dict[str, Any] = {}
+    for item in given:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise SpecError("--ipopt", item, "expected NAME=VALUE, e.g. --ipopt max_iter=500")
+        options[name.strip()] = _read_value(text.strip())
+    check_ipopt_options(options, Where("--ipopt"))
+    return options
+
+
+def _read_value(text: str) -> int | float | str:
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
 
 
 def _value_problem(option: IpoptOption, value: Any) -> str:

@@ -47,7 +47,7 @@ from cto.kinds import Kind
 from cto.nlp import Nlp, set_time_steps, time_step_columns
 from cto.problem import Problem
 from cto.result import StageStats
-from cto.solve import ADAPTATION, Event, Iteration, OnEvent, Solver, StageFinished, StageStarted
+from cto.solve import ADAPTATION, Event, Iteration, OnEvent, RunTimed, Solver, StageFinished, StageStarted
 from cto.transcription import transcribe
 
 
@@ -108,7 +108,7 @@ def _renumbered(on_event: OnEvent | None, offset: int, total: int) -> OnEvent | 
     def emit(event: Event) -> None:
         if isinstance(event, StageStarted):
             event = replace(event, stage=event.stage + offset, stages=total)
-        elif isinstance(event, (Iteration, StageFinished)):
+        elif isinstance(event, (Iteration, RunTimed, StageFinished)):
             event = replace(event, stage=event.stage + offset)
         on_event(event)
 

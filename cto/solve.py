@@ -150,7 +150,28 @@ class Built:
     nlp: Nlp
 
 
-Event = Building | Built | StageStarted | Iteration | StageFinished
+@dataclass(frozen=True)
+class SolverReady:
+    """The derivatives (gradient, Jacobian, Hessian of the Lagrangian) and both Ipopt instances
+    are built: the end of the set-up."""
+
+
+@dataclass(frozen=True)
+class RunTimed:
+    """Where one Ipopt run of stage ``stage`` spent its ``wall`` seconds (``cpu``: this process's
+    CPU seconds over it): ``evaluations`` (wall s) by NLP function (``f``, ``g``, ``grad_f``,
+    ``jac_g``, ``hess_l``: CasADi's own clocks) and ``callback`` (wall s), cto's progress
+    callback once per iteration; the rest is Ipopt itself (its linear solver and its algebra)."""
+
+    stage: int
+    wall: float
+    cpu: float
+    iterations: int
+    evaluations: dict[str, float]
+    callback: float
+
+
+Event = Building | Built | SolverReady | StageStarted | Iteration | RunTimed | StageFinished
 
 
 @dataclass(frozen=True)
@@ -227,6 +248,7 @@ class Solver:
         }
         self.cold = ca.nlpsol("cto_cold", "ipopt", problem, {**common, "ipopt": self.options})
         self.warm = ca.nlpsol("cto_warm", "ipopt", problem, {**common, "ipopt": {**IPOPT_WARM, **self.options}})
+        self._emit(SolverReady())
 
     def _report(self, x: np.ndarray, f: float, g: np.ndarray) -> bool:
         nlp = self.nlp
@@ -342,9 +364,9 @@ class Solver:
         self._stage, self._parameter, self._iteration, self._trace, self._limit = i, p, 0, [], limit
         solver = self.cold if cold else self.warm
         self._lbg, self._ubg = g_bounds
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sol = solver(x0=start.x, p=p, lbx=nlp.lbx, ubx=ubx, lbg=self._lbg, ubg=self._ubg, lam_x0=start.lam_x, lam_g0=start.lam_g)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         stats = solver.stats()
         end = _Start(*(np.array(sol[k]).ravel() for k in ("x", "lam_x", "lam_g")))
         status = str(stats.get("return_status", "unknown"))
@@ -359,6 +381,7 @@ class Solver:
             method=method,
         )
         log += _iteration_log(i, p, stats, self._trace)
+        self._emit(RunTimed(i, wall, cpu, stage.iterations, _evaluation_times(stats), float(stats.get("t_wall_callback_fun", 0.0))))
         return end, stage
 
     def _stage_bounds(self, p: float) -> tuple[np.ndarray, np.ndarray]:
@@ -405,6 +428,14 @@ def derivatives(nlp: Nlp) -> dict[str, ca.Function]:
             "nlp_hess_l", [x, p, lam_f, lam_g], [hessian], ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"]
         ),
     }
+
+
+NLP_FUNCTIONS = ("f", "g", "grad_f", "jac_g", "hess_l")
+
+
+def _evaluation_times(stats: dict[str, Any]) -> dict[str, float]:
+    """Wall seconds in each NLP function over one Ipopt run, from CasADi's ``t_wall_nlp_*``."""
+    return {name: float(stats.get(f"t_wall_nlp_{name}", 0.0)) for name in NLP_FUNCTIONS}
 
 
 def _iteration_log(stage: int, parameter: float, stats: dict[str, Any], trace: list[float]) -> list[dict[str, float]]:
