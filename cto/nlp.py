@@ -9,6 +9,7 @@ unpacked by name, never by stride arithmetic.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import TYPE_CHECKING
 
 import casadi as ca
@@ -185,12 +186,63 @@ class Vars:
         return ca.sum2(self.h)
 
 
-# the groups of rows of g that the transcription itself adds, in order (the kinds' rows follow,
-# named by their entries), and those whose physics cto.verify checks independently
-TRANSCRIPTION_ROWS = (
-    "integration", "dynamics", "slack", "complementarity form", "initial gap", "time steps", "closure", "switch products", "boundary",
+class RowGroup(StrEnum):
+    """The groups of rows of g that the transcription itself adds, in this order (the kinds'
+    rows follow, one group per entry: ``constraints[i] <kind>``, ``costs.<name>``). Shapes are
+    those of the rows before stacking; every group is found by its name (:class:`RowLayout`)."""
+
+    INTEGRATION = "integration"  # q_k − q_{k−1} ⊕ h_k w_k = 0, (nq, N)
+    DYNAMICS = "dynamics"  # the momentum balance / (m g h), (nv, N)
+    SLACK = "slack"  # α − G = 0, (pairs, N)
+    FORM = "complementarity form"  # the relaxation's rows of α ⊥ H (the solver releases them at the exact stage)
+    INITIAL_GAP = "initial gap"  # φ(q_0) ≥ 0 (m), (nc,)
+    TIME_STEPS = "time steps"  # the time-step kind's rows
+    CLOSURE = "closure"  # the bilateral passive elements' g(q_k) = 0
+    SWITCH = "switch products"  # |l Δ|/ℓ ≤ band(ε): the solver sets these bounds at each stage
+    BOUNDARY = "boundary"  # the boundary quaternions' rows
+
+
+# the groups whose physics cto.verify checks independently
+VERIFIED_ROWS = frozenset(
+    {RowGroup.INTEGRATION, RowGroup.DYNAMICS, RowGroup.SLACK, RowGroup.FORM, RowGroup.INITIAL_GAP, RowGroup.CLOSURE, RowGroup.SWITCH}
 )
-VERIFIED_ROWS = frozenset({"integration", "dynamics", "slack", "complementarity form", "initial gap", "closure", "switch products"})
+
+
+class RowLayout:
+    """Named groups of rows lbg ≤ g ≤ ubg, stacked in the order they are added: the rows' own
+    :class:`Layout`. A group's rows are its name's slice of g, never counted from the groups
+    before it, so adding a group moves no other group's name off its rows."""
+
+    def __init__(self) -> None:
+        self.groups: dict[str, slice] = {}
+        self._g: list[ca.SX] = []
+        self._lower: list[np.ndarray] = []
+        self._upper: list[np.ndarray] = []
+        self.size = 0
+
+    def add(self, name: str, g: ca.SX, lower: float | np.ndarray, upper: float | np.ndarray) -> None:
+        """Append group ``name``: the rows of ``g`` (stacked column-wise, as ``ca.vec``) between
+        ``lower`` and ``upper`` (scalars or one value per row)."""
+        name = str(name)  # a RowGroup is stored by its text: result files and tables hold plain strings
+        if name in self.groups:
+            raise ValueError(f"row group {name!r} added twice")
+        rows = ca.vec(g)
+        n = rows.shape[0]
+        self.groups[name] = slice(self.size, self.size + n)
+        self._g.append(rows)
+        self._lower.append(np.broadcast_to(np.asarray(lower, dtype=float), n))
+        self._upper.append(np.broadcast_to(np.asarray(upper, dtype=float), n))
+        self.size += n
+
+    @property
+    def g(self) -> ca.SX:
+        return ca.vertcat(*self._g)
+
+    def lower(self) -> np.ndarray:
+        return np.concatenate(self._lower)
+
+    def upper(self) -> np.ndarray:
+        return np.concatenate(self._upper)
 
 
 @dataclass
@@ -213,18 +265,25 @@ class Nlp:
     time_steps: ca.Function  # (x) -> h (1, N)
     pair_index: np.ndarray  # (pairs, 2): indices in x of each pair's slack α and its H variable
     form: Form
-    form_rows: slice  # the rows of g that the complementarity form added
     cost_names: list[str]
-    # the switch products |l Δ|/ℓ ≤ band (a clutch's, cto.passive.clutch): rows of g whose bounds
-    # the solver sets at each stage, and (x) -> each row's change Δ
-    switch_rows: slice = field(default_factory=lambda: slice(0, 0))
+    # the rows of g by name (every RowGroup, then each constraint entry ``constraints[i] <kind>``
+    # and each cost that adds rows ``costs.<name>``), in order
+    row_groups: dict[str, slice]
+    # (x) -> the change Δ of each switch product's row (a clutch's, cto.passive.clutch)
     switches: ca.Function | None = None
     build_time: float = 0.0
     sizes: dict[str, int] = field(default_factory=dict)
-    # the rows of g by name (cto.transcription.PHYSICS_ROWS and TASK_ROWS, then each constraint
-    # entry ``constraints[i] <kind>`` and each cost that adds rows ``costs.<name>``), in order
-    row_groups: dict[str, slice] = field(default_factory=dict)
     _g: ca.Function | None = field(default=None, repr=False)
+
+    @property
+    def form_rows(self) -> slice:
+        """The rows of g that the complementarity form added."""
+        return self.row_groups[RowGroup.FORM]
+
+    @property
+    def switch_rows(self) -> slice:
+        """The switch products |l Δ|/ℓ ≤ band: rows of g whose bounds the solver sets at each stage."""
+        return self.row_groups[RowGroup.SWITCH]
 
     def constraint_values(self, x: np.ndarray) -> np.ndarray:
         """g(x) at the exact parameter (the form's ``exact_at``, else 0), numeric (rows of g)."""

@@ -19,33 +19,30 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any, TypeVar
 
 import casadi as ca
 import numpy as np
 
 from cto.configuration import rotations
-from cto.constraints.base import CONSTRAINTS
+from cto.complementarity import Rows as ComplementarityRows
+from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.contacts.base import ContactFrame
 from cto.contacts.conditions import NormalStep
+from cto.costs.base import CostTerm
 from cto.errors import CtoError, SpecError
 from cto.friction import Pair
-from cto.nlp import TRANSCRIPTION_ROWS, Layout, Nlp, Vars, set_time_steps
+from cto.nlp import Layout, Nlp, RowGroup, RowLayout, Vars, set_time_steps
 from cto.passive import symbolic as passive
 from cto.problem import Problem
 from cto.robot import Robot
 from cto.spec.parse import Where
 from cto.symbolic import Kinematics, integrate, rnea
 from cto.symbolic.configuration import coordinate_residuals
+from cto.timesteps import TimeGrid
 
 T = TypeVar("T")
-
-
-def _row_groups(names: list[str], sizes: list[int]) -> dict[str, slice]:
-    """Named slices of g, one per group of rows (``names`` in the order of ``sizes``)."""
-    starts = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
-    return {name: slice(int(a), int(b)) for name, a, b in zip(names, starts[:-1], starts[1:], strict=True)}
 
 
 def _kind_name(kind: object) -> str:
@@ -53,135 +50,199 @@ def _kind_name(kind: object) -> str:
     return next((name for name in CONSTRAINTS if CONSTRAINTS.get(name) is kind), "constraint")
 
 
+@dataclass(frozen=True)
+class _Blocks:
+    """The transcription's own decision variables, physical values: the time grid, q (nq, N+1),
+    v (nv, N+1), u (nu, N), the friction model's contact variables by name (nc m, N), the joint
+    limits' forces (nl, N) each side, and the passive elements' variables by block name."""
+
+    grid: TimeGrid
+    q: ca.SX
+    v: ca.SX
+    u: ca.SX
+    contact: dict[str, ca.SX]
+    limit_lower: ca.SX
+    limit_upper: ca.SX
+    passive: dict[str, ca.SX]
+
+
+@dataclass(frozen=True)
+class _Intervals:
+    """The interval Function mapped over all N intervals (each (rows, N)): integration and
+    dynamics residuals, the complementarity pairs' G and H with their slacks α = G and scales
+    (pairs,), and per contact its normal rate j̄·w (m/s) and touching point (3 rows, m)."""
+
+    integration: ca.SX
+    dynamics: ca.SX
+    G: ca.SX
+    H: ca.SX
+    alpha: ca.SX
+    g_scale: np.ndarray
+    h_scale: np.ndarray
+    normal_velocity: ca.SX
+    contact_position: ca.SX
+
+
 def transcribe(problem: Problem) -> Nlp:
     """Build the NLP of ``problem`` (decision variables, objective, constraints, bounds, guess)."""
     start = time.perf_counter()
-    robot, N = problem.robot, problem.steps
-    nu, nc, nl = len(problem.actuators), len(problem.contacts), len(problem.limits)
-    force_scale = robot.total_mass * max(float(np.linalg.norm(problem.gravity)), 9.81)
-    model = problem.friction
-
+    force_scale = problem.robot.total_mass * max(float(np.linalg.norm(problem.gravity)), 9.81)
     layout = Layout()
-    ts_kind, ts_params = problem.time_step
-    grid = ts_kind.build(layout, N, ts_params)
-    h_nominal = float(np.mean(grid.guess))
-    q = layout.add("q", robot.nq, N + 1)
-    v = layout.add("v", robot.nv, N + 1)
-    effort = np.array([a.effort for a in problem.actuators])
-    u = layout.add("u", nu, N, lower=-effort[:, None], upper=effort[:, None], scale=effort)
-    cvars = {}
-    for var in model.variables:
-        bounds = {"lower": var.lower, "upper": problem.max_sliding_speed if var.upper is None else var.upper}
-        scale = force_scale if var.is_force else 1.0
-        entries = [layout.add(block, nc, N, scale=scale, **bounds) for block in var.blocks]
-        cvars[var.name] = ca.vertcat(*entries)
-    lim_lo = layout.add("limit_lower", nl, N, lower=0.0, scale=force_scale)
-    lim_hi = layout.add("limit_upper", nl, N, lower=0.0, scale=force_scale)
-    pvars = [  # the passive elements' variables (a tendon's tension), one block each
-        layout.add(name, var.rows, N, lower=var.lower, upper=var.upper, scale=force_scale if var.is_force else 1.0)
-        for name, var in passive.variables(problem)
-    ]
-    switch, switch_change = passive.switch_rows(
-        problem, q, {name: x for (name, _), x in zip(passive.variables(problem), pvars)}, unit_scales(force_scale)
-    )
-
-    knot, g_scale, h_scale = _knot_function(problem, force_scale, h_nominal)
-    n_pairs = len(g_scale)
-    alpha = layout.add("slack", n_pairs, N, lower=0.0, scale=g_scale)
-    _boundary_bounds(problem, layout)
-
-    integ, dyn, G, H, normal_velocity, contact_position = knot.map(N)(
-        q[:, :-1], v[:, :-1], q[:, 1:], v[:, 1:], u, grid.h, *cvars.values(), lim_lo, lim_hi, *pvars
-    )
+    blocks = _variables(problem, layout, force_scale)
+    intervals = _intervals(problem, layout, blocks, force_scale)
     p = ca.SX.sym(problem.form.parameter)
-    scaled_alpha = alpha / ca.DM(np.tile(g_scale[:, None], (1, N)))
-    scaled_H = H / ca.DM(np.tile(h_scale[:, None], (1, N)))
-    comp = problem.form.rows(scaled_alpha, scaled_H, p)
-
-    x_vars = Vars(
-        q, v, u, grid.h, cvars, normal_velocity, contact_position, robot.coordinate_names, problem.actuator_names, problem.contact_names,
-        layout, robot, problem.gravity, contacts=problem.contacts, friction=model,
-    )
-    root = problem.file.where()
-    # each kind is built against the trajectory with its entry's name, under which the
-    # transcription creates what it declares (Vars.declare): a cost's name, constraint_<i>
-    built = [
-        _at(root.key("costs").index(i), c.kind.build, replace(x_vars, entry=c.name), c.params)
-        for i, c in enumerate(problem.costs)
-    ]
-    cost_terms = [b.value for b in built]
-    cost_rows = [b.rows for b in built if b.rows is not None]
-    constraint_rows = [
-        _at(root.key("constraints").index(i), kind.build, replace(x_vars, entry=f"constraint_{i}"), params)
-        for i, (kind, params) in enumerate(problem.constraints)
-    ]
-    phi0 = _gaps(problem)(q[:, 0])
-
-    rows = [
-        (ca.vec(integ), 0.0, 0.0),
-        (ca.vec(dyn), 0.0, 0.0),
-        (ca.vec(alpha - G), 0.0, 0.0),
-        (comp.g, comp.lbg, comp.ubg),
-        (phi0, 0.0, np.inf),
-        (grid.g, grid.lbg, grid.ubg),
-        passive.closure_rows(problem, q, v),
-        (switch, 0.0, 0.0),  # |l Δc|/ℓ ≤ ε: the solver sets these bounds at each stage
-        _boundary_rows(problem, q),
-        *[(r.g, r.lbg, r.ubg) for r in constraint_rows],
-        *[(r.g, r.lbg, r.ubg) for r in cost_rows],
-    ]
-    g = ca.vertcat(*[r[0] for r in rows])
-    first_form_row = sum(r[0].shape[0] for r in rows[:3])
-    first_switch_row = sum(r[0].shape[0] for r in rows[:7])
-    row_groups = _row_groups(
-        [*TRANSCRIPTION_ROWS, *(f"constraints[{i}] {_kind_name(kind)}" for i, (kind, _) in enumerate(problem.constraints)),
-         *(f"costs.{c.name}" for c, b in zip(problem.costs, built) if b.rows is not None)],
-        [r[0].shape[0] for r in rows],
-    )
-    lbg = np.concatenate([np.broadcast_to(r[1], r[0].shape[0]) for r in rows])
-    ubg = np.concatenate([np.broadcast_to(r[2], r[0].shape[0]) for r in rows])
-    objective = ca.sum1(ca.vertcat(*cost_terms)) + comp.objective if cost_terms else comp.objective
-
+    comp = _complementarity_form(problem, intervals, p)
+    switch, switch_change = passive.switch_rows(problem, blocks.q, blocks.passive, unit_scales(force_scale))
+    costs, constraints = _kinds(problem, _trajectory(problem, layout, blocks, intervals))
+    rows = _rows(problem, blocks, intervals, comp, switch, constraints, costs)
+    cost_terms = ca.vertcat(*[b.value for b in costs]) if costs else ca.SX(0, 1)
     w = layout.symbols
-    time_steps = ca.Function("h", [w], [grid.h])
-    x0 = _initial_guess(problem, layout, grid.guess, time_steps)
-    G_of_w = ca.Function("G", [w], [G])
-    guessed = layout.unpack(x0)
-    guessed["slack"] = np.maximum(np.array(G_of_w(x0)), 0.0)
-    x0 = layout.pack(guessed, x0)
-
+    time_steps = ca.Function("h", [w], [blocks.grid.h])
+    n_pairs = len(intervals.g_scale)
+    lbg, ubg = rows.lower(), rows.upper()
     nlp = Nlp(
         layout=layout,
         x=w,
         p=p,
-        f=objective,
-        g=g,
+        f=ca.sum1(cost_terms) + comp.objective if costs else comp.objective,
+        g=rows.g,
         lbg=lbg,
         ubg=ubg,
         lbx=layout.lower(),
         ubx=layout.upper(),
-        x0=x0,
-        cost_terms=ca.Function("costs", [w], [ca.vertcat(*cost_terms) if cost_terms else ca.SX(0, 1)]),
-        complementarity=ca.Function("complementarity", [w], [ca.vec(alpha * H)]),
+        x0=_start(problem, layout, blocks.grid, intervals, time_steps),
+        cost_terms=ca.Function("costs", [w], [cost_terms]),
+        complementarity=ca.Function("complementarity", [w], [ca.vec(intervals.alpha * intervals.H)]),
         outputs=_outputs_function(problem),
         time_steps=time_steps,
         form=problem.form,
-        form_rows=slice(first_form_row, first_form_row + comp.g.shape[0]),
-        switch_rows=slice(first_switch_row, first_switch_row + switch.shape[0]),
         switches=ca.Function("switches", [w], [switch_change]),
-        pair_index=np.column_stack([_variable_index(ca.vec(alpha), w), _variable_index(ca.vec(H), w)]),
+        pair_index=np.column_stack([_variable_index(ca.vec(intervals.alpha), w), _variable_index(ca.vec(intervals.H), w)]),
         cost_names=[c.name for c in problem.costs],
-        row_groups=row_groups,
+        row_groups=rows.groups,
     )
     nlp.sizes = {
         "variables": layout.size,
-        "constraints": int(g.shape[0]),
+        "constraints": rows.size,
         "equalities": int(np.sum(lbg == ubg)),
-        "complementarity_pairs": n_pairs * N,
-        "steps": N,
+        "complementarity_pairs": n_pairs * problem.steps,
+        "steps": problem.steps,
     }
     nlp.build_time = time.perf_counter() - start
     return nlp
+
+
+def _variables(problem: Problem, layout: Layout, force_scale: float) -> _Blocks:
+    """Create the transcription's own blocks in ``layout``, in their order in x: the time-step
+    kind's, q, v, u (scaled by the efforts), the contact variables and the limit forces (forces
+    by m g = ``force_scale``, N), the passive elements'; the boundary states become bounds."""
+    robot, N, nc, nl = problem.robot, problem.steps, len(problem.contacts), len(problem.limits)
+    ts_kind, ts_params = problem.time_step
+    grid = ts_kind.build(layout, N, ts_params)
+    q = layout.add("q", robot.nq, N + 1)
+    v = layout.add("v", robot.nv, N + 1)
+    effort = np.array([a.effort for a in problem.actuators])
+    u = layout.add("u", len(problem.actuators), N, lower=-effort[:, None], upper=effort[:, None], scale=effort)
+    contact = {}
+    for var in problem.friction.variables:
+        bounds = {"lower": var.lower, "upper": problem.max_sliding_speed if var.upper is None else var.upper}
+        scale = force_scale if var.is_force else 1.0
+        contact[var.name] = ca.vertcat(*[layout.add(block, nc, N, scale=scale, **bounds) for block in var.blocks])
+    limit_lower = layout.add("limit_lower", nl, N, lower=0.0, scale=force_scale)
+    limit_upper = layout.add("limit_upper", nl, N, lower=0.0, scale=force_scale)
+    passive_blocks = {  # the passive elements' variables (a tendon's tension), one block each
+        name: layout.add(name, var.rows, N, lower=var.lower, upper=var.upper, scale=force_scale if var.is_force else 1.0)
+        for name, var in passive.variables(problem)
+    }
+    _boundary_bounds(problem, layout)
+    return _Blocks(grid, q, v, u, contact, limit_lower, limit_upper, passive_blocks)
+
+
+def _intervals(problem: Problem, layout: Layout, blocks: _Blocks, force_scale: float) -> _Intervals:
+    """The interval Function (:func:`_knot_function`) mapped over the N intervals, and the slack
+    block α (pairs, N) that the complementarity pairs need (scaled by each G's unit)."""
+    b, N = blocks, problem.steps
+    knot, g_scale, h_scale = _knot_function(problem, force_scale, float(np.mean(b.grid.guess)))
+    alpha = layout.add("slack", len(g_scale), N, lower=0.0, scale=g_scale)
+    integration, dynamics, G, H, normal_velocity, contact_position = knot.map(N)(
+        b.q[:, :-1], b.v[:, :-1], b.q[:, 1:], b.v[:, 1:], b.u, b.grid.h, *b.contact.values(), b.limit_lower, b.limit_upper,
+        *b.passive.values(),
+    )
+    return _Intervals(integration, dynamics, G, H, alpha, g_scale, h_scale, normal_velocity, contact_position)
+
+
+def _complementarity_form(problem: Problem, intervals: _Intervals, p: ca.SX) -> ComplementarityRows:
+    """The form's rows and objective term over the pairs' *scaled* factors α/s_G and H/s_H, at
+    the relaxation parameter ``p`` (ε)."""
+    N = problem.steps
+    scaled_alpha = intervals.alpha / ca.DM(np.tile(intervals.g_scale[:, None], (1, N)))
+    scaled_H = intervals.H / ca.DM(np.tile(intervals.h_scale[:, None], (1, N)))
+    return problem.form.rows(scaled_alpha, scaled_H, p)
+
+
+def _trajectory(problem: Problem, layout: Layout, blocks: _Blocks, intervals: _Intervals) -> Vars:
+    """The symbolic trajectory that the cost and constraint kinds are built against."""
+    return Vars(
+        blocks.q, blocks.v, blocks.u, blocks.grid.h, blocks.contact, intervals.normal_velocity, intervals.contact_position,
+        problem.robot.coordinate_names, problem.actuator_names, problem.contact_names, layout, problem.robot,
+        problem.gravity, contacts=problem.contacts, friction=problem.friction,
+    )
+
+
+def _kinds(problem: Problem, trajectory: Vars) -> tuple[list[CostTerm], list[ConstraintRows]]:
+    """Each cost and constraint entry built against ``trajectory`` with its entry's name, under
+    which the transcription creates what the kind declares (:meth:`Vars.declare`): a cost's
+    name, ``constraint_<i>``. What a kind refuses is reported at its entry in the file."""
+    root = problem.file.where()
+    costs = [
+        _at(root.key("costs").index(i), c.kind.build, replace(trajectory, entry=c.name), c.params)
+        for i, c in enumerate(problem.costs)
+    ]
+    constraints = [
+        _at(root.key("constraints").index(i), kind.build, replace(trajectory, entry=f"constraint_{i}"), params)
+        for i, (kind, params) in enumerate(problem.constraints)
+    ]
+    return costs, constraints
+
+
+def _rows(
+    problem: Problem,
+    blocks: _Blocks,
+    intervals: _Intervals,
+    comp: ComplementarityRows,
+    switch: ca.SX,
+    constraints: list[ConstraintRows],
+    costs: list[CostTerm],
+) -> RowLayout:
+    """Every row of g under its group's name: the transcription's (:class:`RowGroup`, in that
+    order), then each constraint entry's ``constraints[i] <kind>`` and each row-adding cost's
+    ``costs.<name>``."""
+    rows = RowLayout()
+    rows.add(RowGroup.INTEGRATION, intervals.integration, 0.0, 0.0)
+    rows.add(RowGroup.DYNAMICS, intervals.dynamics, 0.0, 0.0)
+    rows.add(RowGroup.SLACK, intervals.alpha - intervals.G, 0.0, 0.0)
+    rows.add(RowGroup.FORM, comp.g, comp.lbg, comp.ubg)
+    rows.add(RowGroup.INITIAL_GAP, _gaps(problem)(blocks.q[:, 0]), 0.0, np.inf)
+    rows.add(RowGroup.TIME_STEPS, blocks.grid.g, blocks.grid.lbg, blocks.grid.ubg)
+    rows.add(RowGroup.CLOSURE, *passive.closure_rows(problem, blocks.q, blocks.v))
+    rows.add(RowGroup.SWITCH, switch, 0.0, 0.0)  # the solver sets these bounds at each stage
+    rows.add(RowGroup.BOUNDARY, *_boundary_rows(problem, blocks.q))
+    for i, ((kind, _), r) in enumerate(zip(problem.constraints, constraints, strict=True)):
+        rows.add(f"constraints[{i}] {_kind_name(kind)}", r.g, r.lbg, r.ubg)
+    for c, term in zip(problem.costs, costs, strict=True):
+        if term.rows is not None:
+            rows.add(f"costs.{c.name}", term.rows.g, term.rows.lbg, term.rows.ubg)
+    return rows
+
+
+def _start(problem: Problem, layout: Layout, grid: TimeGrid, intervals: _Intervals, time_steps: ca.Function) -> np.ndarray:
+    """The scaled start vector: the guess kind's values (:func:`_initial_guess`) with every
+    slack at its G there, clipped at 0 (α ≥ 0)."""
+    x0 = _initial_guess(problem, layout, grid.guess, time_steps)
+    G_of_w = ca.Function("G", [layout.symbols], [intervals.G])
+    guessed = layout.unpack(x0)
+    guessed["slack"] = np.maximum(np.array(G_of_w(x0)), 0.0)
+    return layout.pack(guessed, x0)
 
 
 def _knot_function(problem: Problem, force_scale: float, h_nominal: float) -> tuple[ca.Function, np.ndarray, np.ndarray]:
