@@ -1,7 +1,13 @@
-"""Registries of named implementations (contact geometries, costs, constraints, ...).
+"""Registries of named implementations: one per extension point that a problem file picks by
+name (cost, constraint, time-step, initial-guess and passive element kinds, surface kinds,
+contact conditions, integrators, friction models, complementarity forms), and the lints'.
 
-Adding a kind is one module that decorates its implementation with ``@REGISTRY.register``;
-unknown kinds are reported with the list of known ones.
+An implementation is registered as ``REGISTRY.register(name)(implementation)`` (or as a
+decorator, as the lints are). Costs, constraints, surface kinds and passive elements have a
+module per kind (the two CoM tracking costs share one), which their package's ``__init__``
+imports, so importing the package registers them; the small families (integrators, contact
+conditions, friction models, forms, time steps, guesses) register theirs at the end of the one
+module that defines them. An unknown name is reported with the list of known ones.
 """
 
 from __future__ import annotations

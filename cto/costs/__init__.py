@@ -1,4 +1,5 @@
-"""Cost kinds, one module each; importing this package registers them."""
+"""Cost kinds, one module each (com_height and com_velocity share com_tracking); importing this
+package registers them."""
 
 from cto.costs import com_tracking, contact_force, effort, final_state, transport, velocity  # noqa: F401  (registration)
 from cto.costs.base import COSTS, CostParams, CostTerm
