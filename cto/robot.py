@@ -364,6 +364,15 @@ class Robot:
         data = self.model.createData()
         return np.column_stack([pin.centerOfMass(self.model, data, self.to_pinocchio_q(qk)) for qk in q.T])
 
+    def centre_of_mass_velocity(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """CoM velocities (3, K) in world, m/s, at states q (nq, K), v (nv, K) (pinocchio, numeric)."""
+        data = self.model.createData()
+        out = np.empty((3, q.shape[1]))
+        for k in range(q.shape[1]):
+            pin.centerOfMass(self.model, data, self.to_pinocchio_q(q[:, k]), v[:, k])
+            out[:, k] = data.vcom[0]
+        return out
+
     def actuation_matrix(self, joints: list[str]) -> np.ndarray:
         """B (nv, nu): u_j acts as a generalized force on the velocity of one-DOF joint j."""
         B = np.zeros((self.nv, len(joints)))

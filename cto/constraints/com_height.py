@@ -1,18 +1,18 @@
-"""CoM height: z_min ≤ z_com(q_k) ≤ z_max (m) at the chosen knots (default: every knot 0..N)."""
+"""CoM height: z_min ≤ z_com(q_k) ≤ z_max (m) at the chosen knots (default: every knot 0..N), the
+``com_height`` residual bounded (:mod:`cto.residuals`)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
 
-import casadi as ca
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.kinds import Context, Kind
 from cto.nlp import Vars
+from cto.residuals import bounded
 from cto.spec.parse import Where, check
-from cto.symbolic.com import make_com
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -25,13 +25,10 @@ class ComHeightParams:
 
 
 def com_height(x: Vars, p: ComHeightParams) -> ConstraintRows:
-    knots = list(range(x.N + 1)) if p.knots is None else list(p.knots)
-    p_com, _ = make_com(x.robot).map(x.N + 1)(x.q, x.v)
-    z = ca.vec(p_com[2, knots])
-    n = len(knots)
-    lower = np.full(n, -np.inf if p.min is None else p.min)
-    upper = np.full(n, np.inf if p.max is None else p.max)
-    return ConstraintRows(z, lower, upper)
+    knots = range(x.N + 1) if p.knots is None else p.knots
+    lower = np.array([-np.inf if p.min is None else p.min])
+    upper = np.array([np.inf if p.max is None else p.max])
+    return ConstraintRows(*bounded(x, "com_height", knots, lower, upper))
 
 
 def validate(p: ComHeightParams, ctx: Context, where: Where) -> None:

@@ -2,7 +2,7 @@
 
 Average (default): v_min T ≤ x_com(q_N) − x_com(q_0) ≤ v_max T with T = Σ_k h_k, written
 without dividing by the (possibly free) duration. ``per_knot: true``: v_min ≤ ẋ_com(q_k, v_k)
-≤ v_max at every knot 0..N.
+≤ v_max at every knot 0..N, the ``com_velocity`` residual bounded (:mod:`cto.residuals`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ import numpy as np
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.kinds import Context, Kind
 from cto.nlp import Vars
+from cto.residuals import bounded
 from cto.spec.parse import Where
 from cto.symbolic.com import make_com
 
@@ -30,12 +31,11 @@ class ComVelocityParams:
 
 
 def com_velocity(x: Vars, p: ComVelocityParams) -> ConstraintRows:
-    p_com, v_com = make_com(x.robot).map(x.N + 1)(x.q, x.v)
     if p.per_knot:
-        n = x.N + 1
-        lower = np.full(n, -np.inf if p.min is None else p.min)
-        upper = np.full(n, np.inf if p.max is None else p.max)
-        return ConstraintRows(ca.vec(v_com[0, :]), lower, upper)
+        lower = np.array([-np.inf if p.min is None else p.min])
+        upper = np.array([np.inf if p.max is None else p.max])
+        return ConstraintRows(*bounded(x, "com_velocity", range(x.N + 1), lower, upper))
+    p_com, _ = make_com(x.robot).map(x.N + 1)(x.q, x.v)
     advance, T = p_com[0, -1] - p_com[0, 0], x.duration()
     rows = [(advance - bound * T) * sign for bound, sign in ((p.min, 1.0), (p.max, -1.0)) if bound is not None]
     return ConstraintRows(ca.vertcat(*rows), np.zeros(len(rows)), np.full(len(rows), np.inf))

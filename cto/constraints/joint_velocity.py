@@ -10,13 +10,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-import casadi as ca
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
 from cto.kinds import Context, Kind, row_word
 from cto.nlp import Vars
 from cto.registry import unknown_name_message
+from cto.residuals import bounded
 from cto.robot import Robot
 from cto.spec.parse import Where, check
 
@@ -54,11 +54,12 @@ def bounds(p: JointVelocityParams, robot: Robot) -> dict[str, float]:
 
 
 def joint_velocity(x: Vars, p: JointVelocityParams) -> ConstraintRows:
-    """Rows v_j,k for each bounded joint j (outer) and knot k = 0..N (inner), −v̄_j ≤ v_j,k ≤ v̄_j."""
+    """Rows v_j,k for each bounded joint j (outer) and knot k = 0..N (inner), −v̄_j ≤ v_j,k ≤ v̄_j:
+    the ``joint_velocity`` residual's rows of those joints bounded (:mod:`cto.residuals`)."""
     limits = bounds(p, x.robot)
-    rows = [ca.transpose(x.v[x.velocity(name), :]) for name in limits]
-    upper = np.repeat(np.array(list(limits.values())), x.N + 1)
-    return ConstraintRows(ca.vertcat(*rows), -upper, upper)
+    v_max = np.array(list(limits.values()))
+    rows = [x.velocity(name) for name in limits]
+    return ConstraintRows(*bounded(x, "joint_velocity", range(x.N + 1), -v_max, v_max, rows))
 
 
 def validate(p: JointVelocityParams, ctx: Context, where: Where) -> None:

@@ -1,15 +1,15 @@
-"""Joint-velocity tracking: weight · Σ_k h_k Σ_j (v_jk − target)², k = 1..N (eq. 36's q̇ᵀQq̇)."""
+"""Joint-velocity tracking: weight · Σ_k h_k Σ_j (v_jk − target)², k = 1..N (eq. 36's q̇ᵀQq̇), over
+the named rows of the ``joint_velocity`` residual (:mod:`cto.residuals`)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any
 
-import casadi as ca
-
 from cto.costs.base import COSTS, CostParams, CostTerm
 from cto.kinds import Context, Kind, check_velocities
 from cto.nlp import Vars
+from cto.residuals import tracking
 from cto.spec.parse import Where, check
 
 
@@ -23,8 +23,7 @@ class VelocityParams(CostParams):
 
 
 def joint_velocity(x: Vars, p: VelocityParams) -> CostTerm:
-    err = ca.vertcat(*[x.v[x.velocity(j), 1:] - p.target for j in p.joints])
-    return CostTerm(p.weight * ca.sum2(x.h * ca.sum1(err**2)))
+    return CostTerm(tracking(x, "joint_velocity", p.weight, p.target, rows=[x.velocity(j) for j in p.joints]))
 
 
 def validate(p: VelocityParams, ctx: Context, where: Where) -> None:
