@@ -234,15 +234,9 @@ class RowLayout:
         self._upper.append(np.broadcast_to(np.asarray(upper, dtype=float), n))
         self.size += n
 
-    @property
-    def g(self) -> ca.SX:
-        return ca.vertcat(*self._g)
-
-    def lower(self) -> np.ndarray:
-        return np.concatenate(self._lower)
-
-    def upper(self) -> np.ndarray:
-        return np.concatenate(self._upper)
+    def stacked(self) -> tuple[ca.SX, np.ndarray, np.ndarray]:
+        """g (size,) and its bounds lbg, ubg (size,): every group's rows in order."""
+        return ca.vertcat(*self._g), np.concatenate(self._lower), np.concatenate(self._upper)
 
 
 @dataclass

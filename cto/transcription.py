@@ -99,13 +99,13 @@ def transcribe(problem: Problem) -> Nlp:
     w = layout.symbols
     time_steps = ca.Function("h", [w], [blocks.grid.h])
     n_pairs = len(intervals.g_scale)
-    lbg, ubg = rows.lower(), rows.upper()
+    g, lbg, ubg = rows.stacked()
     nlp = Nlp(
         layout=layout,
         x=w,
         p=p,
         f=ca.sum1(cost_terms) + comp.objective if costs else comp.objective,
-        g=rows.g,
+        g=g,
         lbg=lbg,
         ubg=ubg,
         lbx=layout.lower(),
