@@ -40,7 +40,8 @@ import pinocchio as pin
 from cto.model import Model
 from cto.passive.terms import step_energy, switch_energy
 from cto.result import EnergyAudit, Result
-from cto.verify import PinocchioModel, interval
+from cto.pinocchio_model import PinocchioModel
+from cto.verify import interval
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,8 @@ import numpy as np
 from cto.configuration import IDENTITY, interpolate_quaternion, resolve_q, resolve_v, rotations
 from cto.errors import CtoError
 from cto.kinds import Context, Kind, check_coordinates
-from cto.passive.base import Element, block_name
+from cto.passive.base import block_name
+from cto.passive.element import Element
 from cto.passive.mimic import follow
 from cto.registry import Registry, not_one_of_message
 from cto.robot import Robot

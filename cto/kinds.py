@@ -17,7 +17,7 @@ from cto.robot import Robot
 from cto.spec.parse import Raw, Where, parse_dataclass
 
 if TYPE_CHECKING:
-    from cto.passive.base import Element
+    from cto.passive.element import Element
 
 B = TypeVar("B")
 

@@ -181,7 +181,7 @@ def steps(problem: Problem) -> Iterator[Finding]:
 
 @LINTS.register("start_inside")
 def start_inside(problem: Problem) -> Iterator[Finding]:
-    from cto.verify import PinocchioModel  # numeric: pinocchio and each geometry's numpy reference
+    from cto.pinocchio_model import PinocchioModel  # numeric: pinocchio and each geometry's numpy reference
 
     robot, given = problem.robot, set(problem.initial.q)
     if not problem.contacts:

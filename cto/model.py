@@ -23,8 +23,8 @@ from cto.errors import RobotError
 from cto.friction import Cone, model_of
 from cto.integrators import INTEGRATORS, Integrator
 from cto.kinds import Context, check_joints
-from cto.passive.base import Element
-from cto.passive.terms import compile_passive
+from cto.passive.compile import compile_passive
+from cto.passive.element import Element
 from cto.registry import not_one_of_message, unknown_name_message
 from cto.robot import Robot, read_urdf
 from cto.spec import ProblemFile, Where, parse_dataclass

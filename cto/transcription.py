@@ -81,9 +81,8 @@ def transcribe(problem: Problem) -> Nlp:
         layout.add(name, var.rows, N, lower=var.lower, upper=var.upper, scale=force_scale if var.is_force else 1.0)
         for name, var in passive.variables(problem)
     ]
-    switch, switch_change = passive.switch_rows(
-        problem, q, {name: x for (name, _), x in zip(passive.variables(problem), pvars)}, unit_scales(force_scale)
-    )
+    blocks = {name: x for (name, _), x in zip(passive.variables(problem), pvars)}
+    switch, switch_change = passive.switch_rows(problem, problem.initial, q, blocks, unit_scales(force_scale))
 
     knot, g_scale, h_scale = _knot_function(problem, force_scale, h_nominal)
     n_pairs = len(g_scale)
@@ -124,7 +123,7 @@ def transcribe(problem: Problem) -> Nlp:
         (comp.g, comp.lbg, comp.ubg),
         (phi0, 0.0, np.inf),
         (grid.g, grid.lbg, grid.ubg),
-        passive.closure_rows(problem, q, v),
+        passive.closure_rows(problem, problem.initial, q, v),
         (switch, 0.0, 0.0),  # |l Δc|/ℓ ≤ ε: the solver sets these bounds at each stage
         _boundary_rows(problem, q),
         *[(r.g, r.lbg, r.ubg) for r in constraint_rows],

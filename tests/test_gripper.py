@@ -26,7 +26,7 @@ from cto.pipeline import Plan, plan
 from cto.problem import Problem, load
 from cto.spec.parse import Where, parse_dataclass
 from cto.symbolic import Kinematics
-from cto.verify import PinocchioModel
+from cto.pinocchio_model import PinocchioModel
 
 LIFT = PROBLEMS / "gripper_lift.yaml"
 HIT = PROBLEMS / "gripper_hit.yaml"

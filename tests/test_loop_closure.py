@@ -28,7 +28,8 @@ from cto.physical import replay_ratios
 from cto.pipeline import Plan
 from cto.problem import load
 from cto.sim.replay import replay
-from cto.verify import TOLERANCE, PinocchioModel, verify
+from cto.pinocchio_model import PinocchioModel
+from cto.verify import TOLERANCE, verify
 
 D, A_LEN, B_LEN, C_LEN = 0.4, 0.1, 0.35, 0.3  # m, robots/four_bar.urdf
 THETA2_0 = 1.2  # rad: the crank's start, below the ground line

@@ -28,7 +28,7 @@ from cto.passive.terms import closure_residual
 from cto.pipeline import Plan
 from cto.problem import load
 from cto.sim.replay import replay
-from cto.verify import PinocchioModel
+from cto.pinocchio_model import PinocchioModel
 
 SLIDERS = Path(__file__).resolve().parent / "data" / "mimic_sliders.urdf"
 M_LEAD, M_FOLLOW, MULT, OFFSET, G = 1.0, 0.5, 2.0, 0.1, 9.81

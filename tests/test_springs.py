@@ -35,12 +35,13 @@ from cto.errors import SpecError
 from cto.io import write_record
 from cto.io.passive_scene import PASSIVE_TOPIC
 from cto.passive import PASSIVE, NumericAt
-from cto.passive.symbolic import SymbolicAt
+from cto.passive.symbolic_at import SymbolicAt
 from cto.physical import replay_ratios
 from cto.pipeline import Plan
 from cto.problem import load
 from cto.sim.replay import replay
-from cto.verify import PinocchioModel, verify
+from cto.pinocchio_model import PinocchioModel
+from cto.verify import verify
 
 M_CART = 2.0  # robots/cart.urdf
 M_A, M_B = 1.0, 3.0  # robots/two_carts.urdf

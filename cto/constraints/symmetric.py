@@ -40,8 +40,8 @@ import numpy as np
 from cto.constraints.base import CONSTRAINTS, ConstraintRows, equal
 from cto.kinds import Context, Kind, check_coordinates, check_joints, check_velocities
 from cto.nlp import Vars
-from cto.passive.base import Element
-from cto.passive.symbolic import SymbolicAt
+from cto.passive.element import Element
+from cto.passive.symbolic_at import SymbolicAt
 from cto.registry import not_one_of_message
 from cto.robot import Robot
 from cto.spec.model import CoordinateNames

@@ -41,7 +41,8 @@ from foxglove.messages import (
 
 from cto.errors import CtoError, SpecError
 from cto.io.record import RunRecord
-from cto.passive import PASSIVE, Element, PointSpec
+from cto.passive import PASSIVE
+from cto.passive.element import Element, PointSpec
 from cto.passive.base import block_name, entry_name, values_of
 from cto.passive.mimic import urdf_elements
 from cto.robot import Robot

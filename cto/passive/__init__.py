@@ -11,6 +11,7 @@ from cto.passive import (  # noqa: F401  (registration)
     tendon,
     urdf_dynamics,
 )
-from cto.passive.base import PASSIVE, Element, Forces, NumericAt, PointSpec
+from cto.passive.base import PASSIVE, NumericAt
+from cto.passive.element import Element, Forces, PointSpec
 
 __all__ = ["PASSIVE", "Element", "Forces", "NumericAt", "PointSpec"]

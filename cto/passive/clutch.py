@@ -54,18 +54,8 @@ from typing import Any, ClassVar, Literal
 
 from cto.friction import Pair, Variable
 from cto.kinds import Context
-from cto.passive.base import (
-    PASSIVE,
-    At,
-    Forces,
-    PassiveKind,
-    PassiveParams,
-    PointSpec,
-    Switch,
-    check_line,
-    check_one_dof_joint,
-    line,
-)
+from cto.passive.base import PASSIVE, PassiveKind, PassiveParams, check_line, check_one_dof_joint, line
+from cto.passive.element import At, Forces, PointSpec, Switch
 from cto.passive.joint_spring import JointSpring, joint_spring
 from cto.passive.spring import Spring
 from cto.robot import Robot

@@ -19,17 +19,8 @@ from typing import Any
 
 from cto.friction import Pair, Variable
 from cto.kinds import Context
-from cto.passive.base import (
-    PASSIVE,
-    At,
-    Forces,
-    PassiveKind,
-    PassiveParams,
-    PointSpec,
-    Unswitched,
-    body_anchors,
-    check_one_dof_joint,
-)
+from cto.passive.base import PASSIVE, PassiveKind, PassiveParams, Unswitched, body_anchors, check_one_dof_joint
+from cto.passive.element import At, Forces, PointSpec
 from cto.robot import Robot
 from cto.spec.parse import Where, check
 

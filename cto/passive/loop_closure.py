@@ -27,7 +27,8 @@ import numpy as np
 from cto.arraymath import is_symbolic
 from cto.friction import Variable
 from cto.kinds import Context
-from cto.passive.base import PASSIVE, At, Bilateral, Forces, PassiveKind, PassiveParams, PointSpec, check_line
+from cto.passive.base import PASSIVE, Bilateral, PassiveKind, PassiveParams, check_line
+from cto.passive.element import At, Forces, PointSpec
 from cto.robot import Robot
 from cto.spec.parse import Where, check
 
@@ -85,7 +86,7 @@ def validate(p: LoopClosureParams, ctx: Context, where: Where) -> None:
     # without variables: rank-deficient for Ipopt, and its force would be left undetermined
     import casadi as ca
 
-    from cto.passive.symbolic import SymbolicAt
+    from cto.passive.symbolic_at import SymbolicAt
 
     robot = ctx.robot
     q = ca.SX.sym("q", robot.nq)

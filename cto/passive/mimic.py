@@ -37,18 +37,8 @@ import numpy as np
 from cto.arraymath import is_symbolic
 from cto.friction import Variable
 from cto.kinds import Context
-from cto.passive.base import (
-    PASSIVE,
-    At,
-    Bilateral,
-    Element,
-    Forces,
-    PassiveKind,
-    PassiveParams,
-    PointSpec,
-    body_anchors,
-    check_one_dof_joint,
-)
+from cto.passive.base import PASSIVE, Bilateral, PassiveKind, PassiveParams, body_anchors, check_one_dof_joint
+from cto.passive.element import At, Element, Forces, PointSpec
 from cto.robot import Robot
 from cto.spec.parse import Where
 

@@ -24,7 +24,8 @@ from typing import Any
 from cto.arraymath import dot
 from cto.friction import Pair, Variable
 from cto.kinds import Context
-from cto.passive.base import PASSIVE, At, Forces, PassiveKind, PassiveParams, PointSpec, Unswitched, check_line, line
+from cto.passive.base import PASSIVE, PassiveKind, PassiveParams, Unswitched, check_line, line
+from cto.passive.element import At, Forces, PointSpec
 from cto.robot import Robot
 from cto.spec.parse import Where, check
 

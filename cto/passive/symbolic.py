@@ -1,71 +1,40 @@
-"""The passive elements' CasADi terms for one interval of the transcription (eq. 7).
-
-Jacobians of body points come from cto's own kinematics: a velocity symbol w of its own, so
-J = ∂(material velocity)/∂w does not depend on the integrator's step velocity; the force then
-acts with the evaluation velocity v_e.
+"""The passive elements' CasADi terms for the transcription: their symbols, the generalized
+forces and pairs of one interval (eq. 7), the closure rows at the knots and the switch products,
+each evaluated at a :class:`cto.passive.symbolic_at.SymbolicAt`.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import casadi as ca
-import numpy as np
 
 from cto.friction import Pair, Variable
-from cto.passive.base import Element, PointSpec, block_name
-from cto.robot import Robot
-from cto.symbolic import Kinematics
-
-if TYPE_CHECKING:
-    from cto.problem import Problem
-
-
-class SymbolicAt:
-    """An :class:`cto.passive.base.At` of CasADi expressions q (nq,), v (nv,)."""
-
-    def __init__(self, robot: Robot, q: ca.SX, v: ca.SX) -> None:
-        self.q, self.v, self.nv = q, v, robot.nv
-        self._w = ca.SX.sym("w_passive", robot.nv)
-        self._kin = Kinematics(robot, q, self._w)
-
-    def position(self, p: PointSpec) -> ca.SX:
-        if p.link is None:
-            return ca.SX(ca.DM(np.asarray(p.point, dtype=float)))
-        return self._kin.point_position(p.link, np.asarray(p.point, dtype=float))
-
-    def jacobian(self, p: PointSpec) -> ca.SX:
-        if p.link is None:
-            return ca.SX.zeros(3, self.nv)
-        return ca.jacobian(self._kin.material_velocity(p.link, self.position(p)), self._w)
-
-    def generalized(self, index: int, value: Any) -> ca.SX:
-        out = ca.SX.zeros(self.nv)
-        out[index] = value
-        return out
-
-    def zeros(self) -> ca.SX:
-        return ca.SX.zeros(self.nv)
+from cto.model import Model
+from cto.passive.base import block_name
+from cto.passive.element import Element
+from cto.passive.symbolic_at import SymbolicAt
+from cto.spec.model import StateSpec
 
 
-def symbols(problem: Problem) -> dict[str, ca.SX]:
+def symbols(problem: Model) -> dict[str, ca.SX]:
     """One symbol column (rows,) per element variable, by its block name."""
     return {block_name(e, var): ca.SX.sym(block_name(e, var), var.rows) for e in problem.passive for var in e.variables}
 
 
-def variables(problem: Problem) -> list[tuple[str, Variable]]:
+def variables(problem: Model) -> list[tuple[str, Variable]]:
     """(block name, variable) of every element variable, in :func:`symbols`' order."""
     return [(block_name(e, var), var) for e in problem.passive for var in e.variables]
 
 
-def closure_rows(problem: Problem, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, float]:
+def closure_rows(problem: Model, initial: StateSpec, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, float]:
     """The ``bilateral`` elements' equalities g(q_k) = 0 (m) at knots 1..N of q (nq, N+1), and
     at knot 0 g(q_0) = 0 and, for a ``linear`` element, G v_0 = 0 (m/s; v (nv, N+1)): with G
     constant the scheme keeps G v_k = (g(q_k) − g(q_{k−1}))/h = 0 at knots 1..N, and the start
     must move along the coupling too. A curved closure (a four-bar) keeps G(q_k) v_k = O(h)
     only, so asking G(q_0) v_0 = 0 exactly of a gait whose start repeats its end would
-    overconstrain it: it gets no rate row. A knot-0 row that the initial state's given values
-    make a number is left out: a row without variables would leave Ipopt a rank-deficient
+    overconstrain it: it gets no rate row. A knot-0 row that the given values of ``initial`` (the
+    boundary state) make a number is left out: a row without variables would leave Ipopt a rank-deficient
     Jacobian (q_0 given whole keeps no g(q_0) row)."""
     robot = problem.robot
     bilateral = [e for e in problem.passive if e.stepper == "bilateral"]
@@ -80,9 +49,9 @@ def closure_rows(problem: Problem, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, fl
     ]
     g_dot = ca.Function("closure_rate", [qs, vs], [ca.vertcat(*rates)])
     q0, v0 = ca.SX(q[:, 0]), ca.SX(v[:, 0])
-    for name, value in problem.initial.q.items():
+    for name, value in initial.q.items():
         q0[robot.coordinate_index[name]] = value
-    for name, value in problem.initial.v.items():
+    for name, value in initial.v.items():
         v0[robot.velocity_index[name]] = value
     first = ca.vertcat(g(q0), g_dot(q0, v0))
     free = ca.vertcat(q[:, 0], v[:, 0])
@@ -90,7 +59,7 @@ def closure_rows(problem: Problem, q: ca.SX, v: ca.SX) -> tuple[ca.SX, float, fl
     return ca.vertcat(*kept, ca.vec(g.map(q.shape[1] - 1)(q[:, 1:]))), 0.0, 0.0
 
 
-def interval_terms(problem: Problem, q_eval: ca.SX, v_eval: ca.SX, syms: dict[str, ca.SX]) -> tuple[ca.SX, list[Pair]]:
+def interval_terms(problem: Model, q_eval: ca.SX, v_eval: ca.SX, syms: dict[str, ca.SX]) -> tuple[ca.SX, list[Pair]]:
     """Σ τ_p (nv,) of every element at (q_e, v_e) and their complementarity pairs."""
     tau = ca.SX.zeros(problem.robot.nv)
     pairs: list[Pair] = []
@@ -105,7 +74,9 @@ def interval_terms(problem: Problem, q_eval: ca.SX, v_eval: ca.SX, syms: dict[st
     return tau, pairs
 
 
-def switch_rows(problem: Problem, q: ca.SX, blocks: dict[str, ca.SX], scale: dict[str, float]) -> tuple[ca.SX, ca.SX]:
+def switch_rows(
+    problem: Model, initial: StateSpec, q: ca.SX, blocks: dict[str, ca.SX], scale: dict[str, float]
+) -> tuple[ca.SX, ca.SX]:
     """The switch products of every element (:class:`cto.passive.base.Switch`, a clutch's
     l(q_k) (c_{k+1} − c_k) = 0) at knots 1..N−1 of q (nq, N+1) between the intervals whose
     variables are columns k−1 and k of ``blocks`` (by block name, (rows, N) each), and at knot 0
@@ -117,7 +88,7 @@ def switch_rows(problem: Problem, q: ca.SX, blocks: dict[str, ca.SX], scale: dic
     qs = ca.SX.sym("q", robot.nq)
     at = SymbolicAt(robot, qs, ca.SX.zeros(robot.nv))
     rows, changes = [], []
-    given = problem.initial.q
+    given = initial.q
     if set(robot.coordinate_names) <= set(given):  # a number: a row l(q_0) Δ with l(q_0) = 0 is 0 = 0
         q0 = ca.DM([given[name] for name in robot.coordinate_names])
     else:
@@ -155,7 +126,7 @@ def switch_rows(problem: Problem, q: ca.SX, blocks: dict[str, ca.SX], scale: dic
     return ca.vertcat(*rows), ca.vertcat(*changes)
 
 
-def _before_first(problem: Problem, e: Element, blocks: dict[str, ca.SX], N: int) -> list[Any] | None:
+def _before_first(problem: Model, e: Element, blocks: dict[str, ca.SX], N: int) -> list[Any] | None:
     """An element's variables before interval 1, one per variable: its mirror predecessor's
     column N−1 (interval N: ``problem.wrap``, the half before this one is this one mirrored), its
     initial state (numbers), or None (the plan chooses interval 1's freely)."""

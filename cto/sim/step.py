@@ -55,7 +55,7 @@ import pinocchio as pin
 from cto.model import Model
 from cto.passive.terms import closure_curvature, closures, lcp_rows, linearization
 from cto.sim.lcp import INACCURATE, LcpSolution, lemke
-from cto.verify import PinocchioModel
+from cto.pinocchio_model import PinocchioModel
 
 MARGIN = 0.05  # m; contacts farther than this after a free step are left out of the LCP
 REGULARIZATION = (1e-9, 1e-7, 1e-5)  # relative compliances tried when Lemke's answer on the plain LCP is inaccurate
