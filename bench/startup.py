@@ -51,7 +51,7 @@ check_physics(problem, nlp, x, result); mark("physics check (residuals, energy, 
 from cto.modes import timeline
 from cto.pipeline import Plan
 record = Plan(problem, nlp, result, timeline(result), log, solver.options).record()
-write_record(sys.argv[1], record, mesh_dir=problem.robot.urdf.parent); mark("write the MCAP (scene included)")
+write_record(sys.argv[1], record, model=problem, mesh_dir=problem.robot.urdf.parent); mark("write the MCAP (scene included)")
 for (_, a), (name, b) in zip(marks, marks[1:]):
     print(f"{name}\t{b - a}")
 """

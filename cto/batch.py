@@ -257,7 +257,7 @@ def run_job(job: Job) -> Outcome:
     try:
         problem = compile_problem(replace(load_problem(job.problem, data), text=canonical_text(job.data)))
         solved = plan(problem)
-        write_record(Path(job.output), solved.record(), mesh_dir=solved.problem.robot.urdf.parent)
+        write_record(Path(job.output), solved.record(), model=solved.problem, mesh_dir=solved.problem.robot.urdf.parent)
     except Exception as e:  # noqa: BLE001  (one broken variant is reported in the summary; it must not stop the others)
         message = str(e) if isinstance(e, CtoError) else f"{type(e).__name__}: {e}"
         return Outcome(job.name, ERROR, None, {}, {}, 0, 0.0, error=message, seed=seed)

@@ -211,7 +211,7 @@ def solve(
         if interrupt.requested:
             target = interrupted_path(target)
             result.result.status = "interrupted"
-        write_record(target, result.record(), mesh_dir=compiled.robot.urdf.parent)
+        write_record(target, result.record(), model=compiled, mesh_dir=compiled.robot.urdf.parent)
     except CtoError as e:
         raise _fail(e, debug) from None
     except Exception:
@@ -700,7 +700,8 @@ def replay(
     from cto.io.replay_write import replay_messages, write_replay
     from cto.io.serve import serve as stream
     from cto.paths import check_output_file
-    from cto.sim.replay import RATIO_LIMIT, recorded_model
+    from cto.io.recorded import recorded_model
+    from cto.sim.replay import RATIO_LIMIT
     from cto.sim.replay import replay as simulate
 
     try:

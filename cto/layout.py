@@ -15,8 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from cto.io.passive_scene import PASSIVE_TOPIC, elements_of
+from cto.io.passive_scene import PASSIVE_TOPIC
 from cto.io.record import CONTACT_MODE_PREFIX, LIMIT_MODE_PREFIX, STATE_TOPIC, RunRecord
+from cto.io.recorded import recorded_model
 from cto.io.scene import CONTACTS_TOPIC, ENVIRONMENT_TOPIC, ROBOT_DESCRIPTION_TOPIC, ROBOT_TOPIC, WORLD, link_poses
 
 THREE_D, PLOT, STATES, RAW = "3D!cto", "Plot!cto", "StateTransitions!cto", "RawMessages!cto"
@@ -73,9 +74,10 @@ def _field(name: str) -> str:
 
 def _three_d(record: RunRecord | None) -> dict[str, Any]:
     """3D panel: scene topics visible (the URDF layer off: /scene/robot draws the links), world fixed."""
-    target, distance, frames = np.zeros(3), 2.0, {}
+    target, distance, frames, passive = np.zeros(3), 2.0, {}, False
     if record is not None:
-        poses = link_poses(record)
+        model = recorded_model(record)
+        poses, passive = link_poses(model.robot, record.result), bool(model.passive)
         points = [p.translation for ps in poses.values() for p in ps]
         points += list(record.result.contact_point.transpose(0, 2, 1).reshape(-1, 3))
         if points:
@@ -92,7 +94,7 @@ def _three_d(record: RunRecord | None) -> dict[str, Any]:
             ENVIRONMENT_TOPIC: {"visible": True},
             CONTACTS_TOPIC: {"visible": True},
             ROBOT_DESCRIPTION_TOPIC: {"visible": False},
-            **({PASSIVE_TOPIC: {"visible": True}} if record is not None and elements_of(record) else {}),
+            **({PASSIVE_TOPIC: {"visible": True}} if passive else {}),
         },
         "layers": {
             "grid": {"layerId": "foxglove.Grid", "visible": True, "frameId": WORLD, "size": 2, "divisions": 20,

@@ -274,7 +274,7 @@ def solve(problem: Path, output: Path) -> Entry:
     solved = plan(load(problem))
     wall_time = time.perf_counter() - start
     Path(output).mkdir(parents=True, exist_ok=True)
-    write_record(Path(output) / f"{Path(problem).name}.mcap", solved.record(), mesh_dir=solved.problem.robot.urdf.parent)
+    write_record(Path(output) / f"{Path(problem).name}.mcap", solved.record(), model=solved.problem, mesh_dir=solved.problem.robot.urdf.parent)
     return entry(solved.result, solved.timeline, solved.problem.file.sha256, wall_time)
 
 

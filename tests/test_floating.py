@@ -40,7 +40,8 @@ from cto.nlp import Layout, Vars
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.robot import Robot
-from cto.sim.replay import recorded_model, replay
+from cto.io.recorded import recorded_model
+from cto.sim.replay import replay
 from cto.sim.rk4 import rollout
 
 BOX = ROBOTS / "free_box.urdf"

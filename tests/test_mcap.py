@@ -16,6 +16,7 @@ from mcap.writer import Writer
 
 from cto.errors import ResultFileError
 from cto.io import RunRecord, mcap_write, read_record, read_topics, write_record
+from cto.io.recorded import recorded_model
 from cto.modes import timeline
 from cto.result import Residuals, Result, StageStats
 
@@ -25,8 +26,9 @@ ACTUATORS = ["x", "theta"]
 CONTACTS = ["left", "right"]
 LIMITS = ["theta"]
 BOUNDS = (-0.5, 0.5)
-PROBLEM_TEXT = "name: synthetic\nknots: 4\n"
-URDF_TEXT = '<robot name="r"><link name="base"/></robot>\n'
+ROOT = Path(__file__).resolve().parent.parent
+PROBLEM_TEXT = (ROOT / "problems/brick.yaml").read_text()  # the scene draws the physics of the stored text
+URDF_TEXT = (ROOT / "robots/brick.urdf").read_text()
 ITERATION_KEYS = ["stage", "iteration", "objective", "inf_pr", "inf_du", "complementarity", "parameter"]
 
 
@@ -200,7 +202,8 @@ def test_attachments(written: Path, record: RunRecord) -> None:
 
 def test_toml_problem_media_type(tmp_path: Path) -> None:
     path = tmp_path / "t.mcap"
-    write_record(path, dataclasses.replace(make_record(), problem_file="synthetic.toml"))
+    record = make_record()
+    write_record(path, dataclasses.replace(record, problem_file="synthetic.toml"), model=recorded_model(record))
     assert raw(path)["attachments"]["synthetic.toml"].media_type == "application/toml"
 
 

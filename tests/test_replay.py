@@ -44,7 +44,8 @@ from cto.modes import timeline
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.result import Result, StageStats
-from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, event_steps, recorded_model, replay
+from cto.io.recorded import recorded_model
+from cto.sim.replay import RATIO_LIMIT, Replay, ReplayCheck, event_steps, replay
 from cto.sim.step import Simulator
 
 runner = CliRunner()

@@ -20,6 +20,7 @@ from mcap.reader import make_reader
 from typer.testing import CliRunner
 
 from cto.cli import app
+from cto.errors import SpecError
 from cto.io import RunRecord, read_record, write_record
 from cto.io.scene import (
     CONTACT_DIAMETER,
@@ -49,6 +50,7 @@ MESH_URDF = """<robot name="tool">
       <material name="steel"/></visual>
   </link>
   <link name="arm">
+    <inertial><mass value="0.1"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><geometry><mesh filename="meshes/missing.stl"/></geometry></visual>
   </link>
   <joint name="swing" type="revolute">
@@ -56,6 +58,11 @@ MESH_URDF = """<robot name="tool">
     <limit lower="-1" upper="1" effort="1" velocity="1"/>
   </joint>
 </robot>
+"""
+TOOL_PROBLEM = """name: tool
+robot: {urdf: tool.urdf}
+environment: {surfaces: [{name: ground, kind: plane}]}
+horizon: {steps: 5, time_step: {kind: fixed, h: 0.1}}
 """
 
 
@@ -110,7 +117,7 @@ def tool(tmp_path_factory: pytest.TempPathFactory) -> tuple[RunRecord, Path]:
     (folder / "meshes").mkdir()
     trimesh.creation.box(extents=[0.01, 0.02, 0.08]).export(folder / "meshes/bar.stl")
     (folder / "tool.urdf").write_text(MESH_URDF)
-    (folder / "tool.yaml").write_text("name: tool\n")
+    (folder / "tool.yaml").write_text(TOOL_PROBLEM)
     return make_record(folder / "tool.urdf", folder / "tool.yaml", ["swing"], []), folder
 
 
@@ -312,10 +319,24 @@ def test_terrain_blocks_are_boxes_cut_to_the_contacts(tmp_path: Path, brick: Run
     assert np.isclose(s0[1], points[:, 1].max() - points[:, 1].min() + 2 * PLANE_MARGIN)
 
 
-def test_a_problem_without_surfaces_has_an_empty_environment(tmp_path: Path, tool: tuple[RunRecord, Path]) -> None:
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("name: tool\n", "robot: missing key"),
+        ("name: [tool\n", "invalid YAML"),
+        (TOOL_PROBLEM.replace("kind: plane", "kind: plain"), "did you mean 'plane'"),
+    ],
+)
+def test_a_stored_problem_that_does_not_load_is_refused_not_drawn_empty(
+    tmp_path: Path, tool: tuple[RunRecord, Path], text: str, message: str
+) -> None:
+    """Without the plan's model the scene is drawn from the stored text through the loader: a text
+    it cannot load is an error naming the file, and nothing is written."""
     record, folder = tool
-    [(_, _, update)] = scene(written(tmp_path, record, mesh_dir=folder))["/scene/environment"]
-    assert list(update.entities) == []
+    with pytest.raises(SpecError, match=message) as refused:
+        written(tmp_path, dataclasses.replace(record, problem_text=text), mesh_dir=folder)
+    assert str(refused.value).startswith("tool.yaml")
+    assert not (tmp_path / "run.mcap").exists()
 
 
 # --- contacts ---------------------------------------------------------------------------------

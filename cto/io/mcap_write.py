@@ -54,7 +54,9 @@ from cto.io.record import (
     TIMING_METADATA,
     RunRecord,
 )
+from cto.io.recorded import recorded_model
 from cto.io.scene import scene_messages
+from cto.model import Model
 from cto.modes import CONTACT_MODES, LIMIT_MODES, PASSIVE_MODES
 from cto.paths import atomic
 from cto.result import Result, along_tangent
@@ -84,13 +86,16 @@ class _Logged:
     message: Any
 
 
-def write_record(path: Path, record: RunRecord, *, mesh_dir: Path | None = None) -> None:
+def write_record(path: Path, record: RunRecord, *, model: Model | None = None, mesh_dir: Path | None = None) -> None:
     """Write ``record`` to ``path`` by :func:`cto.paths.atomic`: ``path`` is either the old file
     or the complete new one (a character device is written through); OutputWriteError if it
     cannot be written.
-    ``mesh_dir``: where the URDF's relative mesh paths start (its directory)."""
+    ``model``: the physics ``record`` was solved with, which the scene draws (left out: the
+    record's own, :func:`cto.io.recorded.recorded_model`, a SpecError where its problem text does
+    not load). ``mesh_dir``: where the URDF's relative mesh paths start (its directory)."""
+    model = recorded_model(record) if model is None else model
     with atomic(path) as tmp, foxglove_io_errors():
-        _write(tmp, record, mesh_dir)
+        _write(tmp, record, model, mesh_dir)
 
 
 @contextmanager
@@ -106,7 +111,7 @@ def foxglove_io_errors() -> Iterator[None]:
         raise
 
 
-def _write(path: Path, record: RunRecord, mesh_dir: Path | None) -> None:
+def _write(path: Path, record: RunRecord, model: Model, mesh_dir: Path | None) -> None:
     """The file's contents; one Context per file keeps channels of other files out."""
     ctx = Context()
     with foxglove.open_mcap(path, context=ctx, writer_options=_OPTIONS) as writer:
@@ -118,7 +123,7 @@ def _write(path: Path, record: RunRecord, mesh_dir: Path | None) -> None:
             *_contact_messages(ctx, record),
             *_mode_messages(ctx, record),
             *_iteration_messages(ctx, record.iterations),
-            *(_Logged(*m) for m in scene_messages(ctx, record, mesh_dir)),
+            *(_Logged(*m) for m in scene_messages(ctx, record, model, mesh_dir)),
         ]
         for m in sorted(messages, key=lambda m: m.log_time):
             m.channel.log(json_safe(m.message) if isinstance(m.message, dict) else m.message, log_time=m.log_time)

@@ -11,21 +11,17 @@ zero (≤ 1e-6 of their largest value) over the step ending at the knot (slack; 
 spring disconnected). Metadata: ``kind``, ``length`` (m, the distance between the anchors) and,
 for an element with a mode row, ``mode`` (engaged or free).
 
-The elements come from the record's problem text and URDF alone (entries that do not parse are
-left out: the scene must not fail on a text that is only a copy), the anchors from the link
-poses the scene already has.
+The elements are the model's (:attr:`cto.model.Model.passive`, the URDF's ``<mimic>`` couplings
+first), the anchors come from the link poses the scene already has.
 """
 
 from __future__ import annotations
 
-import tomllib
-from pathlib import Path
-from tempfile import TemporaryDirectory
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
-import yaml
 from foxglove import Context
 from foxglove.channels import SceneUpdateChannel
 from foxglove.messages import (
@@ -39,16 +35,9 @@ from foxglove.messages import (
     Timestamp,
 )
 
-from cto.errors import CtoError, SpecError
 from cto.io.record import RunRecord
-from cto.passive import PASSIVE
+from cto.passive.base import block_name, values_of
 from cto.passive.element import Element, PointSpec
-from cto.passive.base import block_name, entry_name, values_of
-from cto.passive.mimic import urdf_elements
-from cto.robot import Robot
-from cto.spec.load import SUFFIXES
-from cto.spec.parse import Raw, Where, parse, parse_dataclass
-from cto.spec.yaml12 import load_yaml
 
 PASSIVE_TOPIC = "/scene/passive"
 LINE_THICKNESS = 0.008  # m
@@ -65,9 +54,10 @@ _SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
 _OTHER_COLOR = (0.3, 0.3, 0.3, 1.0)
 
 
-def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.SE3]], times: list[int]) -> list[Any]:
-    """Every ``/scene/passive`` message (none for a problem without passive elements)."""
-    elements = elements_of(record)
+def passive_messages(
+    ctx: Context, record: RunRecord, elements: Sequence[Element], poses: dict[str, list[pin.SE3]], times: list[int]
+) -> list[Any]:
+    """Every ``/scene/passive`` message of ``elements`` (none without elements)."""
     if not elements:
         return []
     channel = SceneUpdateChannel(PASSIVE_TOPIC, context=ctx)
@@ -94,32 +84,6 @@ def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.
             ))
         out.append((ns, channel, SceneUpdate(entities=entities)))
     return out
-
-
-def elements_of(record: RunRecord) -> list[Element]:
-    """The passive elements of the record's problem, on its URDF (its ``<mimic>`` couplings
-    first); [] where the text has none or they do not parse."""
-    syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
-    try:
-        data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
-        raws = parse(tuple[Raw, ...], data.get("passive", []), Where(record.problem_file).key("passive"))
-    except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, AttributeError, TypeError):
-        return []
-    if not raws and "<mimic" not in record.urdf_text:
-        return []
-    with TemporaryDirectory() as tmp:
-        urdf = Path(tmp) / Path(record.urdf_name).name
-        urdf.write_text(record.urdf_text, encoding="utf-8")
-        robot = Robot(urdf, record.result.floating_base)
-    elements: list[Element] = list(urdf_elements(robot))
-    for i, raw in enumerate(raws):
-        try:
-            kind = PASSIVE.get(raw.kind)
-            params = parse_dataclass(kind.params, raw.params, raw.where)
-            elements += kind.build(params, robot, entry_name(params, raw.kind, i))
-        except (KeyError, CtoError):
-            continue
-    return elements
 
 
 class _Posed:

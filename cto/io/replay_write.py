@@ -50,7 +50,6 @@ from cto.io.scene import (
     _vector,
     link_poses,
     parse_urdf,
-    surfaces,
 )
 from cto.paths import atomic
 from cto.sim.replay import FORCE_FRACTION, RATIO_LIMIT, Replay
@@ -109,10 +108,11 @@ def replay_messages(ctx: Context, record: RunRecord, replay: Replay, *, rate: fl
     sim_q = resample(replay.t, replay.rollout_q, times)
     ns = [round(float(t) * 1e9) for t in times]
     urdf = parse_urdf(record.urdf_text)
-    knot_poses = link_poses(record)
+    robot = replay.model.robot
+    knot_poses = link_poses(robot, record.result)
 
     environment = [
-        e for params in surfaces(record)
+        e for params in (s.params for s in replay.model.surfaces)
         for prefix in ((PLAN_PREFIX, SIM_PREFIX) if params.link not in (None, WORLD) else ("",))
         if (e := _surface_entity(params, record, knot_poses, prefix=prefix))
     ]
@@ -122,7 +122,7 @@ def replay_messages(ctx: Context, record: RunRecord, replay: Replay, *, rate: fl
         _scene(ctx, ENVIRONMENT_TOPIC, environment),
     ]
     timed = [
-        *_tf_messages(ctx, link_poses(record, plan_q), link_poses(record, sim_q), ns),
+        *_tf_messages(ctx, link_poses(robot, record.result, plan_q), link_poses(robot, record.result, sim_q), ns),
         *_state_messages(ctx, replay.joint_names, times, plan_q, sim_q, ns),
         *_deviation_messages(ctx, replay),
     ]

@@ -1,8 +1,10 @@
 """The 3D scene of a result file: link poses, robot geometry, surfaces, contacts and the URDF.
 
-Everything is derived from the record: link poses from its URDF text and ``result.q``
-(pinocchio forward kinematics), the surfaces from its problem text, so a record read back and
-written again gives the same scene. The fixed frame is ``world``; knot k is logged at
+Everything is derived from the record and the physics it was solved with (a
+:class:`cto.model.Model`: the plan's own, or :func:`cto.io.recorded.recorded_model` of a record
+read back, which fails loudly on a problem text it cannot load): link poses from the model's
+robot and ``result.q`` (pinocchio forward kinematics), the surfaces and passive elements from the
+model, so a record read back and written again gives the same scene. The fixed frame is ``world``; knot k is logged at
 ``log_time = round(t[k] * 1e9)`` ns and every message timestamp equals its log time.
 
 | topic | schema (encoding) | content | published |
@@ -28,15 +30,12 @@ are imported only to load a mesh.
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from tempfile import TemporaryDirectory
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
-import yaml
 from foxglove import Channel, Context
 from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
 from foxglove.messages import (
@@ -57,19 +56,17 @@ from foxglove.messages import (
     Vector3,
 )
 
-from cto.contacts import GEOMETRIES, SurfaceParams
+from cto.contacts import SurfaceParams
 from cto.contacts.boxes import BoxesParams
 from cto.contacts.ellipse import EllipseParams
 from cto.contacts.plane import PlaneParams
 from cto.contacts.terrain import TerrainParams
-from cto.errors import SpecError
 from cto.io.passive_scene import passive_messages
 from cto.io.record import RunRecord
 from cto.io.urdf_visuals import Geometry, UrdfVisuals, load_mesh, parse_urdf
+from cto.model import Model
+from cto.result import Result
 from cto.robot import Robot
-from cto.spec import Raw, Where, parse, parse_dataclass
-from cto.spec.load import SUFFIXES
-from cto.spec.yaml12 import load_yaml
 
 WORLD = "world"
 TF_TOPIC = "/tf"
@@ -101,9 +98,9 @@ Logged = tuple[int, Any, Any]  # (log_time ns, channel, message)
 Poses = dict[str, list[pin.SE3]]  # link → world pose at every knot
 
 
-def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None) -> list[Logged]:
-    """Every message of the scene topics, unsorted."""
-    poses = link_poses(record)
+def scene_messages(ctx: Context, record: RunRecord, model: Model, mesh_dir: Path | None = None) -> list[Logged]:
+    """Every message of the scene topics, unsorted; ``model``: the physics ``record`` was solved with."""
+    poses = link_poses(model.robot, record.result)
     times = [round(float(t) * 1e9) for t in record.result.t]
     urdf = parse_urdf(record.urdf_text)
     description = Channel(
@@ -116,21 +113,16 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
         *_tf_messages(ctx, poses, times),
         (0, SceneUpdateChannel(ROBOT_TOPIC, context=ctx), SceneUpdate(entities=list(_robot_entities(urdf, mesh_dir)))),
         (0, SceneUpdateChannel(ENVIRONMENT_TOPIC, context=ctx),
-         SceneUpdate(entities=[e for s in surfaces(record) if (e := _surface_entity(s, record, poses))])),
+         SceneUpdate(entities=[e for s in model.surfaces if (e := _surface_entity(s.params, record, poses))])),
         *_contact_messages(ctx, record, times),
-        *passive_messages(ctx, record, poses, times),
+        *passive_messages(ctx, record, model.passive, poses, times),
         (0, description, {"data": record.urdf_text}),
     ]
 
 
-def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
-    """World pose of every link at every knot, from the record's URDF and q (matched by joint name).
+def link_poses(robot: Robot, result: Result, q: np.ndarray | None = None) -> Poses:
+    """World pose of every link of ``robot`` at every knot of ``result`` (q matched by joint name).
     ``q``: other configurations (rows as ``result.q``, any number of columns) to pose instead."""
-    with TemporaryDirectory() as tmp:
-        path = Path(tmp) / Path(record.urdf_name).name
-        path.write_text(record.urdf_text, encoding="utf-8")
-        robot = Robot(path, record.result.floating_base)
-    result = record.result
     q = result.q if q is None else q
     rows = [result.joint(name) for name in robot.coordinate_names]
     data = robot.model.createData()
@@ -141,18 +133,6 @@ def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
         for name, frame in frames.items():
             poses[name].append(data.oMf[frame].copy())
     return poses
-
-
-def surfaces(record: RunRecord) -> list[SurfaceParams]:
-    """The surfaces of the record's problem text; none when the text has no valid
-    ``environment.surfaces`` (the text is a copy for the reader, the scene must not fail on it)."""
-    syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
-    try:
-        data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
-        raws = parse(tuple[Raw, ...], data["environment"]["surfaces"], Where(record.problem_file))
-        return [parse_dataclass(GEOMETRIES.get(raw.kind).params, raw.params, raw.where) for raw in raws]
-    except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, KeyError, TypeError):
-        return []
 
 
 def force_scale(force_world: np.ndarray) -> float:

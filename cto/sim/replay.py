@@ -63,18 +63,13 @@ and is not flagged: the simulator then produces the planned motion too.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
-from tempfile import TemporaryDirectory
 
 import numpy as np
 
-from cto.io.record import RunRecord
-from cto.model import Model, build_model
+from cto.model import Model
 from cto.passive.terms import applied_force, event_forces, planned
 from cto.result import RESIDUAL_TOLERANCE, Result
 from cto.sim.step import Simulator
-from cto.spec import load_problem
-from cto.spec.load import read_data
 
 FORCE_FRACTION = 0.05  # of each actuator's effort bound and of the gravity load: the reference force error
 RATIO_LIMIT = 1.0  # a step whose position or velocity ratio exceeds this is flagged
@@ -132,6 +127,7 @@ class Replay:
     rollout_position: np.ndarray
     rollout_velocity: np.ndarray
     at_event: np.ndarray
+    model: Model  # the physics it was simulated under (the scene of the replay file draws its robot and surfaces)
 
     @property
     def flagged(self) -> np.ndarray:
@@ -166,6 +162,7 @@ def replay(problem: Model, result: Result) -> Replay:
     one = one_step(problem, result, sim)
     roll_q, roll_v = _rollout(sim, result)
     return Replay(
+        model=problem,
         t=result.t,
         joint_names=list(result.joint_names),
         one_step_q=one.q,
@@ -289,24 +286,3 @@ def _deviation(simulated: np.ndarray, planned: np.ndarray, missing: float) -> np
     """Per column ∞-norm of the difference; ``missing`` where the simulation has no state."""
     error = np.max(np.abs(simulated - planned), axis=0, initial=0.0)
     return np.where(np.all(np.isfinite(simulated), axis=0), error, missing)
-
-
-def recorded_model(record: RunRecord) -> Model:
-    """The physics a record was solved with, built from its stored problem and URDF texts (the
-    URDF path of the problem text is pointed at the stored URDF, which already holds the robot's
-    ``objects``); no CasADi, no kinds. The boundary states and the guess are left out: they are
-    no physics, and a state or guess taken from a result file names it relative to the original
-    problem's folder, which the record does not keep."""
-    with TemporaryDirectory() as tmp:
-        folder = Path(tmp)
-        urdf = folder / Path(record.urdf_name).name
-        urdf.write_text(record.urdf_text)
-        path = folder / Path(record.problem_file).name
-        path.write_text(record.problem_text)
-        _, data = read_data(path)
-        for key in ("initial", "final", "initial_guess") if isinstance(data, dict) else ():
-            data.pop(key, None)
-        if isinstance(data, dict) and isinstance(data.get("robot"), dict):
-            data["robot"]["urdf"] = str(urdf)
-            data["robot"].pop("objects", None)
-        return build_model(load_problem(path, data))
