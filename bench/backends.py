@@ -228,7 +228,7 @@ def bench(path: Path, names: list[str], repeat: int, limit: float) -> list[Run]:
         x, stages = results[name]
         result = extract(problem, nlp, x, stages, "pending")
         check_physics(problem, nlp, x, result)
-        now = entry(result, timeline(result), problem.file.sha256, runs[name].wall)
+        now = entry(result, timeline(result, problem.friction), problem.file.sha256, runs[name].wall)
         run = runs[name]
         run.iterations = [s.iterations for s in stages]
         run.status, run.objective = result.status, result.objective

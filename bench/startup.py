@@ -50,7 +50,7 @@ result = extract(problem, nlp, x, stages, status="pending")
 check_physics(problem, nlp, x, result); mark("physics check (residuals, energy, replay)")
 from cto.modes import timeline
 from cto.pipeline import Plan
-record = Plan(problem, nlp, result, timeline(result), log, solver.options).record()
+record = Plan(problem, nlp, result, timeline(result, problem.friction), log, solver.options).record()
 write_record(sys.argv[1], record, model=problem, mesh_dir=problem.robot.urdf.parent); mark("write the MCAP (scene included)")
 for (_, a), (name, b) in zip(marks, marks[1:]):
     print(f"{name}\t{b - a}")

@@ -23,8 +23,9 @@ rows and :mod:`cto.verify` use one definition, and reading a result needs no Cas
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -32,7 +33,6 @@ from cto.arraymath import combine, cross, dot, normalize, row
 from cto.registry import Registry
 
 Y_AXIS = np.array([0.0, 1.0, 0.0])
-CONTACT_MODES = ("open", "stick", "slide+", "slide-", "slide")  # every model's modes, in display order
 
 
 @dataclass(frozen=True)
@@ -67,6 +67,63 @@ class Pair:
     G: Any
     H: Any
     units: tuple[str, str]
+
+
+class FrictionModel(Protocol):
+    """A friction model: every member that the transcription, the checks, the replay's stepper
+    and the mode timeline read (:class:`Cone` is the seed's two). Shapes: d cone edges, m tangent
+    directions; every formula takes numpy arrays or CasADi expressions unless it says numeric."""
+
+    name: str
+
+    @property
+    def edges(self) -> np.ndarray:
+        """E (d, m): edge j of the cone is Σ_a E[j, a] t_a (the stepper's friction rows)."""
+        ...
+
+    @property
+    def directions(self) -> int:
+        """d, the number of cone edges (the rows of ``friction``)."""
+        ...
+
+    @property
+    def dimension(self) -> int:
+        """m, the number of tangent directions (the rows of a contact's slip and tangent force)."""
+        ...
+
+    @property
+    def variables(self) -> tuple[Variable, ...]:
+        """A contact's variables per interval; ``normal`` and ``friction`` among them."""
+        ...
+
+    @property
+    def modes(self) -> tuple[str, ...]:
+        """The modes :meth:`slide_modes` gives a contact of this model, with open."""
+        ...
+
+    def basis(self, normal: Any, hint: Any) -> list[Any]:
+        """The m unit tangents (3,) at a contact with unit ``normal`` (3,) and tangent ``hint`` (3,)."""
+        ...
+
+    def slip(self, normal: Any, hint: Any, rel_velocity: Any) -> list[Any]:
+        """s (m,), m/s: the relative velocity (3,) in the tangent basis."""
+        ...
+
+    def tangential(self, friction: Any) -> list[Any]:
+        """f_t (m,), N: the ``friction`` variable (d,) (or (d, K) numeric) in tangent coordinates."""
+        ...
+
+    def force(self, normal: Any, hint: Any, x: dict[str, Any]) -> Any:
+        """f (3,), N: the force on the contact's link from its variables ``x``."""
+        ...
+
+    def pairs(self, slip: list[Any], x: dict[str, Any], mu: float, gap: Any) -> list[Pair]:
+        """The contact's complementarity pairs from its slip (m,), variables, μ and the condition's gap G."""
+        ...
+
+    def slide_modes(self, slip: np.ndarray, tol: float) -> np.ndarray:
+        """Numeric: the mode (K,) of each closed step from its slip (m, K), m/s; stick below ``tol``."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -139,23 +196,13 @@ class Cone:
             out.append(Pair(label, gamma + combine(self.edges[j], slip), row(beta, j), ("speed", "force")))
         return out
 
-    def numeric_pairs(self, slip: np.ndarray, x: dict[str, np.ndarray], mu: float, gap: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
-        """(G, H) of :meth:`pairs` over K steps: slip (m, K), x's arrays (rows, K), gap (K,)."""
-        return [(p.G, p.H) for p in self.pairs(list(slip), x, mu, gap)]
-
-    def gram(self) -> np.ndarray:
-        """E Eᵀ (d, d): |f_t|² = βᵀ E Eᵀ β."""
-        return self.edges @ self.edges.T
-
-
-
-def slide_modes(slip: np.ndarray, tol: float) -> np.ndarray:
-    """The mode of each closed step from its slip coordinates s (m, K), m/s: stick, or
-    (m = 1, the planar model) slide+ along +t and slide- along −t, or (m = 2) slide."""
-    if slip.shape[0] == 1:
-        s = slip[0]
-        return np.where(s > tol, "slide+", np.where(s < -tol, "slide-", "stick"))
-    return np.where(np.linalg.norm(slip, axis=0) > tol, "slide", "stick")
+    def slide_modes(self, slip: np.ndarray, tol: float) -> np.ndarray:
+        """The mode (K,) of each closed step from its slip s (m, K), m/s: stick, or (planar)
+        slide+ along +t and slide- along −t, or (polyhedral) slide."""
+        if self.planar:
+            s = slip[0]
+            return np.where(s > tol, "slide+", np.where(s < -tol, "slide-", "stick"))
+        return np.where(np.linalg.norm(slip, axis=0) > tol, "slide", "stick")
 
 
 def polyhedral(directions: int) -> Cone:
@@ -169,12 +216,20 @@ def polyhedral(directions: int) -> Cone:
 PLANAR = Cone("planar", np.array([[1.0], [-1.0]]), planar=True)
 DEFAULT_DIRECTIONS = 4
 
-# name → the model for a number of directions (None: the model's own)
-FRICTION_MODELS: Registry = Registry("friction model")
-FRICTION_MODELS.register("planar")(lambda directions: PLANAR)
+
+def _planar(directions: int | None) -> Cone:
+    if directions is not None:
+        raise ValueError("the planar model has its two edges ±t in the x–z plane; directions applies to model: polyhedral")
+    return PLANAR
+
+
+# name → the model for a number of directions (None: the model's own; ValueError: it takes none)
+FRICTION_MODELS: Registry[Callable[[int | None], FrictionModel]] = Registry("friction model")
+FRICTION_MODELS.register("planar")(_planar)
 FRICTION_MODELS.register("polyhedral")(lambda directions: polyhedral(directions or DEFAULT_DIRECTIONS))
 
 
-def model_of(name: str, directions: int | None) -> Cone:
-    """The friction model ``name`` with ``directions`` edges; KeyError with the known names."""
+def model_of(name: str, directions: int | None) -> FrictionModel:
+    """The friction model ``name`` with ``directions`` edges; KeyError with the known names,
+    ValueError where the model takes no ``directions``."""
     return FRICTION_MODELS.get(name)(directions)

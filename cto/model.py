@@ -20,7 +20,7 @@ from cto.compose import UrdfObject, add_object
 from cto.contacts import GEOMETRIES, Geometry, SurfaceParams
 from cto.contacts.conditions import CONDITIONS, Condition
 from cto.errors import RobotError
-from cto.friction import Cone, model_of
+from cto.friction import FrictionModel, model_of
 from cto.integrators import INTEGRATORS, Integrator
 from cto.kinds import Context, check_joints
 from cto.passive.compile import compile_passive
@@ -66,7 +66,7 @@ class Model:
     gravity: np.ndarray
     actuators: tuple[Actuator, ...]
     contacts: tuple[Contact, ...]
-    friction: Cone
+    friction: FrictionModel
     condition: Condition
     integrator: Integrator
     max_sliding_speed: float
@@ -245,16 +245,13 @@ def _urdf_path(urdf: Path | PackageFile, where: Where) -> Path:
         raise where.error(str(e)) from None
 
 
-def _friction_model(spec: FrictionSpec, where: Where) -> Cone:
+def _friction_model(spec: FrictionSpec, where: Where) -> FrictionModel:
     try:
-        model = model_of(spec.model, spec.directions)
+        return model_of(spec.model, spec.directions)
     except KeyError as e:
         raise where.key("model").error(e.args[0]) from None
-    if spec.directions is not None and model.planar:
-        raise where.key("directions").error(
-            "the planar model has its two edges ±t in the x–z plane; directions applies to model: polyhedral"
-        )
-    return model
+    except ValueError as e:
+        raise where.key("directions").error(str(e)) from None
 
 
 def unique(names: list[str], where: Where, what: str, hint: str = "") -> None:

@@ -7,14 +7,47 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cto.friction import CONTACT_MODES, slide_modes
+from cto.friction import FrictionModel
 from cto.result import Result
 
-__all__ = ["CONTACT_MODES", "LIMIT_MODES", "PASSIVE_MODES", "Segment", "Timeline", "Tolerances", "merge", "timeline"]
-LIMIT_MODES = ("free", "lower", "upper")
+
+
+@dataclass(frozen=True)
+class ModeLook:
+    """Where a mode stands and how it is shown. ``rows``: the timeline rows that have it
+    (``contacts``, ``limits``, ``passive``). ``plot``: its colour in the pictures (hex sRGB,
+    :mod:`cto.plot`); ``scene``: its RGBA in the 3D scene (:mod:`cto.io.scene`; None: the scene
+    does not draw it); ``terminal``: its rich style in the summaries (:mod:`cto.report`; "" plain)."""
+
+    rows: tuple[str, ...]
+    plot: str
+    scene: tuple[float, float, float, float] | None
+    terminal: str
+
+
+# every mode of every row, in display order: a new mode (a friction model's, a passive kind's) is one line here
+MODES: dict[str, ModeLook] = {
+    "open": ModeLook(("contacts",), "#e3e3e3", (0.6, 0.6, 0.6, 1.0), "white"),
+    "stick": ModeLook(("contacts",), "#2ca02c", (0.2, 0.75, 0.3, 1.0), "green"),
+    "slide+": ModeLook(("contacts",), "#ff7f0e", (1.0, 0.55, 0.1, 1.0), "yellow"),
+    "slide-": ModeLook(("contacts",), "#a23bb5", (0.7, 0.3, 0.9, 1.0), "magenta"),
+    "slide": ModeLook(("contacts",), "#ff7f0e", (1.0, 0.55, 0.1, 1.0), "yellow"),
+    "free": ModeLook(("limits", "passive"), "#cfdbe6", None, "white"),
+    "lower": ModeLook(("limits",), "#17becf", None, "cyan"),
+    "upper": ModeLook(("limits",), "#d62728", None, "red"),
+    "engaged": ModeLook(("passive",), "#8c564b", None, ""),
+}
+
+
+def _modes_of(row: str) -> tuple[str, ...]:
+    return tuple(name for name, look in MODES.items() if row in look.rows)
+
+
+CONTACT_MODES = _modes_of("contacts")  # every friction model's (FrictionModel.modes)
+LIMIT_MODES = _modes_of("limits")
 # a passive element's row (a clutch's, cto.passive.clutch.CLUTCH_MODES: kinds import no checks,
 # and reading a result imports no kinds; tests/test_clutch.py checks that the two agree)
-PASSIVE_MODES = ("free", "engaged")
+PASSIVE_MODES = _modes_of("passive")
 
 
 @dataclass(frozen=True)
@@ -78,14 +111,17 @@ def merge(states: list[str], t: np.ndarray) -> list[Segment]:
     return segments
 
 
-def timeline(result: Result, tol: Tolerances = Tolerances(), passive: dict[str, list[str]] | None = None) -> Timeline:
-    """Classify every step of ``result`` (knot k = 1..N, where interval k's forces act);
+def timeline(
+    result: Result, friction: FrictionModel, tol: Tolerances = Tolerances(), passive: dict[str, list[str]] | None = None
+) -> Timeline:
+    """Classify every step of ``result`` (knot k = 1..N, where interval k's forces act), a closed
+    contact's by ``friction`` (the model it was solved with, :meth:`FrictionModel.slide_modes`);
     ``passive``: the passive elements' rows (:func:`cto.passive.terms.modes`)."""
     contacts = {}
     for i, name in enumerate(result.contact_names):
         gap, slip = result.gap[i, 1:], result.slip[i, :, 1:]
         is_open = (gap > tol.gap) | (result.normal_force[i] <= tol.force)
-        states = np.where(is_open, "open", slide_modes(slip, tol.slip))
+        states = np.where(is_open, "open", friction.slide_modes(slip, tol.slip))
         contacts[name] = [str(s) for s in states]
     limits = {}
     for i, name in enumerate(result.limit_names):

@@ -18,7 +18,7 @@ from cto.complementarity import Form
 from cto.robot import Robot
 
 if TYPE_CHECKING:
-    from cto.friction import Cone
+    from cto.friction import FrictionModel
     from cto.model import Contact
 
 
@@ -140,7 +140,7 @@ class Vars:
     robot: Robot
     gravity: np.ndarray
     contacts: tuple[Contact, ...] = ()
-    friction: Cone | None = None  # the problem's friction model (variable rows, edges, basis)
+    friction: FrictionModel | None = None  # the problem's friction model (variable rows, edges, basis)
     entry: str = ""  # the problem-file entry whose kind is being built (set by the transcription)
 
     @property

@@ -91,7 +91,7 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         "guess_com": problem.robot.centre_of_mass(guess["q"]),
         "guess_t": np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(x0)).ravel())]),
     }
-    modes = timeline(result, passive=passive_modes(problem, result))
+    modes = timeline(result, problem.friction, passive=passive_modes(problem, result))
     base = _advancing_joint(problem)
     if base is not None and len(problem.contacts) > 1:
         feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts])

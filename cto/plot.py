@@ -23,23 +23,12 @@ from matplotlib.patches import Patch
 
 from cto.errors import CtoError
 from cto.io import RunRecord
-from cto.modes import CONTACT_MODES, LIMIT_MODES, PASSIVE_MODES, Timeline
+from cto.modes import CONTACT_MODES, LIMIT_MODES, MODES, PASSIVE_MODES, Timeline
 from cto.paths import atomic
 from cto.result import Result, along_tangent
 
 DPI = 120
 WIDTH = 10.0  # in
-MODE_COLORS = {
-    "open": "#e3e3e3",
-    "stick": "#2ca02c",
-    "slide+": "#ff7f0e",
-    "slide-": "#a23bb5",
-    "slide": "#ff7f0e",
-    "free": "#cfdbe6",
-    "lower": "#17becf",
-    "upper": "#d62728",
-    "engaged": "#8c564b",
-}
 INACTIVE = ("open", "free")  # states left out of an aggregate mode's description
 AGGREGATE_COLORS = (  # ColorBrewer Set3: light, so the mode numbers stay legible
     "#8dd3c7", "#ffffb3", "#bebada", "#fb8072", "#80b1d3", "#fdb462", "#b3de69", "#fccde5", "#bc80bd", "#ccebc5",
@@ -143,7 +132,7 @@ def _numbering(modes: Sequence[S]) -> dict[S, int]:
 def _state_row(ax: Axes, y: int, states: list[str], t: np.ndarray) -> None:
     """Coloured bars for one row and the time of each change above (or, when crowded, below) it."""
     for state, start, end in _segments(states, t):
-        _bar(ax, y, start, end, facecolor=MODE_COLORS[state], edgecolor="white", linewidth=0.5)
+        _bar(ax, y, start, end, facecolor=MODES[state].plot, edgecolor="white", linewidth=0.5)
     crowded = 0.06 * (t[-1] - t[0])
     previous, above = -np.inf, False
     for x in _changes(states, t):
@@ -179,7 +168,7 @@ def _mode_legends(ax: Axes, tl: Timeline, keys: list[str]) -> None:
     groups += [("clutch", PASSIVE_MODES)] * bool(tl.passive)
     if groups:
         states = dict.fromkeys(s for _, group in groups for s in group)  # a stop's and a clutch's "free" once
-        handles = [Patch(color=MODE_COLORS[s], label=s) for s in states]
+        handles = [Patch(color=MODES[s].plot, label=s) for s in states]
         title = " / ".join(g for g, _ in groups)
         ax.legend(handles=handles, title=title, loc="upper left", bbox_to_anchor=(1.01, 1.0), **text)
     patches = [Patch(facecolor=_aggregate_color(n), edgecolor="0.35", label=k) for n, k in enumerate(keys, start=1)]

@@ -10,7 +10,7 @@ from rich.table import Table
 from rich.text import Text
 
 from cto.diagnosis import failure, next_steps, stage_line, worst_rows
-from cto.modes import Timeline
+from cto.modes import MODES, Timeline
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
 from cto.result import EnergyAudit, Result
 
@@ -27,16 +27,6 @@ IPOPT_SHORT = {
     "Error_In_Step_Computation": "step error",
 }
 STATUS_STYLE = {"solved": "bold green", "solved_unphysical": "bold magenta", "inaccurate": "bold yellow", "not_converged": "bold red"}
-MODE_STYLE = {
-    "open": "white",
-    "stick": "green",
-    "slide+": "yellow",
-    "slide-": "magenta",
-    "slide": "yellow",
-    "free": "white",
-    "lower": "cyan",
-    "upper": "red",
-}
 
 
 def fit(table: Table) -> Table:
@@ -166,7 +156,7 @@ def timeline_summary(tl: Timeline) -> Table:
         for i, seg in enumerate(segments):
             if i:
                 text.append(" → ")
-            text.append(seg.mode, style=MODE_STYLE.get(seg.mode, ""))
+            text.append(seg.mode, style=MODES[seg.mode].terminal)
             text.append(f" {seg.start:.3g}–{seg.end:.3g}")
         t.add_row(name, text)
     return fit(t)

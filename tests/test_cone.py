@@ -175,7 +175,7 @@ def test_symbolic_and_numeric_pairs_agree(model) -> None:
     K = 6
     x = {"normal": rng.uniform(0, 2, K), "friction": rng.uniform(0, 2, (d, K)), "slip_speed": rng.uniform(0, 2, K)}
     slip, g = rng.normal(size=(m, K)), rng.normal(size=K)
-    numeric = model.numeric_pairs(slip, x, 0.7, g)
+    numeric = [(p.G, p.H) for p in model.pairs(list(slip), x, 0.7, g)]
     for k in range(K):
         G, Hs = (np.array(a).ravel() for a in f(x["normal"][k], x["friction"][:, k], x["slip_speed"][k], slip[:, k], g[k]))
         np.testing.assert_allclose(G, [p[0][k] for p in numeric], atol=1e-14)

@@ -17,6 +17,7 @@ from mcap.writer import Writer
 from cto.errors import ResultFileError
 from cto.io import RunRecord, mcap_write, read_record, read_topics, write_record
 from cto.io.recorded import recorded_model
+from cto.friction import PLANAR
 from cto.modes import timeline
 from cto.result import Residuals, Result, StageStats
 
@@ -86,7 +87,7 @@ def make_record(**result_kwargs: Any) -> RunRecord:
     ]
     return RunRecord(
         result=result,
-        timeline=timeline(result),
+        timeline=timeline(result, PLANAR),
         problem_file="synthetic.yaml",
         problem_text=PROBLEM_TEXT,
         problem_sha256=hashlib.sha256(PROBLEM_TEXT.encode()).hexdigest(),

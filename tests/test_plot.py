@@ -15,15 +15,20 @@ from typer.testing import CliRunner
 
 from cto.cli import app
 from cto.io import RunRecord, write_record
-from cto.modes import Timeline
-from cto.plot import MODE_COLORS, plot_record
+from cto.modes import MODES, Timeline
+from cto.plot import plot_record
 from cto.result import Result, StageStats
 
 N = 8
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-PROBLEM_TEXT = "name: walker\n"
-URDF_TEXT = """<robot name="walker">
-  <link name="world"/><link name="slider"/><link name="body"/>
+PROBLEM_TEXT = """name: walker
+robot: {urdf: walker.urdf}
+environment: {surfaces: [{name: ground, kind: plane}]}
+horizon: {steps: 8, time_step: {kind: fixed, h: 0.1}}
+"""
+INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
+URDF_TEXT = f"""<robot name="walker">
+  <link name="world"/><link name="slider">{INERTIAL}</link><link name="body">{INERTIAL}</link>
   <joint name="x" type="prismatic"><parent link="world"/><child link="slider"/><axis xyz="1 0 0"/>
     <limit lower="-10" upper="10" effort="0" velocity="10"/></joint>
   <joint name="theta" type="revolute"><parent link="slider"/><child link="body"/><axis xyz="0 1 0"/>
@@ -122,7 +127,7 @@ def test_writes_modes_joints_and_forces_but_no_com_without_com_data(plots: list[
 def test_modes_picture_shows_the_mode_colours(plots: list[Path]) -> None:
     image = imread(plots[0])
     for mode in ("stick", "slide+", "slide-", "open", "lower", "upper", "free"):
-        assert pixels_of(image, MODE_COLORS[mode]) > 200, mode
+        assert pixels_of(image, MODES[mode].plot) > 200, mode
 
 
 def test_com_picture_with_the_guess(tmp_path: Path) -> None:

@@ -321,7 +321,7 @@ def test_link_carried_surface_is_drawn_on_both_robots(tmp_path: Path) -> None:
         costs={}, objective=0.0, stages=[StageStats(0.0, 1, "Solve_Succeeded", True, 0.0, 0.0, 0.0)],
     )
     record = RunRecord(
-        result=result, timeline=timeline(result), problem_file="finger.toml", problem_text=problem.file.text,
+        result=result, timeline=timeline(result, problem.friction), problem_file="finger.toml", problem_text=problem.file.text,
         problem_sha256=problem.file.sha256, urdf_name=problem.robot.urdf.name, urdf_text=problem.robot.urdf_text,
         solver_options={}, iterations=[], versions={},
     )

@@ -25,13 +25,13 @@ from cto.io import RunRecord, read_record, write_record
 from cto.io.scene import (
     CONTACT_DIAMETER,
     ELLIPSE_DEPTH,
-    MODE_COLORS,
     PLANE_MARGIN,
     PLANE_THICKNESS,
     force_scale,
 )
 from cto.layout import PLOT, RAW, STATES, THREE_D, layout
-from cto.modes import timeline
+from cto.friction import PLANAR
+from cto.modes import MODES, timeline
 from cto.result import Result, StageStats
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -91,7 +91,7 @@ def make_record(urdf: Path, problem: Path, joints: list[str], contacts: list[str
     )
     text = problem.read_text()
     return RunRecord(
-        result=result, timeline=timeline(result), problem_file=problem.name, problem_text=text,
+        result=result, timeline=timeline(result, PLANAR), problem_file=problem.name, problem_text=text,
         problem_sha256=hashlib.sha256(text.encode()).hexdigest(), urdf_name=urdf.name, urdf_text=urdf.read_text(),
         solver_options={}, iterations=[], versions={},
     )
@@ -355,7 +355,7 @@ def test_contacts_are_spheres_coloured_by_mode_with_force_arrows(tmp_path: Path,
             [sphere] = entity.spheres
             assert np.allclose(xyz(sphere.pose.position), r.contact_point[i, :, k])
             assert np.allclose(xyz(sphere.size), [CONTACT_DIAMETER] * 3)
-            assert np.allclose(rgba(sphere.color), MODE_COLORS[mode])
+            assert np.allclose(rgba(sphere.color), MODES[mode].scene)
             if k <= 1:  # no force at knot 0, and none in the first interval of this record
                 assert list(entity.arrows) == []
                 continue

@@ -11,6 +11,7 @@ import pytest
 from conftest import PROBLEMS, brick_data
 
 from cto.complementarity import FORMS
+from cto.friction import PLANAR
 from cto.modes import timeline
 from cto.physical import BODIES_CHECK
 from cto.pipeline import Plan, plan
@@ -80,7 +81,7 @@ def test_sliding_block_stops_after_v0_squared_over_2_mu_g(write_problem: Callabl
     # backward Euler moves each step with the end-of-step speed: it falls short by at most one step
     assert stop - v0 * h <= result.q[0, -1] <= stop
     np.testing.assert_allclose(result.v[0, -1], 0.0, atol=1e-9)
-    modes = timeline(result).contacts["bottom_left"]
+    modes = timeline(result, PLANAR).contacts["bottom_left"]
     k_stop = int(np.ceil(v0 / (mu * g) / h))
     assert set(modes[: k_stop - 1]) == {"slide+"} and set(modes[k_stop:]) == {"stick"}
 
@@ -98,7 +99,7 @@ def test_finger_discovers_contact_and_spins_the_ellipse(name: str) -> None:
     # the guess rests 1.2 cm above the ellipse with no force: contact is nowhere in it
     guess = extract(p.problem, p.nlp, p.nlp.x0, [], status="guess")
     assert np.all(guess.gap[tip] > 0.01) and np.all(guess.normal_force[tip] == 0.0)
-    assert set(timeline(guess).contacts["fingertip"]) == {"open"}
+    assert set(timeline(guess, p.problem.friction).contacts["fingertip"]) == {"open"}
     # the plan starts there (the initial state is fixed), then closes the gap and pushes
     assert r.gap[tip, 0] == pytest.approx(guess.gap[tip, 0]) and r.gap[tip, 0] > 0.01
     touching = [k for k in range(1, r.N + 1) if abs(r.gap[tip, k]) < 1e-6 and r.normal_force[tip, k - 1] > 1e-3]

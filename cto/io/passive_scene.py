@@ -48,7 +48,7 @@ KIND_COLORS = {
     "tendon": (0.85, 0.2, 0.45, 1.0),
     "loop_closure": (0.95, 0.85, 0.1, 1.0),
     "mimic": (0.95, 0.85, 0.1, 1.0),  # a constraint, like a loop closure
-    "clutch": (0.55, 0.34, 0.29, 1.0),  # the timeline's 'engaged' (cto.plot.MODE_COLORS)
+    "clutch": (0.55, 0.34, 0.29, 1.0),  # the timeline's 'engaged' (cto.modes.MODES)
 }
 _SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
 _OTHER_COLOR = (0.3, 0.3, 0.3, 1.0)

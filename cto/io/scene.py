@@ -12,7 +12,7 @@ model, so a record read back and written again gives the same scene. The fixed f
 | `/tf` | `foxglove.FrameTransforms` (protobuf) | world → every link (parent `world`, child the link; a link named `world` is the fixed frame itself) | every knot |
 | `/scene/robot` | `foxglove.SceneUpdate` (protobuf) | one entity per link with visuals, id and frame the link, `frame_locked`: URDF boxes, cylinders, spheres; meshes embedded as GLB | once, t = 0 |
 | `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn); boxes → a box per solid box | once, t = 0 |
-| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
+| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (`cto.modes.MODES`: open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
 | `/scene/passive` | `foxglove.SceneUpdate` (protobuf) | one entity per passive element (spring, tendon, damper), id its name, in `world`: a line between its anchors, grey while a tendon is slack (:mod:`cto.io.passive_scene`); none without elements | every knot |
 | `/robot_description` | `std_msgs/String` (json) | `{"data": <URDF text>}` | once, t = 0 |
 
@@ -65,6 +65,7 @@ from cto.io.passive_scene import passive_messages
 from cto.io.record import RunRecord
 from cto.io.urdf_visuals import Geometry, UrdfVisuals, load_mesh, parse_urdf
 from cto.model import Model
+from cto.modes import MODES
 from cto.result import Result
 from cto.robot import Robot
 
@@ -75,13 +76,6 @@ ENVIRONMENT_TOPIC = "/scene/environment"
 CONTACTS_TOPIC = "/scene/contacts"
 ROBOT_DESCRIPTION_TOPIC = "/robot_description"
 
-MODE_COLORS = {
-    "open": (0.6, 0.6, 0.6, 1.0),
-    "stick": (0.2, 0.75, 0.3, 1.0),
-    "slide+": (1.0, 0.55, 0.1, 1.0),
-    "slide-": (0.7, 0.3, 0.9, 1.0),
-    "slide": (1.0, 0.55, 0.1, 1.0),
-}
 TYPICAL_ARROW = 0.1  # m, the median force's arrow is at most this long
 CONTACT_DIAMETER = 0.02  # m
 PLANE_MARGIN = 0.5  # m beyond the contact points
@@ -343,13 +337,15 @@ def _contact_messages(ctx: Context, record: RunRecord, times: list[int]) -> list
         for i, name in enumerate(r.contact_names):
             steps = record.timeline.contacts[name]
             mode = steps[max(k - 1, 0)]  # knot k shows step k's mode, knot 0 step 1's
+            colour = MODES[mode].scene
+            assert colour is not None, f"{mode!r} is not a contact mode"
             point = r.contact_point[i, :, k]
-            sphere = SpherePrimitive(pose=_pose(np.eye(3), point), size=diameter, color=_color(MODE_COLORS[mode]))
+            sphere = SpherePrimitive(pose=_pose(np.eye(3), point), size=diameter, color=_color(colour))
             force = r.force_world[i, :, k - 1] if k > 0 else np.zeros(3)
             arrows = _arrow(point, force, scale)
             if mode.startswith("slide") and r.slip_velocity.size:
                 slip = r.slip_velocity[i, :, max(k, 1)]  # the step whose mode is shown
-                arrows += _arrow(point, slip, SLIP_ARROW / np.linalg.norm(slip), MODE_COLORS[mode], thin=True)
+                arrows += _arrow(point, slip, SLIP_ARROW / np.linalg.norm(slip), colour, thin=True)
             entities.append(SceneEntity(
                 timestamp=_timestamp(ns), frame_id=WORLD, id=name, spheres=[sphere],
                 arrows=arrows,
