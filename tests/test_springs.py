@@ -35,6 +35,7 @@ from cto.errors import SpecError
 from cto.io import write_record
 from cto.io.passive_scene import PASSIVE_TOPIC
 from cto.passive import PASSIVE, NumericAt
+from cto.passive.element import Closing, Drawing, Element, Guessed, Physics, Stepping, Switching, Unilateral
 from cto.passive.symbolic_at import SymbolicAt
 from cto.physical import replay_ratios
 from cto.pipeline import Plan
@@ -393,6 +394,41 @@ def _element(kind: str, robot_urdf: Path, tmp_path: Path) -> tuple[Any, Any] | N
     path.write_text(yaml.safe_dump(data))
     problem = load(path)
     return (problem, problem.passive) if problem.passive else None
+
+
+def protocol_members(protocol: type) -> set[str]:
+    """The attributes and methods a Protocol class asks for, its bases' included."""
+    return {
+        name for klass in protocol.__mro__ if klass.__dict__.get("_is_protocol")
+        for name in (*klass.__dict__.get("__annotations__", {}), *(n for n, v in vars(klass).items() if callable(v)))
+        if not name.startswith("_")
+    }
+
+
+STEPPER_PROTOCOLS = {"applied": (), "unilateral": (Unilateral,), "bilateral": (Closing,)}
+
+
+def test_the_element_protocol_is_its_concerns() -> None:
+    assert protocol_members(Element) == protocol_members(Physics) | protocol_members(Switching) | protocol_members(
+        Stepping
+    ) | protocol_members(Drawing) | protocol_members(Guessed)
+    assert {"forces", "anchors", "colour", "switches", "law", "guesses"} <= protocol_members(Element)
+    assert {"lcp_row", "closure", "linear"}.isdisjoint(protocol_members(Element))
+
+
+@pytest.mark.parametrize("kind", PASSIVE.names())
+@pytest.mark.parametrize("urdf", ["double_pendulum.urdf", "two_carts.urdf", "free_box.urdf"])
+def test_every_kind_has_every_member_of_its_protocols(kind: str, urdf: str, tmp_path: Path) -> None:
+    """An element answers all of :class:`Element`, and a unilateral or bilateral one the members
+    its stepper reads too (the stepper, the closure rows and the scene call them by name)."""
+    built = _element(kind, ROBOTS / urdf, tmp_path)
+    if built is None:
+        pytest.skip(f"{kind} has no example on {urdf} (it adds nothing there)")
+    for e in built[1]:
+        protocols = (Element, *STEPPER_PROTOCOLS[e.stepper])
+        missing = {name for p in protocols for name in protocol_members(p) if not hasattr(e, name)}
+        assert not missing, f"{e.name} ({e.kind}) lacks {sorted(missing)}"
+        assert len(e.colour) == 4 and all(0.0 <= c <= 1.0 for c in e.colour)
 
 
 @pytest.mark.parametrize("kind", PASSIVE.names())

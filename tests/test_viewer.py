@@ -135,7 +135,7 @@ def test_a_result_opens_without_problems_and_shows_the_robot(site: tuple[str, st
         assert colour_share(rgb, (g > 0.5) & (g > r + 0.25) & (g > b + 0.2)) > 0.00005
         assert colour_share(rgb, (r > 0.5) & (g < 0.25) & (b < 0.25)) > 0.00005
         return
-    if name == "runner":  # the teal spring lines of /scene/passive (cto.io.passive_scene.KIND_COLORS) and the links
+    if name == "runner":  # the teal spring lines of /scene/passive (cto.passive.spring.Spring.colour) and the links
         assert colour_share(rgb, (g > 0.5) & (g > r + 0.3) & (b > 0.4) & (b < g)) > 0.0002
         assert colour_share(rgb, (r > 0.35) & (abs(r - g) < 0.06) & (abs(b - r) < 0.1)) > 0.005
         return

@@ -2,10 +2,10 @@
 FastRunner's springs and tendons as thin lines).
 
 One entity per element (id its name, in ``world``) at every knot: a line between its two
-anchors (:meth:`cto.passive.base.Element.anchors`): a joint spring's between the centres of mass
+anchors (:meth:`cto.passive.element.Drawing.anchors`): a joint spring's between the centres of mass
 of the two bodies its joint connects (the joint's origin where one is the world), a spring's, a
-tendon's or a loop closure's between its two points (a closed loop's line has length ~0). Colours
-by kind; an element with unilateral force variables (a tendon) is drawn grey while they are all
+tendon's or a loop closure's between its two points (a closed loop's line has length ~0), in the
+element's ``colour``; an element with unilateral force variables (a tendon) is drawn grey while they are all
 zero (≤ 1e-6 of their largest value) over the step ending at the knot (slack; knot 0 shows step
 1), and an element with a mode row (a clutch) while its mode is ``free`` over that step (its
 spring disconnected). Metadata: ``kind``, ``length`` (m, the distance between the anchors) and,
@@ -42,16 +42,7 @@ from cto.passive.element import Element, PointSpec
 PASSIVE_TOPIC = "/scene/passive"
 LINE_THICKNESS = 0.008  # m
 SLACK = 1e-6  # a force variable at most this fraction of its largest value is slack (the solver's zero is ~1e-11)
-KIND_COLORS = {
-    "joint_spring": (0.15, 0.65, 0.55, 1.0),
-    "spring": (0.15, 0.65, 0.55, 1.0),
-    "tendon": (0.85, 0.2, 0.45, 1.0),
-    "loop_closure": (0.95, 0.85, 0.1, 1.0),
-    "mimic": (0.95, 0.85, 0.1, 1.0),  # a constraint, like a loop closure
-    "clutch": (0.55, 0.34, 0.29, 1.0),  # the timeline's 'engaged' (cto.modes.MODES)
-}
 _SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
-_OTHER_COLOR = (0.3, 0.3, 0.3, 1.0)
 
 
 def passive_messages(
@@ -73,7 +64,7 @@ def passive_messages(
             slack = bool(forces) and all(np.all(f[:, max(k - 1, 0)] <= SLACK * np.max(f, initial=0.0)) for f in forces)
             held = all(block_name(e, var) in extras for var in e.variables)
             mode = e.mode(values_of(e, extras, max(k - 1, 0))) if held else None
-            rgba = _SLACK_COLOR if slack or mode == "free" else KIND_COLORS.get(e.kind, _OTHER_COLOR)
+            rgba = _SLACK_COLOR if slack or mode == "free" else e.colour
             line = LinePrimitive(type=LinePrimitiveLineType.LineStrip, thickness=LINE_THICKNESS, scale_invariant=False,
                                  points=[_point(a), _point(b)], color=Color(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3]))
             entities.append(SceneEntity(

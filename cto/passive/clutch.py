@@ -85,6 +85,7 @@ class Clutch:
     spring: JointSpring | Spring
     engaged_before: float | None
     kind: str = "clutch"
+    colour = (0.55, 0.34, 0.29, 1.0)  # RGBA in the scene: the timeline's 'engaged' (cto.modes.MODES)
     variables: tuple[Variable, ...] = (ENGAGEMENT,)
     stepper: str = "applied"
     switched: ClassVar[bool] = True

@@ -53,36 +53,29 @@ class At(Protocol):
         ...
 
 
-class Element(Protocol):
-    """One resolved passive element (see the module docstring).
-
-    ``variables``: its per-interval decision variables (bounds, and whether a force: the
-    transcription scales those by m g). ``x`` maps a variable's name to its value (a scalar
-    where it has one row). ``law(at)``: the values an exact step gives the variables at ``at``
-    (numeric; the replay's stepper applies the element with them). ``anchors(at)``: the two
-    world points (3,) between which the scene draws it. ``stepper``: how the replay's LCP
-    stepper (:mod:`cto.sim.step`) takes the element: ``applied`` a force of its free step (by
-    ``law``; springs, dampers), ``unilateral`` a row of its LCP (:meth:`lcp_row`, a tendon's
-    complementarity), ``bilateral`` a constraint of its velocity (:meth:`closure`, a loop
-    closure: its force has no law, the dynamics decide it). ``linear`` (bilateral elements): its
-    g is affine in q, so G is constant and the start too must hold G v_0 = 0 (a mimic coupling;
-    a four-bar's closure is curved).
-    """
+class Physics(Protocol):
+    """What the transcription and the checks evaluate. ``variables``: its per-interval decision
+    variables (bounds, and whether a force: the transcription scales those by m g); ``x`` maps a
+    variable's name to its value (a scalar where it has one row)."""
 
     name: str
     kind: str
     variables: tuple[Variable, ...]
-    stepper: str
-    switched: bool  # its variables carry a state across knots (:meth:`switches`): a mirror may pair it
-    guesses: Mapping[str, Mapping[str, float]]  # named starts of its variables (``initial_guess.passive``)
 
     def forces(self, at: At, x: Mapping[str, Any]) -> Forces: ...
 
     def pairs(self, at: At, x: Mapping[str, Any]) -> list[Pair]: ...
 
-    def law(self, at: At) -> dict[str, float]: ...
+    def energy(self, at: At, x: Mapping[str, Any]) -> Any:
+        """Its stored energy E(q), J."""
+        ...
 
-    def energy(self, at: At, x: Mapping[str, Any]) -> Any: ...
+
+class Switching(Protocol):
+    """A state carried across knots (a clutch's; :class:`cto.passive.base.Unswitched` answers
+    for an element without one). ``switched``: a mirrored half gait may pair it."""
+
+    switched: bool
 
     def switches(self, at: At, before: Mapping[str, Any], after: Mapping[str, Any]) -> list[Switch]:
         """The products that must vanish at a knot q (``at``) between the intervals whose
@@ -98,17 +91,61 @@ class Element(Protocol):
         """The element's row of the mode timeline over an interval (None: it has none)."""
         ...
 
-    def anchors(self, at: At) -> tuple[Any, Any]: ...
+
+class Stepping(Protocol):
+    """How the replay's LCP stepper (:mod:`cto.sim.step`) takes the element: ``applied`` a force
+    of its free step (by :meth:`law`; springs, dampers), ``unilateral`` a row of its LCP (a
+    :class:`Unilateral`, a tendon), ``bilateral`` a constraint of its velocity (a
+    :class:`Closing`, a loop closure: its force has no law, the dynamics decide it)."""
+
+    stepper: str
+
+    def law(self, at: At) -> dict[str, float]:
+        """The values an exact step gives the variables at ``at`` (numeric)."""
+        ...
+
+
+class Unilateral(Stepping, Protocol):
+    """A ``unilateral`` element."""
 
     def lcp_row(self, at: At) -> tuple[np.ndarray, float, float]:
-        """A ``unilateral`` element in the stepper: (a (nv,), g (m), k (N/m)) of the row
-        0 ≤ p ⊥ p/(h² k) + g/h + a·v⁺ ≥ 0 whose impulse p (N s) acts as aᵀ p."""
+        """(a (nv,), g (m), k (N/m)) of the row 0 ≤ p ⊥ p/(h² k) + g/h + a·v⁺ ≥ 0 whose impulse
+        p (N s) acts as aᵀ p."""
         ...
 
+
+class Closing(Stepping, Protocol):
+    """A ``bilateral`` element, a constraint of the mechanism. ``linear``: its g is affine in q,
+    so G is constant and the start too must hold G v_0 = 0 (a mimic coupling; a four-bar's
+    closure is curved)."""
+
+    linear: bool
+
     def closure(self, at: At) -> tuple[list[Any], Any]:
-        """A ``bilateral`` element: its position-level equalities g (n,) (m), zero at every
-        knot, and the rows of their Jacobian G (n × (nv,)), ġ = G v."""
+        """Its position-level equalities g (n,) (m), zero at every knot, and the rows of their
+        Jacobian G (n × (nv,)), ġ = G v."""
         ...
+
+
+class Drawing(Protocol):
+    """How the scene draws it (:mod:`cto.io.passive_scene`): a line of ``colour`` (RGBA)
+    between the two world points (3,) of :meth:`anchors`."""
+
+    colour: tuple[float, float, float, float]
+
+    def anchors(self, at: At) -> tuple[Any, Any]: ...
+
+
+class Guessed(Protocol):
+    """Named starts of its variables (``initial_guess.passive``; empty for most kinds)."""
+
+    guesses: Mapping[str, Mapping[str, float]]
+
+
+class Element(Physics, Switching, Stepping, Drawing, Guessed, Protocol):
+    """One resolved passive element (the equations are in :mod:`cto.passive.base`), by concern:
+    its physics, its switching, how the stepper takes it (also a :class:`Unilateral` or a
+    :class:`Closing` as its ``stepper`` says), its drawing and its named guesses."""
 
 
 @dataclass(frozen=True)

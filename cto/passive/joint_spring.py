@@ -46,6 +46,7 @@ class JointSpring(Unswitched):
     damping: float
     ends: tuple[PointSpec, PointSpec]
     kind: str = "joint_spring"
+    colour = (0.15, 0.65, 0.55, 1.0)  # RGBA in the scene: teal
     variables: tuple[Variable, ...] = ()
     stepper: str = "applied"
 

@@ -51,6 +51,7 @@ class LoopClosure(Bilateral):
     b: PointSpec
     axes: tuple[int, ...]
     kind: str = "loop_closure"
+    colour = (0.95, 0.85, 0.1, 1.0)  # RGBA in the scene: yellow
     linear: bool = False  # p_a − p_b is curved in q
 
     @property

@@ -69,6 +69,7 @@ class Mimic(Bilateral):
     leader_v: int
     ends: tuple[PointSpec, PointSpec]
     kind: str = "mimic"
+    colour = (0.95, 0.85, 0.1, 1.0)  # RGBA in the scene: yellow, a constraint like a loop closure
     linear: bool = True  # g is affine in q: G is constant
     variables: tuple[Variable, ...] = field(default=(Variable("force", 1, float("-inf"), float("inf"), True),))
 

@@ -48,6 +48,7 @@ class Spring(Unswitched):
     rest_length: float
     damping: float
     kind: str = "spring"
+    colour = (0.15, 0.65, 0.55, 1.0)  # RGBA in the scene: teal
     variables: tuple[Variable, ...] = ()
     stepper: str = "applied"
 

@@ -55,6 +55,7 @@ class Tendon(Unswitched):
     stiffness: float
     rest_length: float
     kind: str = "tendon"
+    colour = (0.85, 0.2, 0.45, 1.0)  # RGBA in the scene: crimson
     variables: tuple[Variable, ...] = (TENSION,)
     stepper: str = "unilateral"
 
