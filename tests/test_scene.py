@@ -22,6 +22,7 @@ from typer.testing import CliRunner
 from cto.cli import app
 from cto.errors import SpecError
 from cto.io import RunRecord, read_record, write_record
+from cto.io.recorded import recorded_model
 from cto.io.scene import (
     CONTACT_DIAMETER,
     ELLIPSE_DEPTH,
@@ -440,3 +441,21 @@ def test_cto_layout_prints_the_layout_json(tmp_path: Path, brick: RunRecord) -> 
         assert run.exit_code == 0 and json.loads(run.output) == expected
     bad = runner.invoke(app, ["layout", str(tmp_path / "missing.mcap")])
     assert bad.exit_code == 2 and "no such file" in bad.output
+
+
+def test_a_result_file_written_before_keeps_its_scene_when_written_again(tmp_path: Path) -> None:
+    """A shipped result file (written by an earlier cto) read back and written without the plan's
+    model: the scene comes from its stored problem through the loader, every surface and passive
+    element drawn."""
+    record = read_record(ROOT / "problems/guesses/runner_point.mcap")
+    model = recorded_model(record)
+    assert model.passive and model.surfaces
+    path = written(tmp_path, record, mesh_dir=ROOT / "robots")
+    [(_, _, environment)] = scene(path)["/scene/environment"]
+    assert [e.id for e in environment.entities] == [s.params.name for s in model.surfaces]
+    protobuf = pytest.importorskip("mcap_protobuf.decoder", reason="needs mcap-protobuf-support (the test extra)")
+    with path.open("rb") as f:
+        passive = [m for *_, m in make_reader(f, decoder_factories=[protobuf.DecoderFactory()]).iter_decoded_messages(
+            topics=["/scene/passive"])]
+    assert len(passive) == record.result.N + 1
+    assert [e.id for e in passive[0].entities] == [e.name for e in model.passive]
