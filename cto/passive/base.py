@@ -15,11 +15,12 @@ Some elements add complementarity pairs (:class:`cto.friction.Pair`), which then
 the relaxation and the exact ε = 0 stage like every contact pair; a ``bilateral`` one (a loop
 closure) adds equalities g(q_k) = 0 at the knots (:func:`cto.passive.symbolic.closure_rows`); a
 switched one (a clutch, :mod:`cto.passive.clutch`) adds at each knot between two intervals the
-products l(q_k) Δ_k = 0 of :class:`Switch` (:func:`cto.passive.symbolic.switch_rows`), and
+products l(q_k) Δ_k = 0 of a :class:`~cto.passive.element.Switch` (:func:`cto.passive.symbolic.switch_rows`), and
 names a mode per interval for the timeline.
 
-Every formula is written once against an :class:`At` (a configuration q (nq,), a velocity v
-(nv,), world positions and Jacobians of body points): :mod:`cto.passive.symbolic` gives one of
+Every formula is written once against an :class:`~cto.passive.element.At` (a configuration q
+(nq,), a velocity v (nv,), world positions and Jacobians of body points; what an element is, by
+concern, is :class:`cto.passive.element.Element`): :class:`cto.passive.symbolic_at.SymbolicAt` gives one of
 CasADi expressions for the transcription, :class:`NumericAt` one of pinocchio numbers for
 verify, the energy audit and the LCP replay, so the checks evaluate the planner's law from
 numbers (with pinocchio's Jacobians, not cto's CasADi kinematics).

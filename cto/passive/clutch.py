@@ -30,7 +30,7 @@ exact stage bounds the smaller side to 0. (42) is an equality whose product is r
 
     |l(q_k) (c_{k+1} − c_k)| / ℓ ≤ ε                (ℓ = 0.1, in m or rad)
 
-(rows whose bounds the solver sets to ±ε at each stage, :class:`cto.passive.base.Switch`); at
+(rows whose bounds the solver sets to ±ε at each stage, :class:`cto.passive.element.Switch`); at
 ε = 0 they are equalities, and the exact stage keeps l(q_k) = 0 where the fixed engagements
 change and drops the row where they do not (there it would be 0 = 0, a row of zeros for Ipopt).
 Both scales are measured (tests/test_clutch.py): with σ = 1 the engagement never leaves its

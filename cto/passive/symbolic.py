@@ -77,7 +77,7 @@ def interval_terms(problem: Model, q_eval: ca.SX, v_eval: ca.SX, syms: dict[str,
 def switch_rows(
     problem: Model, initial: StateSpec, q: ca.SX, blocks: dict[str, ca.SX], scale: dict[str, float]
 ) -> tuple[ca.SX, ca.SX]:
-    """The switch products of every element (:class:`cto.passive.base.Switch`, a clutch's
+    """The switch products of every element (:class:`cto.passive.element.Switch`, a clutch's
     l(q_k) (c_{k+1} − c_k) = 0) at knots 1..N−1 of q (nq, N+1) between the intervals whose
     variables are columns k−1 and k of ``blocks`` (by block name, (rows, N) each), and at knot 0
     for the elements with an initial state or a mirror predecessor (the wrap of a half gait,

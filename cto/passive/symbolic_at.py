@@ -19,7 +19,7 @@ from cto.symbolic import Kinematics
 
 
 class SymbolicAt:
-    """An :class:`cto.passive.base.At` of CasADi expressions q (nq,), v (nv,)."""
+    """An :class:`cto.passive.element.At` of CasADi expressions q (nq,), v (nv,)."""
 
     def __init__(self, robot: Robot, q: ca.SX, v: ca.SX) -> None:
         self.q, self.v, self.nv = q, v, robot.nv

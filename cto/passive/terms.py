@@ -70,7 +70,7 @@ def switch_energy(m: PinocchioModel, problem: Model, result: Result) -> np.ndarr
 
 
 def switch_residual(m: PinocchioModel, problem: Model, result: Result) -> float:
-    """max |l(q_k) Δ_k| over every element's switch products (:class:`cto.passive.base.Switch`)
+    """max |l(q_k) Δ_k| over every element's switch products (:class:`cto.passive.element.Switch`)
     at knots 0..N−1 (m or rad; 0 without any)."""
     products = [
         abs(float(s.deflection) * float(s.change))
@@ -168,7 +168,7 @@ def linearization(
 
 
 def lcp_rows(m: PinocchioModel, problem: Model, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The ``unilateral`` elements' rows at q (:meth:`cto.passive.base.Element.lcp_row`): a
+    """The ``unilateral`` elements' rows at q (:meth:`cto.passive.element.Unilateral.lcp_row`): a
     (n, nv), g (n,) m and k (n,) N/m."""
     nv = problem.robot.nv
     rows = [e.lcp_row(NumericAt(m, q, np.zeros(nv))) for e in problem.passive if e.stepper == "unilateral"]
@@ -181,7 +181,7 @@ def lcp_rows(m: PinocchioModel, problem: Model, q: np.ndarray) -> tuple[np.ndarr
 def closures(
     m: PinocchioModel, problem: Model, q: np.ndarray, linear_only: bool = False
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The ``bilateral`` elements' equalities at q (:meth:`cto.passive.base.Element.closure`):
+    """The ``bilateral`` elements' equalities at q (:meth:`cto.passive.element.Closing.closure`):
     G (n, nv) and g (n,) m, stacked (``linear_only``: of the ``linear`` elements alone)."""
     nv = problem.robot.nv
     bilateral = [e for e in problem.passive if e.stepper == "bilateral" and (e.linear or not linear_only)]

@@ -3,7 +3,7 @@
     q̇ = Φ(q) v,    M(q) v̇ = B u − c(q, v)        (c: Coriolis, centrifugal and gravity terms)
 
 v̇ comes from pinocchio's ABA with τ = B u (N or N m per joint) and the problem's gravity
-(m/s²), as :class:`cto.verify.PinocchioModel` sets it; the URDF's joint limits play no part.
+(m/s²), as :class:`cto.pinocchio_model.PinocchioModel` sets it; the URDF's joint limits play no part.
 Φ (:func:`coordinate_rate`) is the identity on one-DOF coordinates (a revolute angle or a
 prismatic length: q̇ = v); a free flyer's position moves with its frame's linear velocity
 turned into the parent frame, ṗ = R(quat) v_lin, and a quaternion as quaṫ = ½ quat ⊗ (ω, 0),

@@ -18,7 +18,7 @@ and e_j the edges of the problem's friction model (:mod:`cto.friction`: ±t with
 the planar one, the polyhedral cone's d edges otherwise), so p_d's rows are the planner's edge
 forces β_j times h. Substituting v⁺ gives one LCP in (p_n, p_d, p_l, p_t, γ), solved by
 Lemke's method. M comes from pinocchio's CRBA, c = RNEA(q, v, 0) (gravity and Coriolis),
-φ, n, J from :class:`cto.verify.PinocchioModel`.
+φ, n, J from :class:`cto.pinocchio_model.PinocchioModel`.
 
 Passive elements (:mod:`cto.passive`). A tendon is the compliant unilateral row above (L and ∇L
 at q, L⁺ ≈ L + h ∇L·v⁺, p_t = h T: the planner's pair 0 ≤ T − k (L⁺ − L₀) ⊥ T ≥ 0 divided by
