@@ -92,7 +92,7 @@ def transcribe(problem: Problem) -> Nlp:
     intervals = _intervals(problem, layout, blocks, force_scale)
     p = ca.SX.sym(problem.form.parameter)
     comp = _complementarity_form(problem, intervals, p)
-    switch, switch_change = passive.switch_rows(problem, blocks.q, blocks.passive, unit_scales(force_scale))
+    switch, switch_change = passive.switch_rows(problem, problem.initial, blocks.q, blocks.passive, unit_scales(force_scale))
     costs, constraints = _kinds(problem, _trajectory(problem, layout, blocks, intervals))
     rows = _rows(problem, blocks, intervals, comp, switch, constraints, costs)
     cost_terms = ca.vertcat(*[b.value for b in costs]) if costs else ca.SX(0, 1)
@@ -224,7 +224,7 @@ def _rows(
     rows.add(RowGroup.FORM, comp.g, comp.lbg, comp.ubg)
     rows.add(RowGroup.INITIAL_GAP, _gaps(problem)(blocks.q[:, 0]), 0.0, np.inf)
     rows.add(RowGroup.TIME_STEPS, blocks.grid.g, blocks.grid.lbg, blocks.grid.ubg)
-    rows.add(RowGroup.CLOSURE, *passive.closure_rows(problem, blocks.q, blocks.v))
+    rows.add(RowGroup.CLOSURE, *passive.closure_rows(problem, problem.initial, blocks.q, blocks.v))
     rows.add(RowGroup.SWITCH, switch, 0.0, 0.0)  # the solver sets these bounds at each stage
     rows.add(RowGroup.BOUNDARY, *_boundary_rows(problem, blocks.q))
     for i, ((kind, _), r) in enumerate(zip(problem.constraints, constraints, strict=True)):

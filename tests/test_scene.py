@@ -20,17 +20,19 @@ from mcap.reader import make_reader
 from typer.testing import CliRunner
 
 from cto.cli import app
+from cto.errors import SpecError
 from cto.io import RunRecord, read_record, write_record
+from cto.io.recorded import recorded_model
 from cto.io.scene import (
     CONTACT_DIAMETER,
     ELLIPSE_DEPTH,
-    MODE_COLORS,
     PLANE_MARGIN,
     PLANE_THICKNESS,
     force_scale,
 )
 from cto.layout import PLOT, RAW, STATES, THREE_D, layout
-from cto.modes import timeline
+from cto.friction import PLANAR
+from cto.modes import MODES, timeline
 from cto.result import Result, StageStats
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -49,6 +51,7 @@ MESH_URDF = """<robot name="tool">
       <material name="steel"/></visual>
   </link>
   <link name="arm">
+    <inertial><mass value="0.1"/><inertia ixx="1e-4" iyy="1e-4" izz="1e-4" ixy="0" ixz="0" iyz="0"/></inertial>
     <visual><geometry><mesh filename="meshes/missing.stl"/></geometry></visual>
   </link>
   <joint name="swing" type="revolute">
@@ -56,6 +59,11 @@ MESH_URDF = """<robot name="tool">
     <limit lower="-1" upper="1" effort="1" velocity="1"/>
   </joint>
 </robot>
+"""
+TOOL_PROBLEM = """name: tool
+robot: {urdf: tool.urdf}
+environment: {surfaces: [{name: ground, kind: plane}]}
+horizon: {steps: 5, time_step: {kind: fixed, h: 0.1}}
 """
 
 
@@ -84,7 +92,7 @@ def make_record(urdf: Path, problem: Path, joints: list[str], contacts: list[str
     )
     text = problem.read_text()
     return RunRecord(
-        result=result, timeline=timeline(result), problem_file=problem.name, problem_text=text,
+        result=result, timeline=timeline(result, PLANAR), problem_file=problem.name, problem_text=text,
         problem_sha256=hashlib.sha256(text.encode()).hexdigest(), urdf_name=urdf.name, urdf_text=urdf.read_text(),
         solver_options={}, iterations=[], versions={},
     )
@@ -110,7 +118,7 @@ def tool(tmp_path_factory: pytest.TempPathFactory) -> tuple[RunRecord, Path]:
     (folder / "meshes").mkdir()
     trimesh.creation.box(extents=[0.01, 0.02, 0.08]).export(folder / "meshes/bar.stl")
     (folder / "tool.urdf").write_text(MESH_URDF)
-    (folder / "tool.yaml").write_text("name: tool\n")
+    (folder / "tool.yaml").write_text(TOOL_PROBLEM)
     return make_record(folder / "tool.urdf", folder / "tool.yaml", ["swing"], []), folder
 
 
@@ -312,10 +320,24 @@ def test_terrain_blocks_are_boxes_cut_to_the_contacts(tmp_path: Path, brick: Run
     assert np.isclose(s0[1], points[:, 1].max() - points[:, 1].min() + 2 * PLANE_MARGIN)
 
 
-def test_a_problem_without_surfaces_has_an_empty_environment(tmp_path: Path, tool: tuple[RunRecord, Path]) -> None:
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("name: tool\n", "robot: missing key"),
+        ("name: [tool\n", "invalid YAML"),
+        (TOOL_PROBLEM.replace("kind: plane", "kind: plain"), "did you mean 'plane'"),
+    ],
+)
+def test_a_stored_problem_that_does_not_load_is_refused_not_drawn_empty(
+    tmp_path: Path, tool: tuple[RunRecord, Path], text: str, message: str
+) -> None:
+    """Without the plan's model the scene is drawn from the stored text through the loader: a text
+    it cannot load is an error naming the file, and nothing is written."""
     record, folder = tool
-    [(_, _, update)] = scene(written(tmp_path, record, mesh_dir=folder))["/scene/environment"]
-    assert list(update.entities) == []
+    with pytest.raises(SpecError, match=message) as refused:
+        written(tmp_path, dataclasses.replace(record, problem_text=text), mesh_dir=folder)
+    assert str(refused.value).startswith("tool.yaml")
+    assert not (tmp_path / "run.mcap").exists()
 
 
 # --- contacts ---------------------------------------------------------------------------------
@@ -334,7 +356,7 @@ def test_contacts_are_spheres_coloured_by_mode_with_force_arrows(tmp_path: Path,
             [sphere] = entity.spheres
             assert np.allclose(xyz(sphere.pose.position), r.contact_point[i, :, k])
             assert np.allclose(xyz(sphere.size), [CONTACT_DIAMETER] * 3)
-            assert np.allclose(rgba(sphere.color), MODE_COLORS[mode])
+            assert np.allclose(rgba(sphere.color), MODES[mode].scene)
             if k <= 1:  # no force at knot 0, and none in the first interval of this record
                 assert list(entity.arrows) == []
                 continue
@@ -419,3 +441,21 @@ def test_cto_layout_prints_the_layout_json(tmp_path: Path, brick: RunRecord) -> 
         assert run.exit_code == 0 and json.loads(run.output) == expected
     bad = runner.invoke(app, ["layout", str(tmp_path / "missing.mcap")])
     assert bad.exit_code == 2 and "no such file" in bad.output
+
+
+def test_a_result_file_written_before_keeps_its_scene_when_written_again(tmp_path: Path) -> None:
+    """A shipped result file (written by an earlier cto) read back and written without the plan's
+    model: the scene comes from its stored problem through the loader, every surface and passive
+    element drawn."""
+    record = read_record(ROOT / "problems/guesses/runner_point.mcap")
+    model = recorded_model(record)
+    assert model.passive and model.surfaces
+    path = written(tmp_path, record, mesh_dir=ROOT / "robots")
+    [(_, _, environment)] = scene(path)["/scene/environment"]
+    assert [e.id for e in environment.entities] == [s.params.name for s in model.surfaces]
+    protobuf = pytest.importorskip("mcap_protobuf.decoder", reason="needs mcap-protobuf-support (the test extra)")
+    with path.open("rb") as f:
+        passive = [m for *_, m in make_reader(f, decoder_factories=[protobuf.DecoderFactory()]).iter_decoded_messages(
+            topics=["/scene/passive"])]
+    assert len(passive) == record.result.N + 1
+    assert [e.id for e in passive[0].entities] == [e.name for e in model.passive]

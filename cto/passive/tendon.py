@@ -30,7 +30,8 @@ from typing import Any
 
 from cto.friction import Pair, Variable
 from cto.kinds import Context
-from cto.passive.base import PASSIVE, At, Forces, PassiveKind, PassiveParams, PointSpec, Unswitched, check_line, line
+from cto.passive.base import PASSIVE, PassiveKind, PassiveParams, Unswitched, check_line, line
+from cto.passive.element import At, Forces, PointSpec
 from cto.passive.spring import example as spring_example
 from cto.robot import Robot
 from cto.spec.parse import Where, check
@@ -54,6 +55,7 @@ class Tendon(Unswitched):
     stiffness: float
     rest_length: float
     kind: str = "tendon"
+    colour = (0.85, 0.2, 0.45, 1.0)  # RGBA in the scene: crimson
     variables: tuple[Variable, ...] = (TENSION,)
     stepper: str = "unilateral"
 
