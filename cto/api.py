@@ -27,6 +27,7 @@ from cto.paths import safe_name
 if TYPE_CHECKING:
     import numpy as np
 
+    from cto.model import Model
     from cto.modes import Timeline
     from cto.problem import Problem
     from cto.result import EnergyAudit, Result, Verdict
@@ -39,10 +40,13 @@ class Run:
     """A solved (or read) problem: the judged :class:`cto.result.Result`, its mode timeline and
     everything its result file holds (:class:`cto.io.RunRecord`). N steps, nc contacts.
 
-    ``mesh_dir``: where the URDF's relative mesh paths start, for the 3D scene of :meth:`save`
-    (None for a run read from a file: the scene's links are drawn without their meshes)."""
+    ``model``: the physics it was solved with, which the 3D scene of :meth:`save` draws (None for
+    a run read from a file: the scene is drawn from the record's own problem text and URDF);
+    ``mesh_dir``: where the URDF's relative mesh paths start (None for a run read from a file: the
+    links are drawn without their meshes)."""
 
     record: RunRecord
+    model: Model | None = None
     mesh_dir: Path | None = None
 
     @property
@@ -111,7 +115,7 @@ class Run:
         """Write the result file (MCAP, as ``cto solve`` does) to ``path``, atomically; returns it."""
         from cto.io import write_record  # the writer (the 3D scene) loads pinocchio and CasADi
 
-        write_record(Path(path), self.record, mesh_dir=self.mesh_dir)
+        write_record(Path(path), self.record, model=self.model, mesh_dir=self.mesh_dir)
         return Path(path)
 
     def to_npz(self, path: str | Path) -> Path:
@@ -169,7 +173,7 @@ def solve(problem: Problem | str | Path, *, on_event: OnEvent | None = None) -> 
     from cto.pipeline import plan
 
     planned = plan(problem, on_event)
-    return Run(planned.record(), mesh_dir=planned.problem.robot.urdf.parent)
+    return Run(planned.record(), model=planned.problem, mesh_dir=planned.problem.robot.urdf.parent)
 
 
 def read(path: str | Path) -> Run:

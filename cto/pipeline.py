@@ -86,7 +86,7 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         if STATUS_RANK[other.status] > STATUS_RANK[result.status]:
             result = other
     guess = nlp.layout.unpack(x0)
-    modes = timeline(result, passive=passive_modes(problem, result))
+    modes = timeline(result, problem.friction, passive=passive_modes(problem, result))
     base = _advancing_joint(problem)
     walks = base is not None and len(problem.contacts) > 1
     feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts]) if walks else {}

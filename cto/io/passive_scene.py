@@ -2,30 +2,26 @@
 FastRunner's springs and tendons as thin lines).
 
 One entity per element (id its name, in ``world``) at every knot: a line between its two
-anchors (:meth:`cto.passive.base.Element.anchors`): a joint spring's between the centres of mass
+anchors (:meth:`cto.passive.element.Drawing.anchors`): a joint spring's between the centres of mass
 of the two bodies its joint connects (the joint's origin where one is the world), a spring's, a
-tendon's or a loop closure's between its two points (a closed loop's line has length ~0). Colours
-by kind; an element with unilateral force variables (a tendon) is drawn grey while they are all
+tendon's or a loop closure's between its two points (a closed loop's line has length ~0), in the
+element's ``colour``; an element with unilateral force variables (a tendon) is drawn grey while they are all
 zero (≤ 1e-6 of their largest value) over the step ending at the knot (slack; knot 0 shows step
 1), and an element with a mode row (a clutch) while its mode is ``free`` over that step (its
 spring disconnected). Metadata: ``kind``, ``length`` (m, the distance between the anchors) and,
 for an element with a mode row, ``mode`` (engaged or free).
 
-The elements come from the record's problem text and URDF alone (entries that do not parse are
-left out: the scene must not fail on a text that is only a copy), the anchors from the link
-poses the scene already has.
+The elements are the model's (:attr:`cto.model.Model.passive`, the URDF's ``<mimic>`` couplings
+first), the anchors come from the link poses the scene already has.
 """
 
 from __future__ import annotations
 
-import tomllib
-from pathlib import Path
-from tempfile import TemporaryDirectory
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
-import yaml
 from foxglove import Context
 from foxglove.channels import SceneUpdateChannel
 from foxglove.messages import (
@@ -39,34 +35,20 @@ from foxglove.messages import (
     Timestamp,
 )
 
-from cto.errors import CtoError, SpecError
 from cto.io.record import RunRecord
-from cto.passive import PASSIVE, Element, PointSpec
-from cto.passive.base import block_name, entry_name, values_of
-from cto.passive.mimic import urdf_elements
-from cto.robot import Robot
-from cto.spec.load import SUFFIXES
-from cto.spec.parse import Raw, Where, parse, parse_dataclass
-from cto.spec.yaml12 import load_yaml
+from cto.passive.base import block_name, values_of
+from cto.passive.element import Element, PointSpec
 
 PASSIVE_TOPIC = "/scene/passive"
 LINE_THICKNESS = 0.008  # m
 SLACK = 1e-6  # a force variable at most this fraction of its largest value is slack (the solver's zero is ~1e-11)
-KIND_COLORS = {
-    "joint_spring": (0.15, 0.65, 0.55, 1.0),
-    "spring": (0.15, 0.65, 0.55, 1.0),
-    "tendon": (0.85, 0.2, 0.45, 1.0),
-    "loop_closure": (0.95, 0.85, 0.1, 1.0),
-    "mimic": (0.95, 0.85, 0.1, 1.0),  # a constraint, like a loop closure
-    "clutch": (0.55, 0.34, 0.29, 1.0),  # the timeline's 'engaged' (cto.plot.MODE_COLORS)
-}
 _SLACK_COLOR = (0.6, 0.6, 0.6, 1.0)
-_OTHER_COLOR = (0.3, 0.3, 0.3, 1.0)
 
 
-def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.SE3]], times: list[int]) -> list[Any]:
-    """Every ``/scene/passive`` message (none for a problem without passive elements)."""
-    elements = elements_of(record)
+def passive_messages(
+    ctx: Context, record: RunRecord, elements: Sequence[Element], poses: dict[str, list[pin.SE3]], times: list[int]
+) -> list[Any]:
+    """Every ``/scene/passive`` message of ``elements`` (none without elements)."""
     if not elements:
         return []
     channel = SceneUpdateChannel(PASSIVE_TOPIC, context=ctx)
@@ -82,7 +64,7 @@ def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.
             slack = bool(forces) and all(np.all(f[:, max(k - 1, 0)] <= SLACK * np.max(f, initial=0.0)) for f in forces)
             held = all(block_name(e, var) in extras for var in e.variables)
             mode = e.mode(values_of(e, extras, max(k - 1, 0))) if held else None
-            rgba = _SLACK_COLOR if slack or mode == "free" else KIND_COLORS.get(e.kind, _OTHER_COLOR)
+            rgba = _SLACK_COLOR if slack or mode == "free" else e.colour
             line = LinePrimitive(type=LinePrimitiveLineType.LineStrip, thickness=LINE_THICKNESS, scale_invariant=False,
                                  points=[_point(a), _point(b)], color=Color(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3]))
             entities.append(SceneEntity(
@@ -93,32 +75,6 @@ def passive_messages(ctx: Context, record: RunRecord, poses: dict[str, list[pin.
             ))
         out.append((ns, channel, SceneUpdate(entities=entities)))
     return out
-
-
-def elements_of(record: RunRecord) -> list[Element]:
-    """The passive elements of the record's problem, on its URDF (its ``<mimic>`` couplings
-    first); [] where the text has none or they do not parse."""
-    syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
-    try:
-        data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
-        raws = parse(tuple[Raw, ...], data.get("passive", []), Where(record.problem_file).key("passive"))
-    except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, AttributeError, TypeError):
-        return []
-    if not raws and "<mimic" not in record.urdf_text:
-        return []
-    with TemporaryDirectory() as tmp:
-        urdf = Path(tmp) / Path(record.urdf_name).name
-        urdf.write_text(record.urdf_text, encoding="utf-8")
-        robot = Robot(urdf, record.result.floating_base)
-    elements: list[Element] = list(urdf_elements(robot))
-    for i, raw in enumerate(raws):
-        try:
-            kind = PASSIVE.get(raw.kind)
-            params = parse_dataclass(kind.params, raw.params, raw.where)
-            elements += kind.build(params, robot, entry_name(params, raw.kind, i))
-        except (KeyError, CtoError):
-            continue
-    return elements
 
 
 class _Posed:
