@@ -306,9 +306,10 @@ def plot(
     """
     from cto.io import read_record
     from cto.paths import check_output_dir
-    from cto.plot import plot_record
 
     try:
+        from cto.plot import plot_record
+
         folder = check_output_dir(output or result_file.parent / f"{result_file.stem}_plots", [result_file])
         record = read_record(result_file)
         written = plot_record(record, folder)
@@ -761,6 +762,11 @@ def replay(
             raise _fail(e, debug) from None
         err.print("stopped")
     raise typer.Exit(EXIT_SOLVED if checked.consistent else EXIT_NOT_SOLVED)
+
+
+from cto.examples import app as examples_app  # the `cto examples` group, a module of its own
+
+app.add_typer(examples_app, name="examples")
 
 
 def main() -> None:  # pragma: no cover - console entry point

@@ -22,5 +22,12 @@ class RobotError(CtoError):
     """A robot model cannot be loaded or does not fit the problem."""
 
 
+class MissingExtra(CtoError):
+    """An optional dependency is not installed: names the extra that brings it."""
+
+    def __init__(self, what: str, extra: str, module: str | None) -> None:
+        super().__init__(f"{what} needs {module}, which is not installed: pip install 'cto[{extra}]'")
+
+
 class ResultFileError(CtoError):
     """A result file (MCAP) is missing, unreadable or not written by cto."""

@@ -16,7 +16,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from types import TracebackType
 from typing import Any, Self
 
-from cto.errors import CtoError
+from cto.errors import CtoError, MissingExtra
 
 Job = Any
 JobResult = Any
@@ -73,7 +73,10 @@ class DaskCluster(Executor):
     """
 
     def __init__(self, address: str, timeout: float = 10.0) -> None:
-        from distributed import Client  # imported only when a cluster is asked for
+        try:
+            from distributed import Client  # imported only when a cluster is asked for
+        except ModuleNotFoundError as e:
+            raise MissingExtra("a Dask cluster (--scheduler)", "dask", e.name) from None
 
         try:
             self._client = Client(address, timeout=timeout)

@@ -283,8 +283,6 @@ def _surfaces(raws: tuple, robot: Robot, where: Where) -> dict[str, tuple[Surfac
 
 def _limits(spec: Any, robot: Robot, ctx: Context, where: Where) -> tuple[JointLimit, ...]:
     js = spec.joint_limits
-    if js.source not in ("urdf", "off"):
-        raise where.key("source").error(f"expected one of 'urdf', 'off', got {js.source!r}")
     check_joints(js.override, robot.joint_names, where.key("override"))
     if js.source == "off":
         if js.override or js.joints:

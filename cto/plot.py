@@ -16,16 +16,20 @@ from pathlib import Path
 from typing import TypeVar
 
 import numpy as np
-from matplotlib.axes import Axes
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
-from matplotlib.patches import Patch
 
-from cto.errors import CtoError
+from cto.errors import CtoError, MissingExtra
 from cto.io import RunRecord
 from cto.modes import CONTACT_MODES, LIMIT_MODES, PASSIVE_MODES, Timeline
 from cto.paths import atomic
 from cto.result import Result, along_tangent
+
+try:
+    from matplotlib.axes import Axes
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+except ModuleNotFoundError as e:
+    raise MissingExtra("cto plot", "plots", e.name) from None
 
 DPI = 120
 WIDTH = 10.0  # in

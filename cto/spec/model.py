@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from cto.spec.parse import Raw, Where, check
 
@@ -112,7 +112,7 @@ class JointLimitsSpec:
     URDF, ``override`` replaces them per joint, ``source: off`` enforces none.
     """
 
-    source: str = "urdf"
+    source: Literal["urdf", "off"] = "urdf"
     joints: tuple[str, ...] | None = None
     override: dict[str, tuple[float, float]] = field(default_factory=dict)
 

@@ -124,7 +124,7 @@ unknown_guess_kind.yaml: 'error: unknown_guess_kind.yaml: initial_guess.kind: un
 unknown_horizon_key.yaml: 'error: unknown_horizon_key.yaml: horizon.step: unknown key (did you mean ''steps''? allowed: steps, time_step)'
 unknown_initial_joint.yaml: 'error: unknown_initial_joint.yaml: initial.q.y: ''y'' is not a joint (known: x, z, theta)'
 unknown_integrator.yaml: 'error: unknown_integrator.yaml: dynamics.integrator: unknown integrator ''euler'' (known: backward_euler, midpoint)'
-unknown_limits_source.yaml: 'error: unknown_limits_source.yaml: joint_limits.source: expected one of ''urdf'', ''off'', got ''srdf'''
+unknown_limits_source.yaml: 'error: unknown_limits_source.yaml: joint_limits.source: expected one of ''urdf'', ''off'', got ''srdf'' (did you mean ''urdf''?)'
 unknown_link.yaml: 'error: unknown_link.yaml: contacts[0].link: ''brik'' is not a link of brick (did you mean ''brick''? links: world, base_x, base_z, brick)'
 unknown_surface.yaml: 'error: unknown_surface.yaml: contacts[0].surface: unknown surface ''grund'' (did you mean ''ground''? known: ground)'
 unknown_surface_kind.yaml: 'error: unknown_surface_kind.yaml: environment.surfaces[0].kind: unknown surface kind ''plain'' (did you mean ''plane''? known: boxes, ellipse, plane, terrain)'
