@@ -2,8 +2,8 @@
 
 A rule matches the failure's facts (the stage that produced the plan, what Ipopt said of it,
 the schedule, the actuators at their limits) and gives short next steps; every matching rule
-speaks, in the table's order. The README's "Troubleshooting" section is rendered from the same
-table (:func:`troubleshooting_markdown`; a test keeps the two equal). Nothing prints here.
+speaks, in the table's order. ``docs/troubleshooting.md`` lists the rules rendered from the
+same table (:func:`troubleshooting_markdown`; a test keeps the two equal). Nothing prints here.
 """
 
 from __future__ import annotations
@@ -63,14 +63,14 @@ class Failure:
 @dataclass(frozen=True)
 class Rule:
     """When ``applies`` to the failure, say ``advice`` (templates over :meth:`Failure.fields`).
-    ``symptom`` names the case in the README."""
+    ``symptom`` names the case in docs/troubleshooting.md."""
 
     symptom: str
     applies: Callable[[Failure], bool]
     advice: tuple[str, ...]
 
 
-# the README renders every placeholder with these (a solve renders the failure's own values)
+# docs/troubleshooting.md renders every placeholder with these (a solve renders the failure's own values)
 EXAMPLE_FIELDS = {
     "schedule": "[1.0e-2, 1.0e-3, 1.0e-4, 0.0]",
     "smaller": "[1.0e-2, 1.0e-3, 1.0e-5, 0.0]",
@@ -165,7 +165,7 @@ def stage_line(result: Result) -> str:
 
 
 def troubleshooting_markdown() -> str:
-    """The README's list of rules (its "Troubleshooting" section keeps exactly these lines)."""
+    """The list of rules that docs/troubleshooting.md keeps, line for line."""
     lines = []
     for rule in RULES:
         advice = "; ".join(line.format(**EXAMPLE_FIELDS) for line in rule.advice)

@@ -53,7 +53,7 @@ NAMED: dict[tuple[type, str], Registry[Any]] = {
 @dataclass(frozen=True)
 class Key:
     """One key of a problem file: its ``path`` (``contacts[].friction``, ``initial.q.<name>``),
-    what it takes, its default (None: required) and bounds, and the doc of its section."""
+    what it takes, its default (None: required; '': none, a value under a name) and bounds."""
 
     path: str
     type: str
@@ -83,7 +83,12 @@ def keys(cls: type = model.ProblemSpec, prefix: str = "") -> Iterator[Key]:
         if kinds and get_origin(tp) is tuple:
             what = f"a list of mappings with `kind`: {', '.join(kinds.names())}"
         yield Key(path, what, _default(f), _bounds(f.metadata), allowed)
-        if kinds is None:
+        if kinds is not None:
+            entry = f"{path}[]" if get_origin(tp) is tuple else path
+            yield Key(f"{entry}.kind", "a string", None, "", tuple(kinds.names()))
+        else:
+            if get_origin(tp) in (dict, Mapping):  # a value under any name
+                yield Key(f"{path}.<name>", describe(get_args(tp)[1]), "", _bounds(f.metadata))
             for inner, suffix in _mappings(tp):
                 yield from keys(inner, f"{path}{suffix}.")
 
@@ -129,7 +134,7 @@ def _bounds(meta: Mapping[str, Any]) -> str:
 
 
 def _cell(k: Key) -> list[str]:
-    default = "required" if k.default is None else f"`{k.default}`"
+    default = "required" if k.default is None else f"`{k.default}`" if k.default else "—"
     allowed = ", ".join(f"`{a}`" for a in k.allowed)
     return [f"`{k.path}`", k.type.replace("|", "\\|"), default, k.bounds, allowed]
 
@@ -157,14 +162,16 @@ def reference_markdown() -> str:
         "## Sections",
         "",
     ]
-    for cls in _sections(model.ProblemSpec, set()):
+    for cls in sections():
         doc = _doc(cls)
         if doc:
             lines += [f"**{cls.__name__}** — {doc}", ""]
     return "\n".join(lines).rstrip() + "\n"
 
 
-def _sections(cls: type, seen: set[type]) -> Iterator[type]:
+def sections(cls: type = model.ProblemSpec, seen: set[type] | None = None) -> Iterator[type]:
+    """``cls`` and every dataclass of a mapping inside it, once each (a kind's parameters not)."""
+    seen = set() if seen is None else seen
     if cls in seen:
         return
     seen.add(cls)
@@ -173,7 +180,7 @@ def _sections(cls: type, seen: set[type]) -> Iterator[type]:
     for f in dataclasses.fields(cls):
         if f.init and (cls, f.name) not in KINDS:
             for inner, _ in _mappings(hints[f.name]):
-                yield from _sections(inner, seen)
+                yield from sections(inner, seen)
 
 
 def _doc(cls: type) -> str:

@@ -8,12 +8,12 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, brick_data
+from conftest import brick_data
 from typer.testing import CliRunner
 
 import cto.solve
 from cto.cli import app
-from cto.diagnosis import RULES, Failure, failure, next_steps, troubleshooting_markdown, worst_rows
+from cto.diagnosis import Failure, failure, next_steps, worst_rows
 from cto.io import read_record
 from cto.problem import load
 from cto.report import plan_line
@@ -143,12 +143,6 @@ def test_restoration_failed_suggests_a_guess_from_a_coarser_solve() -> None:
 def test_a_schedule_that_stops_short_of_zero_is_told_to_end_at_zero() -> None:
     steps = next_steps(_failure(status="inaccurate", ipopt="Solve_Succeeded", parameter=1e-3, schedule=(1e-2, 1e-3), first_failed=0, first_ipopt=""))
     assert steps == ["a relaxed plan is not exact: end the schedule with 0, complementarity: {schedule: [1.0e-02, 1.0e-03, 0.0]}"]
-
-
-def test_the_readme_troubleshooting_section_is_the_rules_table() -> None:
-    readme = (ROOT / "README.md").read_text()
-    assert troubleshooting_markdown() in readme
-    assert len(troubleshooting_markdown().splitlines()) == len(RULES)
 
 
 def test_a_result_without_a_plan_stage_reads_as_the_last_stage(tmp_path: Path, write_problem: Callable) -> None:

@@ -19,6 +19,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 import suite  # bench/suite.py
 import test_times  # bench/test_times.py
+import wheel_check  # tools/wheel_check.py
 
 from cto import reference
 
@@ -59,6 +60,7 @@ PAGES: dict[Path, Callable[[], str]] = {
     DOCS / "problem.schema.json": reference.schema_json,
     DOCS / "baseline.md": baseline_markdown,
     DOCS / "suite.md": lambda: suite.render(_json(suite.RESULTS)),  # type: ignore[arg-type]
+    DOCS / "install.md": lambda: wheel_check.render(_json(wheel_check.RESULTS)),  # type: ignore[arg-type]
     DOCS / "testing.md": lambda: test_times.render(_json(test_times.RESULTS)),  # type: ignore[arg-type]
 }
 
