@@ -26,7 +26,8 @@ class MissingExtra(CtoError):
     """An optional dependency is not installed: names the extra that brings it."""
 
     def __init__(self, what: str, extra: str, module: str | None) -> None:
-        super().__init__(f"{what} needs {module}, which is not installed: pip install 'cto[{extra}]'")
+        package = (module or extra).split(".")[0]
+        super().__init__(f"{what} needs {package}, which is not installed: pip install 'cto[{extra}]'")
 
 
 class ResultFileError(CtoError):
