@@ -45,3 +45,8 @@ nav:
       - Test times: testing.md
   - Python API: api.md
   - Development: development.md
+validation:  # with strict: a page left out of the nav, a broken link or anchor fails the build
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn

@@ -64,7 +64,7 @@ class Backend:
         return Solver(nlp, {**problem.ipopt, **self.ipopt, **(extra or {})})
 
 
-FATROP_MAX_ITER = 500  # per stage: fatrop crawls on these NLPs (README), 3000 would take minutes
+FATROP_MAX_ITER = 500  # per stage: fatrop crawls on these NLPs (docs/benchmarks.md), 3000 would take minutes
 
 
 def fatrop_solver(nlp: Nlp, problem: Problem) -> Solver:
@@ -101,7 +101,7 @@ BACKENDS = {
         Backend("qamd", {"mumps_pivot_order": 6}),
         Backend("spral", {"linear_solver": "spral"}),
         Backend("lifted", build=lifted_ipopt_solver),  # Ipopt on fatrop's form of the NLP
-        Backend("fatrop", build=fatrop_solver, isolated=True),  # it can hang (README)
+        Backend("fatrop", build=fatrop_solver, isolated=True),  # it can hang (docs/benchmarks.md)
     )
 }
 

@@ -3,7 +3,7 @@
     python bench/bench.py                     # every problem in problems/
     python bench/bench.py problems/brick.yaml --repeat 5
 
-Prints a Markdown table (the README keeps its output). Times are wall-clock medians over
+Prints a Markdown table (docs/benchmarks.md keeps its output). Times are wall-clock medians over
 ``--repeat`` runs; iterations are those of the last run (they do not vary between runs).
 """
 

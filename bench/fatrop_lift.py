@@ -18,7 +18,7 @@ states carried over the whole horizon. What cannot be lifted so is an objective 
 Hessian couples stages (the cost of transport divides the work of every interval by the
 stride): :class:`NotStaged` says which.
 
-Measured (``bench/backends.py``, README): Ipopt on the lifted NLP finds the same optima, and
+Measured (``bench/backends.py``, docs/benchmarks.md): Ipopt on the lifted NLP finds the same optima, and
 fatrop solves the contact-free double pendulum as Ipopt does (28 iterations, the same optimum),
 but on every contact problem fatrop regularises its Hessian in nearly every iteration (the
 complementarity pairs are degenerate), crawls, and does not converge; cto does not use it, and

@@ -11,7 +11,7 @@ Linux). ``--max-iter`` caps Ipopt's iterations per stage (default 20: the peak c
 symbolic derivatives and the two Ipopt instances, before the first iteration; a full solve of
 the brick at N = 200 peaks 8 % higher), so the long cases end in minutes. Prints a Markdown
 table of the estimate (variables, Jacobian and Hessian non-zeros, memory) and the measured
-peaks; the README's size-guard paragraph quotes it.
+peaks; docs/commands.md's size-guard paragraph quotes it.
 """
 
 from __future__ import annotations

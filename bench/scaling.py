@@ -16,7 +16,7 @@ knot N. Each case is the problem file with those values overridden at their key 
 ``--refine [STEPS ...]`` solves each case with ``solver.refine: {steps: STEPS}`` (default: the
 case's smallest N), for every N larger than the last of them.
 
-Prints a Markdown table (the README keeps its output). Iterations are Ipopt's, per stage (they
+Prints a Markdown table (docs/benchmarks.md keeps its output). Iterations are Ipopt's, per stage (they
 do not vary between runs), summed over the levels of a refined solve. Wall times are the
 minimum over ``--repeat`` runs (this machine is shared: the minimum is the least disturbed):
 "set-up s" builds the derivatives and the Ipopt instances, "solve s" runs the schedule; a

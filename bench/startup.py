@@ -4,7 +4,7 @@
     python bench/startup.py --repeat 15
 
 Each command runs in a fresh interpreter (``python -m cto.cli ...``, from the repository root);
-its wall time includes the interpreter's start. Prints two Markdown tables (the README keeps
+its wall time includes the interpreter's start. Prints two Markdown tables (docs/benchmarks.md keeps
 their output): the minimum and median over ``--repeat`` runs of each command (the machine is
 shared: the minimum is the least disturbed run), then the brick's solve cut into phases, each
 the minimum over the runs, measured in a fresh interpreter that does what ``cto solve`` does step

@@ -39,7 +39,7 @@ world surface, or a link against a surface it carries, is the problem's own scen
   there (a foot's collision sphere may differ a little from the contact's point and radius).
   The contact's own point is judged by the residuals at the knots (φ ≥ 0); between knots its
   chord may cut a terrain corner by a few millimetres (runner_step_up: 5.65 mm between knots
-  50 and 51), which this check does not judge (README: which results replay cleanly);
+  50 and 51), which this check does not judge (docs/concepts.md: which results replay cleanly);
 * what the problem lets through: ``environment.bodies.ignore`` (a link, or a link and a surface).
 """
 

@@ -67,7 +67,7 @@ def params_of(registry: Registry[Any], name: str) -> type:
     return registry.get(name).params
 
 
-def keys(cls: type = model.ProblemSpec, prefix: str = "") -> Iterator[Key]:
+def accepted_keys(cls: type = model.ProblemSpec, prefix: str = "") -> Iterator[Key]:
     """Every key ``cls`` accepts, depth first, with the keys of the mappings inside it (a
     kind's parameters are in :func:`kinds_markdown`, not here)."""
     hints = typing.get_type_hints(cls)
@@ -90,7 +90,7 @@ def keys(cls: type = model.ProblemSpec, prefix: str = "") -> Iterator[Key]:
             if get_origin(tp) in (dict, Mapping):  # a value under any name
                 yield Key(f"{path}.<name>", describe(get_args(tp)[1]), "", _bounds(f.metadata))
             for inner, suffix in _mappings(tp):
-                yield from keys(inner, f"{path}{suffix}.")
+                yield from accepted_keys(inner, f"{path}{suffix}.")
 
 
 def _mappings(tp: Any) -> Iterator[tuple[type, str]]:
@@ -143,7 +143,7 @@ HEADER = ["| key | type | default | bounds | allowed values |", "|---|---|---|--
 
 
 def _table(cls: type, prefix: str = "") -> list[str]:
-    return HEADER + [f"| {' | '.join(_cell(k))} |" for k in keys(cls, prefix)]
+    return HEADER + [f"| {' | '.join(_cell(k))} |" for k in accepted_keys(cls, prefix)]
 
 
 def reference_markdown() -> str:
@@ -216,7 +216,7 @@ def kinds_markdown() -> str:
 
 def _path_of(cls: type, name: str) -> str:
     """The key path of field ``name`` of ``cls`` in a problem file."""
-    for k in keys():
+    for k in accepted_keys():
         if k.path.rsplit(".", 1)[-1] == name and _owner(k.path) is cls:
             return k.path
     raise KeyError(f"{cls.__name__}.{name} is not reached from ProblemSpec")

@@ -24,7 +24,7 @@ starts from the level before with Ipopt's warm-start options and the refinement 
 (default: a small ε, then the exact stage). A level that does not converge is not used: the
 next one starts from its own guess with the whole schedule, as a plain solve would.
 
-Measured (``bench/scaling.py``, README "Scaling in N"): the brick on 80 and 160 steps from its
+Measured (``bench/scaling.py``, docs/benchmarks.md "Scaling in N"): the brick on 80 and 160 steps from its
 20-step optimum takes 193 and 240 iterations in all against 1011 and 2173 plain, the fine grid's
 share one short relaxed stage and 10-12 exact iterations; at 320 steps the warm relaxed stage
 (246) and a failing exact stage still cost 950. Refinement pays where the coarse optimum is

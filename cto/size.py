@@ -42,7 +42,7 @@ force closure of gripper_lift), high where the dense blocks are sparse (the grip
 separate trees).
 
 **Memory**, the peak resident memory of ``cto solve``, a measured model (bench/memory.py; the
-README quotes its table): the symbolic Jacobian and Hessian and the two Ipopt instances grow
+docs/commands.md quotes its table): the symbolic Jacobian and Hessian and the two Ipopt instances grow
 with the non-zeros, the linear solver's factors are a small part, and the base is what a tiny
 problem takes. Fitted on six shipped problems at N from 20 to 4000:
 

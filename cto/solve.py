@@ -53,7 +53,7 @@ SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
 # and the brick up to N = 160; a wrong one (read off a relaxed optimum that spreads a stick-slide
 # switch over several intervals: the brick at N >= 80, the step-up and gap walkers) has no
 # multipliers and ran the whole max_iter = 3000 before the relaxed fallback, which starts from the
-# same point whatever the attempt did (bench/scaling.py, README "Scaling in N").
+# same point whatever the attempt did (bench/scaling.py, docs/benchmarks.md "Scaling in N").
 ACTIVE_SET_MAX_ITER = 500
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from conftest import PROBLEMS, ROOT
 
-sys.path.insert(0, str(ROOT / "bench"))  # the lift is a bench tool: cto does not use fatrop (README)
+sys.path.insert(0, str(ROOT / "bench"))  # the lift is a bench tool: cto does not use fatrop (docs/benchmarks.md)
 from fatrop_lift import LiftedSolver, NotStaged, fatrop_options, lift
 
 from cto.problem import load

@@ -245,7 +245,7 @@ def test_the_summary_is_also_parquet_when_pyarrow_is_installed(tmp_path: Path) -
 
 @pytest.mark.slow
 def test_a_walker_started_from_its_neighbours_gait_needs_far_fewer_iterations(tmp_path: Path) -> None:
-    """The 0.33 m-stride walker, solved cold and started from the solved 0.30 m one (README, "Batch
+    """The 0.33 m-stride walker, solved cold and started from the solved 0.30 m one (docs/benchmarks.md, "Batch
     warm starts": 953 against 153 iterations on this machine): a neighbour's gait must save at
     least half, and both plans must be physical."""
     shipped = yaml.safe_load((ROOT / "sweeps" / "walker_stride.yaml").read_text())

@@ -79,7 +79,7 @@ def test_result_file_state_matches_the_result(tmp_path: Path) -> None:
 def test_every_command_has_help() -> None:
     """-h and --help: the command's usage line, the first line of its docstring and every option."""
     group = typer.main.get_command(app)
-    assert sorted(group.commands) == ["batch", "check", "inspect", "layout", "plot", "regress", "replay", "solve"]
+    assert sorted(group.commands) == ["batch", "check", "examples", "inspect", "layout", "plot", "regress", "replay", "solve"]
     for name, command in group.commands.items():
         for flag in ("-h", "--help"):
             r = runner.invoke(app, [name, flag], prog_name="cto", env={"COLUMNS": "200"})

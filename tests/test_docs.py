@@ -20,7 +20,7 @@ from cto.spec.load import read_data
 from cto.spec.parse import Where, parse_dataclass
 
 sys.path.insert(0, str(ROOT / "tools"))
-import docs  # noqa: E402  (tools/docs.py)
+import docs  # tools/docs.py
 
 SUITE = ROOT / "bench" / "suite"
 FILES = sorted([*PROBLEMS.glob("*.yaml"), *PROBLEMS.glob("*.toml"), *SUITE.glob("*.yaml"), ROOT / "tests" / "data" / "brick.toml"])
@@ -53,7 +53,7 @@ def _sections() -> list[tuple[type, str]]:
 
 @pytest.mark.parametrize("cls", [c for c, _ in _sections()], ids=lambda c: c.__name__)
 def test_the_reference_lists_exactly_the_keys_the_parser_accepts(cls: type) -> None:
-    assert {k.path for k in reference.keys(cls) if "." not in k.path} == _allowed(cls)
+    assert {k.path for k in reference.accepted_keys(cls) if "." not in k.path} == _allowed(cls)
 
 
 def _paths(data: Any, prefix: str = "") -> list[str]:
@@ -74,10 +74,10 @@ def _paths(data: Any, prefix: str = "") -> list[str]:
 
 
 def _known() -> set[str]:
-    known = {k.path for k in reference.keys()}
+    known = {k.path for k in reference.accepted_keys()}
     for registry in reference.KINDS.values():
         for name in registry.names():
-            known |= {f"kind:{name}.{k.path}" for k in reference.keys(reference.params_of(registry, name))}
+            known |= {f"kind:{name}.{k.path}" for k in reference.accepted_keys(reference.params_of(registry, name))}
     return known
 
 

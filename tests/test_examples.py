@@ -66,7 +66,8 @@ def test_a_wrong_copy_is_one_line_and_exit_2(args: list[str], message: str, tmp_
 
 
 def test_cto_plot_without_matplotlib_names_the_extra(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
-    monkeypatch.setitem(sys.modules, "matplotlib", None)  # an import of it fails as if not installed
+    for name in [m for m in sys.modules if m.split(".")[0] == "matplotlib"] + ["matplotlib"]:
+        monkeypatch.setitem(sys.modules, name, None)  # an import of it fails as if not installed
     monkeypatch.delitem(sys.modules, "cto.plot", raising=False)
     got = runner.invoke(app, ["plot", str(tmp_path / "x.mcap")])
     assert got.exit_code == 2
@@ -76,6 +77,7 @@ def test_cto_plot_without_matplotlib_names_the_extra(monkeypatch: pytest.MonkeyP
 def test_a_dask_cluster_without_dask_names_the_extra(monkeypatch: pytest.MonkeyPatch) -> None:
     from cto.executors import DaskCluster
 
-    monkeypatch.setitem(sys.modules, "distributed", None)
+    for name in [m for m in sys.modules if m.split(".")[0] == "distributed"] + ["distributed"]:
+        monkeypatch.setitem(sys.modules, name, None)
     with pytest.raises(MissingExtra, match=r"pip install 'cto\[dask\]'"):
         DaskCluster("tcp://127.0.0.1:1")

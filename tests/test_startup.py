@@ -1,6 +1,6 @@
 """Start-up cost: what `import cto.cli`, `cto --help` and `cto solve` load, each in a fresh
 interpreter. Module checks, not wall-clock thresholds: a heavy import that comes back is a
-regression whatever the machine's speed (the measured times are in the README's bench table)."""
+regression whatever the machine's speed (the measured times are in docs/benchmarks.md)."""
 
 from __future__ import annotations
 

@@ -51,7 +51,7 @@ kinetic and potential energy rise by 0.41 J while the actuators do 0.19 J: the l
 and the ball touch at both ends of the step, yet 8 N push them apart while the contact normal
 turns within the step (the tip approaches at 1.3 m/s along the start's normal and separates at
 1.9 m/s along the end's), so the finger spins up from 0.8 to 21 rad/s and the ball from 2.2 to
-17 rad/s: the end-of-step contact condition's loophole of the README's walker section. The
+17 rad/s: the end-of-step contact condition's loophole of docs/examples/walker.md. The
 simulator's velocity-level contact at the start gives no such push. Flagged copies: the brick
 with u + 2 N on three sliding intervals (10 % of its 20 N bound) velocity ratio 1.8, the finger
 with + 0.1 N m on the distal joint over three free-flight intervals 1.4 (on the proximal joint
