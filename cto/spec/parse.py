@@ -99,7 +99,10 @@ def describe(tp: Any) -> str:
     if origin is tuple:
         args = get_args(tp)
         if len(args) == 2 and args[1] is Ellipsis:
-            return f"a list of {describe(args[0]).removeprefix('a ').removeprefix('an ')}s"
+            item = describe(args[0])
+            if " or " in item:
+                return f"a list, each {item}"
+            return f"a list of {item.removeprefix('a ').removeprefix('an ')}s"
         return f"a list of {len(args)} items"
     if origin in (dict, Mapping):
         return "a mapping"
