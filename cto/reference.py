@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 import types
 import typing
 from collections.abc import Iterator, Mapping
@@ -162,25 +163,26 @@ def reference_markdown() -> str:
         "## Sections",
         "",
     ]
-    for cls in sections():
+    for cls, path in sections():
         doc = _doc(cls)
         if doc:
-            lines += [f"**{cls.__name__}** — {doc}", ""]
+            lines += [f"**`{path or 'the file'}`** — {doc}", ""]
     return "\n".join(lines).rstrip() + "\n"
 
 
-def sections(cls: type = model.ProblemSpec, seen: set[type] | None = None) -> Iterator[type]:
-    """``cls`` and every dataclass of a mapping inside it, once each (a kind's parameters not)."""
+def sections(cls: type = model.ProblemSpec, path: str = "", seen: set[type] | None = None) -> Iterator[tuple[type, str]]:
+    """``cls`` and every dataclass of a mapping inside it, once each (a kind's parameters not),
+    with the key path where it first appears."""
     seen = set() if seen is None else seen
     if cls in seen:
         return
     seen.add(cls)
-    yield cls
+    yield cls, path
     hints = typing.get_type_hints(cls)
     for f in dataclasses.fields(cls):
         if f.init and (cls, f.name) not in KINDS:
-            for inner, _ in _mappings(hints[f.name]):
-                yield from sections(inner, seen)
+            for inner, suffix in _mappings(hints[f.name]):
+                yield from sections(inner, f"{path}.{f.name}{suffix}".lstrip("."), seen)
 
 
 def _doc(cls: type) -> str:
@@ -188,7 +190,7 @@ def _doc(cls: type) -> str:
     doc = cls.__dict__.get("__doc__") or ""
     if doc.startswith(f"{cls.__name__}("):
         return ""
-    return " ".join(doc.split())
+    return re.sub(r":\w+:`~?([^`]+)`", r"`\1`", " ".join(doc.split()))  # Sphinx roles as code
 
 
 def kinds_markdown() -> str:

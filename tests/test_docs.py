@@ -44,14 +44,13 @@ def _allowed(cls: type) -> set[str]:
     return set(re.search(r"allowed: (.*)\)$", e.value.message).group(1).split(", "))
 
 
-def _sections() -> list[tuple[type, str]]:
-    """Every mapping of a problem file: (dataclass, its path prefix in the reference), kinds too."""
-    out = [(cls, "") for cls in reference.sections()]
-    out += [(reference.params_of(r, n), f"{r.what}:{n}") for r in reference.KINDS.values() for n in r.names()]
-    return out
+def _mappings() -> list[type]:
+    """The dataclass of every mapping of a problem file, each kind's parameters too."""
+    kinds = [reference.params_of(r, n) for r in reference.KINDS.values() for n in r.names()]
+    return [c for c, _ in reference.sections()] + kinds
 
 
-@pytest.mark.parametrize("cls", [c for c, _ in _sections()], ids=lambda c: c.__name__)
+@pytest.mark.parametrize("cls", _mappings(), ids=lambda c: c.__name__)
 def test_the_reference_lists_exactly_the_keys_the_parser_accepts(cls: type) -> None:
     assert {k.path for k in reference.accepted_keys(cls) if "." not in k.path} == _allowed(cls)
 
