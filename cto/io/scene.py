@@ -1,8 +1,10 @@
 """The 3D scene of a result file: link poses, robot geometry, surfaces, contacts and the URDF.
 
-Everything is derived from the record: link poses from its URDF text and ``result.q``
-(pinocchio forward kinematics), the surfaces from its problem text, so a record read back and
-written again gives the same scene. The fixed frame is ``world``; knot k is logged at
+Everything is derived from the record and the physics it was solved with (a
+:class:`cto.model.Model`: the plan's own, or :func:`cto.io.recorded.recorded_model` of a record
+read back, which fails loudly on a problem text it cannot load): link poses from the model's
+robot and ``result.q`` (pinocchio forward kinematics), the surfaces and passive elements from the
+model, so a record read back and written again gives the same scene. The fixed frame is ``world``; knot k is logged at
 ``log_time = round(t[k] * 1e9)`` ns and every message timestamp equals its log time.
 
 | topic | schema (encoding) | content | published |
@@ -10,7 +12,7 @@ written again gives the same scene. The fixed frame is ``world``; knot k is logg
 | `/tf` | `foxglove.FrameTransforms` (protobuf) | world → every link (parent `world`, child the link; a link named `world` is the fixed frame itself) | every knot |
 | `/scene/robot` | `foxglove.SceneUpdate` (protobuf) | one entity per link with visuals, id and frame the link, `frame_locked`: URDF boxes, cylinders, spheres; meshes embedded as GLB | once, t = 0 |
 | `/scene/environment` | `foxglove.SceneUpdate` (protobuf) | one entity per surface, id its name, in the frame of its link (or `world`): plane → thin box whose top face is the plane, covering every contact point plus 0.5 m; terrain → a box per block (steps, gaps), cut in x to the contact points plus 0.5 m; ellipse → elliptic cylinder along y with a spoke along its x axis (to see it turn); boxes → a box per solid box | once, t = 0 |
-| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
+| `/scene/contacts` | `foxglove.SceneUpdate` (protobuf) | one entity per contact, id its name, in `world`: a sphere at the contact point coloured by mode (`cto.modes.MODES`: open grey, stick green, slide+ and slide orange, slide- purple); a red arrow along the force on the link (interval ending at knot k; none at k = 0), length = force × `m_per_N`; while sliding, a thin arrow in the mode's colour along the slip velocity (the link's tangential velocity relative to the surface), `SLIP_ARROW` m long; metadata `mode` and `m_per_N` | every knot |
 | `/scene/passive` | `foxglove.SceneUpdate` (protobuf) | one entity per passive element (spring, tendon, damper), id its name, in `world`: a line between its anchors, grey while a tendon is slack (:mod:`cto.io.passive_scene`); none without elements | every knot |
 | `/robot_description` | `std_msgs/String` (json) | `{"data": <URDF text>}` | once, t = 0 |
 
@@ -28,15 +30,12 @@ are imported only to load a mesh.
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from tempfile import TemporaryDirectory
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
-import yaml
 from foxglove import Channel, Context
 from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
 from foxglove.messages import (
@@ -57,19 +56,18 @@ from foxglove.messages import (
     Vector3,
 )
 
-from cto.contacts import GEOMETRIES, SurfaceParams
+from cto.contacts import SurfaceParams
 from cto.contacts.boxes import BoxesParams
 from cto.contacts.ellipse import EllipseParams
 from cto.contacts.plane import PlaneParams
 from cto.contacts.terrain import TerrainParams
-from cto.errors import SpecError
 from cto.io.passive_scene import passive_messages
 from cto.io.record import RunRecord
 from cto.io.urdf_visuals import Geometry, UrdfVisuals, load_mesh, parse_urdf
+from cto.model import Model
+from cto.modes import MODES
+from cto.result import Result
 from cto.robot import Robot
-from cto.spec import Raw, Where, parse, parse_dataclass
-from cto.spec.load import SUFFIXES
-from cto.spec.yaml12 import load_yaml
 
 WORLD = "world"
 TF_TOPIC = "/tf"
@@ -78,13 +76,6 @@ ENVIRONMENT_TOPIC = "/scene/environment"
 CONTACTS_TOPIC = "/scene/contacts"
 ROBOT_DESCRIPTION_TOPIC = "/robot_description"
 
-MODE_COLORS = {
-    "open": (0.6, 0.6, 0.6, 1.0),
-    "stick": (0.2, 0.75, 0.3, 1.0),
-    "slide+": (1.0, 0.55, 0.1, 1.0),
-    "slide-": (0.7, 0.3, 0.9, 1.0),
-    "slide": (1.0, 0.55, 0.1, 1.0),
-}
 TYPICAL_ARROW = 0.1  # m, the median force's arrow is at most this long
 CONTACT_DIAMETER = 0.02  # m
 PLANE_MARGIN = 0.5  # m beyond the contact points
@@ -101,9 +92,9 @@ Logged = tuple[int, Any, Any]  # (log_time ns, channel, message)
 Poses = dict[str, list[pin.SE3]]  # link → world pose at every knot
 
 
-def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None) -> list[Logged]:
-    """Every message of the scene topics, unsorted."""
-    poses = link_poses(record)
+def scene_messages(ctx: Context, record: RunRecord, model: Model, mesh_dir: Path | None = None) -> list[Logged]:
+    """Every message of the scene topics, unsorted; ``model``: the physics ``record`` was solved with."""
+    poses = link_poses(model.robot, record.result)
     times = [round(float(t) * 1e9) for t in record.result.t]
     urdf = parse_urdf(record.urdf_text)
     description = Channel(
@@ -116,21 +107,16 @@ def scene_messages(ctx: Context, record: RunRecord, mesh_dir: Path | None = None
         *_tf_messages(ctx, poses, times),
         (0, SceneUpdateChannel(ROBOT_TOPIC, context=ctx), SceneUpdate(entities=list(_robot_entities(urdf, mesh_dir)))),
         (0, SceneUpdateChannel(ENVIRONMENT_TOPIC, context=ctx),
-         SceneUpdate(entities=[e for s in surfaces(record) if (e := _surface_entity(s, record, poses))])),
+         SceneUpdate(entities=[e for s in model.surfaces if (e := _surface_entity(s.params, record, poses))])),
         *_contact_messages(ctx, record, times),
-        *passive_messages(ctx, record, poses, times),
+        *passive_messages(ctx, record, model.passive, poses, times),
         (0, description, {"data": record.urdf_text}),
     ]
 
 
-def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
-    """World pose of every link at every knot, from the record's URDF and q (matched by joint name).
+def link_poses(robot: Robot, result: Result, q: np.ndarray | None = None) -> Poses:
+    """World pose of every link of ``robot`` at every knot of ``result`` (q matched by joint name).
     ``q``: other configurations (rows as ``result.q``, any number of columns) to pose instead."""
-    with TemporaryDirectory() as tmp:
-        path = Path(tmp) / Path(record.urdf_name).name
-        path.write_text(record.urdf_text, encoding="utf-8")
-        robot = Robot(path, record.result.floating_base)
-    result = record.result
     q = result.q if q is None else q
     rows = [result.joint(name) for name in robot.coordinate_names]
     data = robot.model.createData()
@@ -141,18 +127,6 @@ def link_poses(record: RunRecord, q: np.ndarray | None = None) -> Poses:
         for name, frame in frames.items():
             poses[name].append(data.oMf[frame].copy())
     return poses
-
-
-def surfaces(record: RunRecord) -> list[SurfaceParams]:
-    """The surfaces of the record's problem text; none when the text has no valid
-    ``environment.surfaces`` (the text is a copy for the reader, the scene must not fail on it)."""
-    syntax = SUFFIXES.get(Path(record.problem_file).suffix.lower(), "yaml")
-    try:
-        data = load_yaml(record.problem_text) if syntax == "yaml" else tomllib.loads(record.problem_text)
-        raws = parse(tuple[Raw, ...], data["environment"]["surfaces"], Where(record.problem_file))
-        return [parse_dataclass(GEOMETRIES.get(raw.kind).params, raw.params, raw.where) for raw in raws]
-    except (yaml.YAMLError, tomllib.TOMLDecodeError, SpecError, KeyError, TypeError):
-        return []
 
 
 def force_scale(force_world: np.ndarray) -> float:
@@ -363,13 +337,15 @@ def _contact_messages(ctx: Context, record: RunRecord, times: list[int]) -> list
         for i, name in enumerate(r.contact_names):
             steps = record.timeline.contacts[name]
             mode = steps[max(k - 1, 0)]  # knot k shows step k's mode, knot 0 step 1's
+            colour = MODES[mode].scene
+            assert colour is not None, f"{mode!r} is not a contact mode"
             point = r.contact_point[i, :, k]
-            sphere = SpherePrimitive(pose=_pose(np.eye(3), point), size=diameter, color=_color(MODE_COLORS[mode]))
+            sphere = SpherePrimitive(pose=_pose(np.eye(3), point), size=diameter, color=_color(colour))
             force = r.force_world[i, :, k - 1] if k > 0 else np.zeros(3)
             arrows = _arrow(point, force, scale)
             if mode.startswith("slide") and r.slip_velocity.size:
                 slip = r.slip_velocity[i, :, max(k, 1)]  # the step whose mode is shown
-                arrows += _arrow(point, slip, SLIP_ARROW / np.linalg.norm(slip), MODE_COLORS[mode], thin=True)
+                arrows += _arrow(point, slip, SLIP_ARROW / np.linalg.norm(slip), colour, thin=True)
             entities.append(SceneEntity(
                 timestamp=_timestamp(ns), frame_id=WORLD, id=name, spheres=[sphere],
                 arrows=arrows,

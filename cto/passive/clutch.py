@@ -30,7 +30,7 @@ exact stage bounds the smaller side to 0. (42) is an equality whose product is r
 
     |l(q_k) (c_{k+1} − c_k)| / ℓ ≤ ε                (ℓ = 0.1, in m or rad)
 
-(rows whose bounds the solver sets to ±ε at each stage, :class:`cto.passive.base.Switch`); at
+(rows whose bounds the solver sets to ±ε at each stage, :class:`cto.passive.element.Switch`); at
 ε = 0 they are equalities, and the exact stage keeps l(q_k) = 0 where the fixed engagements
 change and drops the row where they do not (there it would be 0 = 0, a row of zeros for Ipopt).
 Both scales are measured (tests/test_clutch.py): with σ = 1 the engagement never leaves its
@@ -54,18 +54,8 @@ from typing import Any, ClassVar, Literal
 
 from cto.friction import Pair, Variable
 from cto.kinds import Context
-from cto.passive.base import (
-    PASSIVE,
-    At,
-    Forces,
-    PassiveKind,
-    PassiveParams,
-    PointSpec,
-    Switch,
-    check_line,
-    check_one_dof_joint,
-    line,
-)
+from cto.passive.base import PASSIVE, PassiveKind, PassiveParams, check_line, check_one_dof_joint, line
+from cto.passive.element import At, Forces, PointSpec, Switch
 from cto.passive.joint_spring import JointSpring, joint_spring
 from cto.passive.spring import Spring
 from cto.robot import Robot
@@ -95,6 +85,7 @@ class Clutch:
     spring: JointSpring | Spring
     engaged_before: float | None
     kind: str = "clutch"
+    colour = (0.55, 0.34, 0.29, 1.0)  # RGBA in the scene: the timeline's 'engaged' (cto.modes.MODES)
     variables: tuple[Variable, ...] = (ENGAGEMENT,)
     stepper: str = "applied"
     switched: ClassVar[bool] = True

@@ -19,17 +19,8 @@ from typing import Any
 
 from cto.friction import Pair, Variable
 from cto.kinds import Context
-from cto.passive.base import (
-    PASSIVE,
-    At,
-    Forces,
-    PassiveKind,
-    PassiveParams,
-    PointSpec,
-    Unswitched,
-    body_anchors,
-    check_one_dof_joint,
-)
+from cto.passive.base import PASSIVE, PassiveKind, PassiveParams, Unswitched, body_anchors, check_one_dof_joint
+from cto.passive.element import At, Forces, PointSpec
 from cto.robot import Robot
 from cto.spec.parse import Where, check
 
@@ -55,6 +46,7 @@ class JointSpring(Unswitched):
     damping: float
     ends: tuple[PointSpec, PointSpec]
     kind: str = "joint_spring"
+    colour = (0.15, 0.65, 0.55, 1.0)  # RGBA in the scene: teal
     variables: tuple[Variable, ...] = ()
     stepper: str = "applied"
 

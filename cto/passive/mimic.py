@@ -37,18 +37,8 @@ import numpy as np
 from cto.arraymath import is_symbolic
 from cto.friction import Variable
 from cto.kinds import Context
-from cto.passive.base import (
-    PASSIVE,
-    At,
-    Bilateral,
-    Element,
-    Forces,
-    PassiveKind,
-    PassiveParams,
-    PointSpec,
-    body_anchors,
-    check_one_dof_joint,
-)
+from cto.passive.base import PASSIVE, Bilateral, PassiveKind, PassiveParams, body_anchors, check_one_dof_joint
+from cto.passive.element import At, Element, Forces, PointSpec
 from cto.robot import Robot
 from cto.spec.parse import Where
 
@@ -79,6 +69,7 @@ class Mimic(Bilateral):
     leader_v: int
     ends: tuple[PointSpec, PointSpec]
     kind: str = "mimic"
+    colour = (0.95, 0.85, 0.1, 1.0)  # RGBA in the scene: yellow, a constraint like a loop closure
     linear: bool = True  # g is affine in q: G is constant
     variables: tuple[Variable, ...] = field(default=(Variable("force", 1, float("-inf"), float("inf"), True),))
 
