@@ -13,7 +13,7 @@ from rich.console import Console
 from rich.live import Live
 from rich.text import Text
 
-from cto.errors import CtoError
+from cto.errors import EXIT_BAD_INPUT, EXIT_NOT_SOLVED, EXIT_SOLVED, CtoError
 
 if TYPE_CHECKING:
     from rich.table import Table
@@ -31,7 +31,6 @@ app = typer.Typer(
 out = Console(highlight=False)
 err = Console(stderr=True, highlight=False)
 
-EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
 Debug = Annotated[bool, typer.Option("--debug", help="Show the full traceback of an error.")]
 MaxMemory = Annotated[
     float | None,
@@ -126,12 +125,19 @@ class _Progress:
     def __call__(self, event: Event) -> None:
         # CasADi and pinocchio: not for `cto --help`
         from cto.report import problem_summary
-        from cto.solver import Building, Built, Iteration, StageFinished, StageStarted
+        from cto.solver import Building, Built, Iteration, StageFinished, StageStarted, StartDone
 
         if isinstance(event, Building):
             self.console.print(f"building the NLP of {event.problem} …")
         elif isinstance(event, Built):
             out.print(problem_summary(event.problem, event.nlp))
+        elif isinstance(event, StartDone):
+            s = event.start
+            mark = "[green]✓[/]" if s.status == "solved" else "[red]✗[/]"
+            self.console.print(
+                f"{mark} start {s.index + 1} of {event.total}: {s.status}, objective {s.objective:.6g}, "
+                f"{s.iterations} iterations, {s.wall_time:.2f} s"
+            )
         elif isinstance(event, StageStarted):
             self.stages = event.stages
             self.last = None

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+# the exit codes of every command: solved (or consistent), not solved (or a step flagged), bad input
+EXIT_SOLVED, EXIT_NOT_SOLVED, EXIT_BAD_INPUT = 0, 1, 2
+
 
 class CtoError(Exception):
     """Base of every error cto raises on purpose."""

@@ -15,7 +15,7 @@ from typing import Annotated, Any
 
 import typer
 
-from cto.errors import CtoError
+from cto.errors import EXIT_BAD_INPUT, CtoError
 
 SHIPPED = Path(__file__).parent / "shipped"
 PROBLEMS = SHIPPED / "problems"
@@ -101,8 +101,6 @@ def _copy(
 ) -> None:
     """Copy example problems and the files they need into DEST (DEST/problems, DEST/robots);
     nothing already there is overwritten."""
-    from cto.cli import EXIT_BAD_INPUT
-
     *chosen, dest = args
     if every == bool(chosen):
         typer.echo("error: give NAME ... DEST or --all DEST", err=True)

@@ -57,12 +57,24 @@ class LocalPool(Executor):
                 yield i, fn(job)
             return
         futures = {self._pool.submit(fn, job): i for i, job in enumerate(jobs)}
-        for future in as_completed(futures):
-            yield futures[future], future.result()
+        try:
+            for future in as_completed(futures):
+                yield futures[future], future.result()
+        except BaseException:  # Ctrl-C or a failed job: the running jobs stop with it
+            self._terminate()
+            raise
 
     def close(self) -> None:
         if self._pool is not None:
             self._pool.shutdown(cancel_futures=True)
+
+    def _terminate(self) -> None:
+        """Kill the workers now (``shutdown`` would wait for their running jobs). The pool's
+        process table is private; Python 3.14's ``terminate_workers`` does the same."""
+        assert self._pool is not None
+        for process in list(getattr(self._pool, "_processes", {}).values()):
+            process.terminate()
+        self._pool.shutdown(wait=True, cancel_futures=True)
 
 
 class DaskCluster(Executor):

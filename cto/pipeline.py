@@ -6,6 +6,8 @@ This is the library's front door (the CLI, the benchmarks and the regression run
 from __future__ import annotations
 
 import json
+import os
+import time
 from dataclasses import dataclass, replace
 from importlib.metadata import version
 from pathlib import Path
@@ -19,14 +21,16 @@ from cto.constraints.stride import StrideParams
 from cto.energy import audit
 from cto.gait import feet_of, gait
 from cto.io import RunRecord
+from cto.executors import Executor, LocalPool
 from cto.modes import Timeline, timeline
-from cto.nlp import Nlp
+from cto.multistart import best, perturbed
+from cto.nlp import Nlp, time_step_columns
 from cto.passive.terms import modes as passive_modes
 from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
-from cto.result import Result, StageStats, WorstRow
-from cto.solver import ADAPTATION, Building, Built, OnEvent, Solver, extract
+from cto.result import STATUS_RANK, Result, StageStats, Start, WorstRow
+from cto.solver import ADAPTATION, Building, Built, OnEvent, Solver, StartDone, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, WORST_ROWS, verify_rows
 
@@ -61,15 +65,51 @@ def versions() -> dict[str, str]:
     return {"cto": version("cto"), "casadi": ca.__version__, "pinocchio": pin.__version__, "numpy": np.__version__}
 
 
-def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
-    """Solve a problem file (or a compiled problem) and check the physics of the answer."""
+def plan(path: str | Path | Problem, on_event: OnEvent | None = None, executor: Executor | None = None) -> Plan:
+    """Solve a problem file (or a compiled problem) and check the physics of the answer.
+
+    With ``solver.multistart: K`` (K > 1) the K starts of :mod:`cto.multistart` are solved on
+    ``executor`` (default: local processes, one per core up to K) and the best plan is kept."""
     problem = path if isinstance(path, Problem) else load(path)
     if on_event is not None:
         on_event(Building(problem.name))
     nlp = transcribe(problem)
     if on_event is not None:
         on_event(Built(problem, nlp))
-    x0 = nlp.x0
+    if problem.multistart > 1:
+        solved = _multistart(problem, on_event, executor)
+    else:
+        nlp, solved = _solved(problem, nlp, nlp.x0, on_event)
+    result = solved.result
+    guess = nlp.layout.unpack(solved.x0)
+    modes = timeline(result, problem.friction, passive=passive_modes(problem, result))
+    base = _advancing_joint(problem)
+    walks = base is not None and len(problem.contacts) > 1
+    feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts]) if walks else {}
+    result = replace(
+        result,
+        com=problem.robot.centre_of_mass(result.q),
+        guess_com=problem.robot.centre_of_mass(guess["q"]),
+        guess_t=np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(solved.x0)).ravel())]),
+        gait=gait(result, modes, feet, base) if walks else None,
+    )
+    return Plan(problem, nlp, result, modes, solved.log, solved.options)
+
+
+@dataclass
+class _Solved:
+    """One start solved: its judged plan, Ipopt's log and options, and the guess it started from
+    (picklable: a worker's answer)."""
+
+    result: Result
+    log: list[dict[str, float]]
+    options: dict[str, object]
+    x0: np.ndarray
+
+
+def _solved(problem: Problem, nlp: Nlp, x0: np.ndarray, on_event: OnEvent | None) -> tuple[Nlp, _Solved]:
+    """Solve from ``x0`` along the problem's schedule (or its mesh refinement) and judge the plan;
+    the NLP of the plan (the finest level's of a refinement) with it."""
     if problem.refine is None:
         solver = Solver(nlp, problem.ipopt, on_event, ADAPTATION if problem.adapt else None)
         x, stages, log = solver.solve(problem.schedule, x0, warm=problem.warm_start)
@@ -85,23 +125,42 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None) -> Plan:
         other = _checked(problem, nlp, other_x, stages, index)
         if STATUS_RANK[other.status] > STATUS_RANK[result.status]:
             result = other
-    guess = nlp.layout.unpack(x0)
-    modes = timeline(result, problem.friction, passive=passive_modes(problem, result))
-    base = _advancing_joint(problem)
-    walks = base is not None and len(problem.contacts) > 1
-    feet = feet_of(problem.robot, [(c.spec.name, c.spec.link) for c in problem.contacts]) if walks else {}
-    result = replace(
-        result,
-        com=problem.robot.centre_of_mass(result.q),
-        guess_com=problem.robot.centre_of_mass(guess["q"]),
-        guess_t=np.concatenate([[0.0], np.cumsum(np.array(nlp.time_steps(x0)).ravel())]),
-        gait=gait(result, modes, feet, base) if walks else None,
-    )
-    return Plan(problem, nlp, result, modes, log, solver.options)
+    return nlp, _Solved(result, log, solver.options, x0)
 
 
-# better first: a plan that physics accepts, then one that only the verdict refutes, then the rest
-STATUS_RANK = {"solved": 3, "solved_unphysical": 2, "inaccurate": 1, "not_converged": 0}
+@dataclass(frozen=True)
+class _StartJob:
+    problem: Problem
+    index: int
+
+
+def _solve_start(job: _StartJob) -> tuple[Start, _Solved]:
+    """One start of a multistart solve, in a worker: the NLP built there, the guess perturbed."""
+    started = time.perf_counter()
+    nlp = transcribe(job.problem)
+    x0 = perturbed(nlp.layout, job.problem.robot, nlp.x0, nlp.lbx, nlp.ubx, time_step_columns(nlp.time_steps), job.index)
+    _, solved = _solved(job.problem, nlp, x0, None)
+    r = solved.result
+    return Start(job.index, r.status, float(r.objective), r.iterations, time.perf_counter() - started), solved
+
+
+def _multistart(problem: Problem, on_event: OnEvent | None, executor: Executor | None) -> _Solved:
+    """The K starts of ``solver.multistart`` solved on ``executor``; the best plan, with every start's outcome."""
+    jobs = [_StartJob(problem, k) for k in range(problem.multistart)]
+    outcomes: list[tuple[Start, _Solved] | None] = [None] * len(jobs)
+    pool = executor if executor is not None else LocalPool(min(len(jobs), os.cpu_count() or 1))
+    try:
+        for i, outcome in pool.run(_solve_start, jobs):
+            outcomes[i] = outcome
+            if on_event is not None:
+                on_event(StartDone(outcome[0], len(jobs)))
+    finally:
+        if executor is None:
+            pool.close()
+    done = [o for o in outcomes if o is not None]
+    starts = tuple(start for start, _ in done)
+    start, chosen = done[best(starts)]
+    return replace(chosen, result=replace(chosen.result, starts=starts, chosen_start=start.index))
 
 
 def _exact_iterates(nlp: Nlp, stages: list[StageStats], iterates: list[np.ndarray]) -> list[tuple[int, np.ndarray]]:

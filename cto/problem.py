@@ -62,6 +62,7 @@ class Problem(Model):
     refine: Refinement | None = None
     adapt: bool = True  # complementarity.adapt: failed stages are answered (cto.solver.Adaptation)
     warm_start: bool = False  # the guess is near a solution: the first stage starts warm (cto/solver.py)
+    multistart: int = 1  # solver.multistart: starts solved, the best plan kept (cto/multistart.py)
 
 
 def load(path: str | Path) -> Problem:
@@ -99,6 +100,8 @@ def compile_problem(pf: ProblemFile) -> Problem:
         guess = parse_kind(GUESSES, spec.initial_guess, ctx)
     check_ipopt_options(spec.solver.ipopt, root.key("solver").key("ipopt"))
     refine = _refinement(spec.solver.refine, spec.horizon.steps, form, schedule, root.key("solver").key("refine"))
+    if spec.solver.multistart > 1 and spec.solver.refine is not None:
+        raise root.key("solver").key("multistart").error("cannot be combined with solver.refine (a refined solve builds its own guesses); drop one of them")
 
     return Problem(
         **{f.name: getattr(model, f.name) for f in fields(Model) if f.name != "wrap"},
@@ -116,6 +119,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         refine=refine,
         adapt=spec.complementarity.adapt,
         warm_start=spec.solver.warm_start,
+        multistart=spec.solver.multistart,
     )
 
 

@@ -56,6 +56,12 @@ def problem_summary(problem: Problem, nlp: Nlp) -> Table:
     return fit(t)
 
 
+def starts_line(result: Result) -> str:
+    """``3 starts (solver.multistart): this plan from start 2; 1 solved 25.08, 2 solved 25.08, ...``"""
+    each = ", ".join(f"{s.index + 1} {s.status} {s.objective:.6g}" for s in result.starts)
+    return f"{len(result.starts)} starts (solver.multistart): this plan from start {result.chosen_start + 1}; {each}"
+
+
 def result_summary(result: Result) -> Group:
     head = Table(title=f"result {result.problem}", show_header=False, title_justify="left")
     head.add_row("status", Text(result.status, style=STATUS_STYLE.get(result.status, "bold")))
@@ -66,6 +72,8 @@ def result_summary(result: Result) -> Group:
         head.add_row(f"  {name}", f"{value:.6g}")
     head.add_row("duration", f"{result.t[-1]:.4g} s over {result.N} steps")
     head.add_row("iterations", f"{result.iterations} Ipopt iterations")
+    if result.starts:
+        head.add_row("starts", Text(starts_line(result)))
     for i, line in enumerate(result.adaptations):
         head.add_row("adapted" if i == 0 else "", Text(line))
     head.add_row("time", f"build {result.build_time:.3f} s, solve {result.solve_time:.3f} s")

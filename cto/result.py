@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+# better first: a plan that physics accepts, then one that only the verdict refutes, then the rest
+STATUS_RANK = {"solved": 3, "solved_unphysical": 2, "inaccurate": 1, "not_converged": 0}
 RESIDUAL_TOLERANCE = 1e-6  # a result is *solved* only if every residual of :class:`Residuals` is within it
 
 
@@ -147,6 +149,19 @@ class StageStats:
 
 
 @dataclass(frozen=True)
+class Start:
+    """How one start of a multistart solve (``solver.multistart``) ended: ``index`` (0 the
+    problem's own guess), its plan's status, objective, Ipopt iterations over all its stages and
+    wall seconds."""
+
+    index: int
+    status: str
+    objective: float
+    iterations: int
+    wall_time: float
+
+
+@dataclass(frozen=True)
 class Residuals:
     """Physics residuals computed by :mod:`cto.verify`, independently of the solver.
 
@@ -251,6 +266,9 @@ class Result:
     com: np.ndarray = field(default_factory=lambda: np.zeros((3, 0)))  # (3, N+1) m, the centre of mass
     guess_com: np.ndarray = field(default_factory=lambda: np.zeros((3, 0)))  # (3, N+1) m, that of the initial guess
     guess_t: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (N+1,) s, the initial guess's knot times
+    # the starts of a multistart solve, in start order (empty: one start); this plan is that of ``chosen_start``
+    starts: tuple[Start, ...] = ()
+    chosen_start: int = 0
 
     def __post_init__(self) -> None:
         # the one normalisation of a frozen instance: defaults that depend on other fields
@@ -317,6 +335,7 @@ class Result:
             "gait": self.gait.as_dict() if self.gait is not None else {},
             "worst_rows": [r.as_dict() for r in self.worst_rows],
             "saturated": list(self.saturated),
+            "starts": [asdict(s) for s in self.starts],
             "costs": dict(self.costs),
             "nlp_size": dict(self.nlp_size),
         }
@@ -341,6 +360,7 @@ class Result:
         values["gait"] = GaitSummary(**values["gait"]) if values.get("gait") else None
         values["worst_rows"] = tuple(WorstRow(**r) for r in values.get("worst_rows", []))
         values["saturated"] = tuple(values.get("saturated", []))
+        values["starts"] = tuple(Start(**s) for s in values.get("starts", []))
         _upgrade(values)
         return cls(**values)
 

@@ -17,7 +17,7 @@ import numpy as np
 from cto.nlp import Nlp
 from cto.passive.terms import extras as passive_extras
 from cto.problem import Problem
-from cto.result import Result, StageStats
+from cto.result import Result, StageStats, Start
 
 # Measured on the brick and the walker (see DESIGN.md): MUMPS without permuting scaling is
 # ~3x cheaper per iteration; a tight bound_relax_factor keeps complementarity exact under
@@ -151,6 +151,14 @@ class Built:
 
 
 @dataclass(frozen=True)
+class StartDone:
+    """One start of a multistart solve (``solver.multistart``) has ended, of ``total``."""
+
+    start: Start
+    total: int
+
+
+@dataclass(frozen=True)
 class SolverReady:
     """The derivatives (gradient, Jacobian, Hessian of the Lagrangian) and both Ipopt instances
     are built: the end of the set-up."""
@@ -171,7 +179,7 @@ class RunTimed:
     callback: float
 
 
-Event = Building | Built | SolverReady | StageStarted | Iteration | RunTimed | StageFinished
+Event = Building | Built | StartDone | SolverReady | StageStarted | Iteration | RunTimed | StageFinished
 
 
 @dataclass(frozen=True)

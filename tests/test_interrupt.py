@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 import yaml
-from conftest import PROBLEMS, ROBOTS
+from conftest import PROBLEMS, ROBOTS, ROOT
 
 from cto.interrupt import EXIT_INTERRUPTED, interrupted_path
 from cto.io import read_record
@@ -86,3 +86,38 @@ def test_keep_best_writes_the_last_iterate_beside_the_output(tmp_path: Path) -> 
     assert result.status == "interrupted"
     assert result.stages[0].success and not result.stages[-1].success
     assert result.stages[-1].iterations == 0  # the last stage was stopped before it began
+
+
+def _children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid`` (Linux /proc)."""
+    out = []
+    for status in Path("/proc").glob("[0-9]*/status"):
+        try:
+            fields = dict(line.split(":\t", 1) for line in status.read_text().splitlines() if ":\t" in line)
+        except OSError:  # the process ended while we looked
+            continue
+        if int(fields.get("PPid", "0")) == pid:
+            out.append(int(status.parent.name))
+    return out
+
+
+def test_ctrl_c_to_a_multistart_solve_stops_its_worker_processes(tmp_path: Path) -> None:
+    """SIGINT to `cto solve` alone (as a supervisor sends it, not the terminal's process group)
+    while its starts run in worker processes: exit 130 and no worker left solving."""
+    data = yaml.safe_load((ROOT / "bench" / "suite" / "hopper_hop.yaml").read_text())
+    data["robot"]["urdf"] = str(ROOT / "bench" / "suite" / "robots" / "hopper.urdf")
+    data["solver"] = {"multistart": 3}  # two workers on two cores: starts 2 and 3 run after start 1
+    problem = tmp_path / "hopper.yaml"
+    problem.write_text(yaml.safe_dump(data))
+    proc = _start([sys.executable, "-m", "cto.cli", "solve", str(problem), "-o", "out.mcap"], tmp_path)
+    _wait_for(proc, "start 1 of 3")
+    workers = [p for p in _children(proc.pid) if "spawn_main" in Path(f"/proc/{p}/cmdline").read_text(errors="replace")]
+    assert workers  # the pool's processes, still solving
+    proc.send_signal(signal.SIGINT)
+    _, stderr = proc.communicate(timeout=120)  # a worker left running holds stderr open: this times out
+    assert proc.returncode == EXIT_INTERRUPTED, stderr
+    deadline = time.monotonic() + 30.0  # a killed process leaves /proc once reaped (by init here)
+    while any(Path(f"/proc/{p}").exists() and "spawn_main" in Path(f"/proc/{p}/cmdline").read_text(errors="replace") for p in workers):
+        assert time.monotonic() < deadline, "a worker process outlived the interrupted solve"
+        time.sleep(0.1)
+    assert not (tmp_path / "out.mcap").exists()

@@ -17,6 +17,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
 
+import phases  # bench/phases.py
 import suite  # bench/suite.py
 import test_times  # bench/test_times.py
 import wheel_check  # tools/wheel_check.py
@@ -61,6 +62,7 @@ PAGES: dict[Path, Callable[[], str]] = {
     DOCS / "baseline.md": baseline_markdown,
     DOCS / "suite.md": lambda: suite.render(_json(suite.RESULTS)),  # type: ignore[arg-type]
     DOCS / "install.md": lambda: wheel_check.render(_json(wheel_check.RESULTS)),  # type: ignore[arg-type]
+    DOCS / "phases.md": lambda: phases.render(_json(phases.RESULTS)),  # type: ignore[arg-type]
     DOCS / "testing.md": lambda: test_times.render(_json(test_times.RESULTS)),  # type: ignore[arg-type]
 }
 

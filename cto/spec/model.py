@@ -294,6 +294,7 @@ class SolverSpec:
     ipopt: dict[str, Any] = field(default_factory=dict)
     refine: RefineSpec | None = None
     warm_start: bool = False
+    multistart: int = field(default=1, metadata=check(minimum=1, doc="starts solved, each from the guess moved by a smooth random curve (the first start is the guess itself); the best plan is kept (cto/multistart.py)"))
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -56,6 +56,8 @@ mimic_initial_breaks_coupling.yaml: 'error: mimic_initial_breaks_coupling.yaml: 
 missing_friction.yaml: 'error: missing_friction.yaml: contacts[0].friction: missing key (expected a number)'
 missing_kind.yaml: 'error: missing_kind.yaml: costs[0]: missing key ''kind'''
 missing_name.yaml: 'error: missing_name.yaml: name: missing key (expected a string)'
+multistart_with_refine.yaml: 'error: multistart_with_refine.yaml: solver.multistart: cannot be combined with solver.refine (a refined solve builds its own guesses); drop one of them'
+multistart_zero.yaml: 'error: multistart_zero.yaml: solver.multistart: must be ≥ 1, got 0'
 name_list.yaml: 'error: name_list.yaml: name: expected a string, got a list'
 not_utf8.yaml: 'error: not_utf8.yaml: not a UTF-8 text file (byte 25)'
 objects_floating_base.yaml: 'error: objects_floating_base.yaml: robot.objects: objects are added to a fixed-base robot (their poses are in its root link''s frame); use floating_base: false'
