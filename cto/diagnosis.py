@@ -40,6 +40,7 @@ class Failure:
     first_failed: int = 0
     first_ipopt: str = ""
     first_parameter: float = 0.0
+    starts: int = 1
 
     @property
     def exact(self) -> bool:
@@ -112,6 +113,11 @@ RULES: tuple[Rule, ...] = (
         ),
     ),
     Rule(
+        "a failure from one start",
+        lambda f: f.starts == 1 and f.schedule[-1] == 0.0,
+        ("solve from several perturbed guesses and keep the best plan: solver: {{multistart: 4}}",),
+    ),
+    Rule(
         "the schedule does not end at ε = 0",
         lambda f: f.schedule[-1] != 0.0,
         ("a relaxed plan is not exact: end the schedule with 0, complementarity: {{schedule: {ending}}}",),
@@ -142,6 +148,7 @@ def failure(result: Result) -> Failure | None:
         first_failed=0 if failed is None else failed + 1,
         first_ipopt="" if first is None else first.status,
         first_parameter=0.0 if first is None else first.parameter,
+        starts=max(1, len(result.starts)),
     )
 
 

@@ -140,6 +140,12 @@ def test_restoration_failed_suggests_a_guess_from_a_coarser_solve() -> None:
     assert "as initial_guess: {kind: result, file: coarse.mcap}" in steps
 
 
+def test_a_failure_from_one_start_suggests_several_and_one_from_several_does_not() -> None:
+    advice = "solve from several perturbed guesses and keep the best plan: solver: {multistart: 4}"
+    assert advice in next_steps(_failure())
+    assert advice not in next_steps(_failure(starts=4))
+
+
 def test_a_schedule_that_stops_short_of_zero_is_told_to_end_at_zero() -> None:
     steps = next_steps(_failure(status="inaccurate", ipopt="Solve_Succeeded", parameter=1e-3, schedule=(1e-2, 1e-3), first_failed=0, first_ipopt=""))
     assert steps == ["a relaxed plan is not exact: end the schedule with 0, complementarity: {schedule: [1.0e-02, 1.0e-03, 0.0]}"]
