@@ -487,44 +487,26 @@ def regress(
 
     Exit status: 0 all hold (or the baseline was written), 1 a regression, 2 bad input.
     """
-    from dataclasses import replace
-
     from rich.markup import escape
 
-    from cto.paths import check_output_dir, check_output_file, write_text
-    from cto.regress import Baseline, Report, Tolerances, compare, junit_xml, key, read_baseline, solve, write_baseline
+    from cto.regress import Tolerances, run
 
     tol = Tolerances(rtol, residual_ceiling, mode_similarity, max_slowdown, iteration_growth or None)
-    runs = output or baseline.parent / "runs"
     try:
-        check_output_dir(runs, problems or [])
-        if update:
-            check_output_file(baseline, problems or [], create_folder=True)
-        if junit is not None:
-            check_output_file(junit, [*(problems or []), baseline])
-        known = Baseline() if update and not baseline.exists() else read_baseline(baseline)
-        paths, skipped = _regress_problems(problems, known.problems, baseline, update, slow)
-        reports, entries = [], {}
-        for path in paths:
-            with err.status(f"solving {path}", spinner="dots"):
-                name = key(path, baseline)
-                marked = known.problems[name].slow if name in known.problems else False
-                entries[name] = now = replace(solve(path, runs), slow=marked or (update and slow and bool(problems)))
-            if not update:
-                reports.append(Report(str(path), compare(known.problems[key(path, baseline)], now, tol), now.wall_time))
-        if update:
-            write_baseline(baseline, Baseline(problems={**known.problems, **entries}))
-        elif junit is not None:
-            write_text(junit, junit_xml(reports))
+        done = run(problems, baseline, tol, update=update, output=output, junit=junit, slow=slow,
+                   solving=lambda path: err.status(f"solving {path}", spinner="dots"))
     except (CtoError, OSError) as e:
         raise _fail(e, debug) from None
     if update:
-        for path, now in zip(paths, entries.values()):
+        for path, now in done.solved:
             line = f"{path}: {now.status}, objective {now.objective:.6g}, {now.iterations} iterations"
             out.print(f"{line}, {now.wall_time:.2f} s", markup=False, soft_wrap=True)
-        out.print(f"wrote {baseline} ({len(entries)} updated; MCAPs in {runs})", markup=False, soft_wrap=True)
+        out.print(f"wrote {baseline} ({len(done.solved)} updated; MCAPs in {done.runs})", markup=False, soft_wrap=True)
         raise typer.Exit(EXIT_SOLVED)
-    _print_regress_table(reports)
+    from cto.report import regress_table
+
+    reports, skipped, failed = done.reports, done.skipped, done.failed
+    out.print(regress_table(reports))
     if skipped:
         out.print(f"skipped {len(skipped)} slow entries ({', '.join(skipped)}; --slow runs them)", markup=False, soft_wrap=True)
     for r in reports:
@@ -532,98 +514,12 @@ def regress(
             if not c.ok or c.quantity == "problem":
                 mark = "[red]✗[/]" if not c.ok else "[yellow]![/]"
                 out.print(f"{mark} {escape(r.name)}: {escape(c.describe())}", soft_wrap=True)
-    failed = sum(not r.ok for r in reports)
     out.print(
-        f"{len(reports)} problems: {len(reports) - failed} hold, {failed} regressed; MCAPs in {runs}",
+        f"{len(reports)} problems: {len(reports) - failed} hold, {failed} regressed; MCAPs in {done.runs}",
         markup=False,
         soft_wrap=True,
     )
-    raise typer.Exit(EXIT_NOT_SOLVED if failed else EXIT_SOLVED)
-
-
-def _regress_problems(
-    problems: list[Path] | None, known: dict, baseline: Path, update: bool, slow: bool
-) -> tuple[list[Path], list[str]]:
-    """The problems to run: those given, else the baseline's (its slow entries only with
-    ``slow``), else all of problems/; each checked. Also the baseline keys left out as slow."""
-    from cto.regress import key, problem_path
-
-    skipped: list[str] = []
-    if problems:
-        paths = list(problems)
-    elif known:
-        skipped = sorted(k for k, e in known.items() if e.slow and not slow)
-        paths = [problem_path(k, baseline) for k in sorted(known) if k not in skipped]
-    else:
-        paths = sorted(p for p in Path("problems").glob("*") if p.suffix.lower() in (".yaml", ".yml", ".toml"))
-        if not paths:
-            raise CtoError("no problems given and none found in problems/")
-    names = [p.name for p in paths]
-    for p in paths:
-        if not p.is_file():
-            raise CtoError(f"{p}: no such problem file")
-        if names.count(p.name) > 1:
-            raise CtoError(f"{p}: two problems named {p.name} would share one result file; run them separately")
-        if not update and key(p, baseline) not in known:
-            raise CtoError(f"{p}: not in {baseline} (add it with: cto regress --update {p})")
-    return paths, skipped
-
-
-def _print_regress_table(reports: list) -> None:
-    out.print(regress_table(reports))
-
-
-def regress_table(reports: list) -> Table:
-    """One row per problem; a changed value reads 'baseline → now', red where it fails. Short
-    headers and wrapped cells: it reads whole at 80 columns (a log, a narrow terminal)."""
-    from rich import box
-    from rich.table import Table
-
-    from cto.report import fit
-
-    table = Table(box=box.SIMPLE_HEAD, show_edge=False, padding=0)  # the box puts a space between columns
-    headers = {"problem": "problem", "status": "status", "objective": "objective", "residuals": "resid.",
-               "physical": "physical", "modes": "modes", "iterations": "iter", "wall_time": "time"}
-    for group, header in headers.items():
-        left = group in ("problem", "status", "physical", "modes")
-        table.add_column(header, justify="left" if left else "right", min_width=len(header))
-    rows = []
-    for r in reports:
-        cells = [Text(Path(r.name).stem, style="green" if r.ok else "bold red")]
-        for group in list(headers)[1:]:
-            cells.append(_regress_cell(group, [c for c in r.checks if c.quantity.split(".")[0] == group]))
-        rows.append(cells)
-        table.add_row(*cells)
-    fit(table)
-    for i, column in enumerate(table.columns):  # as narrow as the longest word: wrap between words
-        column.max_width = max([len(column.header), *(len(w) for row in rows for w in row[i].plain.split())])
-    return table
-
-
-def _regress_cell(group: str, checks: list) -> Text:
-    """A table cell for the checks of one group (``residuals`` covers ``residuals.<name>``, ...)."""
-    from cto.result import Residuals
-
-    failed = [c for c in checks if not c.ok]
-    if not checks:  # e.g. no mode rows in a contact-free problem without limits
-        return Text("-")
-    first = checks[0]
-    if group == "physical":
-        held = sum(bool(c.current) for c in checks)
-        text = " ".join(c.quantity.removeprefix("physical.") for c in failed) if failed else f"{held}/{len(checks)} hold"
-        return Text(text, style="bold red" if failed else "")
-    if group == "residuals":
-        worst = Residuals(**{c.quantity.split(".", 1)[1]: c.current for c in checks}).worst()
-        text = ", ".join(c.quantity.split(".", 1)[1] for c in failed) if failed else f"{worst:.1e}"
-    elif group == "modes":
-        similarity = f"{first.measure:.2f}" if first.measure is not None else "same"
-        text = ", ".join(c.quantity.removeprefix("modes.") for c in failed) if failed else similarity
-    elif group == "wall_time":
-        text = f"{first.current:.3g}s ×{first.measure:.2g}"
-    else:
-        show = ("{:.6g}" if group == "objective" else "{}").format
-        text = f"{show(first.baseline)} → {show(first.current)}" if first.changed else show(first.current)
-    return Text(text, style="red" if failed else "")
+    raise typer.Exit(EXIT_NOT_SOLVED if done.failed else EXIT_SOLVED)
 
 
 @app.command()
@@ -774,77 +670,27 @@ def replay(
     physical verdict leaves such steps out. Exit status: 0 consistent, 1 a step flagged (at an
     event or not), 2 missing or bad result file.
     """
-    import math
-
-    from rich import box
-    from rich.table import Table
-
-    from cto.io import read_record
-    from cto.io.replay_write import replay_messages, write_replay
-    from cto.io.serve import serve as stream
-    from cto.paths import check_output_file
-    from cto.io.recorded import recorded_model
-    from cto.sim.replay import RATIO_LIMIT
-    from cto.sim.replay import replay as simulate
+    from cto.io.replay_write import replay_result
+    from cto.io.serve import serve_replay
+    from cto.report import replay_table, replay_verdict
 
     try:
-        target = check_output_file(output or Path(f"{result_file.stem}_replay.mcap"), [result_file])
-        record = read_record(result_file)
-        checked = simulate(recorded_model(record), record.result)
-        write_replay(target, record, checked, rate=rate)
+        done = replay_result(result_file, output, rate=rate)
     except CtoError as e:
         raise _fail(e, debug) from None
-
-    def show(x: float) -> str:
-        return "—" if math.isnan(x) else f"{x:.1e}"
-
-    N = record.result.N
-    title = f"{record.result.problem}: simulated vs planned (∞-norms, m or rad, m/s or rad/s)"
-    table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True, title=title, title_justify="left")
-    for column in ("step", "t s", "one-step Δq", "Δv", "q ratio", "v ratio", "rollout Δq", "Δv", ""):
-        table.add_column(column, justify="right")
-
-    def ratio(x: float) -> Text:
-        return Text(show(x), style="" if x <= RATIO_LIMIT else "bold red")
-
-    for k in range(N):
-        flag = "flagged (event)" if checked.at_event[k] else "flagged"
-        table.add_row(
-            str(k + 1),
-            f"{checked.t[k + 1]:.3f}",
-            show(checked.one_step_position[k]),
-            show(checked.one_step_velocity[k]),
-            ratio(checked.position_ratio[k]),
-            ratio(checked.velocity_ratio[k]),
-            show(checked.rollout_position[k + 1]),
-            show(checked.rollout_velocity[k + 1]),
-            Text(flag, style="red") if checked.flagged[k] else "",
-        )
-    out.print(table)
-    summary = checked.check()
-    flagged = ", ".join(map(str, summary.flagged))
-    events = summary.flagged_at_events
-    at_events = f"; at an event: {', '.join(map(str, events))}" if events else ""
-    verdict = "[green]consistent[/]" if summary.consistent else f"[red]flagged[/] (steps {flagged}{at_events})"
-    out.print(
-        f"{verdict}: max one-step ratio position {summary.max_position_ratio:.2g}, velocity "
-        f"{summary.max_velocity_ratio:.2g} (limit {RATIO_LIMIT:g}); rollout {summary.rollout_steps}/{N} steps, "
-        f"final Δq {show(summary.rollout_position)}",
-        soft_wrap=True,
-    )
-    out.print(f"wrote {target}", markup=False, soft_wrap=True)
+    out.print(replay_table(done.record.result, done.replay))
+    out.print(replay_verdict(done.record.result, done.replay), soft_wrap=True)
+    out.print(f"wrote {done.path}", markup=False, soft_wrap=True)
     if serve:
-        from foxglove import Context
-
         try:
-            ctx = Context()
-            messages = replay_messages(ctx, record, checked, rate=rate)
-            stream(ctx, messages, port=port, speed=speed, loop=loop,
-                   on_start=lambda url: err.print(f"serving on {url} (Ctrl-C stops)", markup=False, soft_wrap=True))
+            serve_replay(
+                done.record, done.replay, rate=rate, port=port, speed=speed, loop=loop,
+                on_start=lambda url: err.print(f"serving on {url} (Ctrl-C stops)", markup=False, soft_wrap=True),
+            )
         except CtoError as e:
             raise _fail(e, debug) from None
         err.print("stopped")
-    raise typer.Exit(EXIT_SOLVED if checked.consistent else EXIT_NOT_SOLVED)
+    raise typer.Exit(EXIT_SOLVED if done.replay.consistent else EXIT_NOT_SOLVED)
 
 
 from cto.examples import app as examples_app  # the `cto examples` group, a module of its own

@@ -16,14 +16,16 @@ import os
 import re
 import time
 import xml.etree.ElementTree as ET
-from dataclasses import asdict, dataclass, field
+from collections.abc import Callable, Sequence
+from contextlib import AbstractContextManager, nullcontext
+from dataclasses import asdict, dataclass, field, replace
 from difflib import SequenceMatcher
 from pathlib import Path
 from typing import Any
 
-from cto.errors import SpecError
+from cto.errors import CtoError, SpecError
 from cto.modes import Timeline
-from cto.paths import write_text
+from cto.paths import check_output_dir, check_output_file, write_text
 from cto.result import Result
 from cto.spec.parse import Where, check, parse_dataclass
 from cto.verify import TOLERANCE
@@ -276,6 +278,94 @@ def solve(problem: Path, output: Path) -> Entry:
     Path(output).mkdir(parents=True, exist_ok=True)
     write_record(Path(output) / f"{Path(problem).name}.mcap", solved.record(), model=solved.problem, mesh_dir=solved.problem.robot.urdf.parent)
     return entry(solved.result, solved.timeline, solved.problem.file.sha256, wall_time)
+
+
+@dataclass(frozen=True)
+class Run:
+    """What one regression run did. ``solved``: each problem run, in order, with its entry now
+    (``slow`` as the baseline will store it); ``reports``: each one's checks against the
+    baseline (none with ``update``); ``skipped``: the baseline keys left out as slow;
+    ``runs``: the folder that holds each run's MCAP."""
+
+    solved: tuple[tuple[Path, Entry], ...]
+    reports: tuple[Report, ...]
+    skipped: tuple[str, ...]
+    runs: Path
+
+    @property
+    def failed(self) -> int:
+        """How many problems regressed."""
+        return sum(not r.ok for r in self.reports)
+
+
+def run(
+    problems: Sequence[Path] | None,
+    baseline: Path,
+    tol: Tolerances,
+    *,
+    update: bool = False,
+    output: Path | None = None,
+    junit: Path | None = None,
+    slow: bool = False,
+    solving: Callable[[Path], AbstractContextManager[object]] = lambda _: nullcontext(),
+) -> Run:
+    """Solve ``problems`` (default: the baseline's, its slow entries only with ``slow``, else
+    every problem file in problems/) and compare each with the baseline file; with ``update``
+    store them in it instead (other entries kept; with ``slow`` the given problems are marked
+    slow). Each run's MCAP goes to ``output`` (default: runs/ beside the baseline), a JUnit
+    report to ``junit`` if given; every file is written by :func:`cto.paths.atomic`.
+
+    The output paths, the baseline and every problem are checked before the first solve;
+    CtoError (or OSError) if one is wrong. ``solving(path)`` is entered around each solve (a
+    progress display)."""
+    given = list(problems or [])
+    runs = Path(output) if output is not None else Path(baseline).parent / "runs"
+    check_output_dir(runs, given)
+    if update:
+        check_output_file(baseline, given, create_folder=True)
+    if junit is not None:
+        check_output_file(junit, [*given, baseline])
+    known = Baseline() if update and not Path(baseline).exists() else read_baseline(baseline)
+    paths, skipped = _problems(given, known.problems, baseline, update, slow)
+    solved, reports = [], []
+    for path in paths:
+        name = key(path, baseline)
+        with solving(path):
+            marked = known.problems[name].slow if name in known.problems else False
+            now = replace(solve(path, runs), slow=marked or (update and slow and bool(given)))
+        solved.append((path, now))
+        if not update:
+            reports.append(Report(str(path), compare(known.problems[name], now, tol), now.wall_time))
+    if update:
+        write_baseline(baseline, Baseline(problems={**known.problems, **{key(p, baseline): e for p, e in solved}}))
+    elif junit is not None:
+        write_text(junit, junit_xml(reports))
+    return Run(tuple(solved), tuple(reports), tuple(skipped), runs)
+
+
+def _problems(problems: list[Path], known: dict[str, Entry], baseline: Path, update: bool,
+              slow: bool) -> tuple[list[Path], list[str]]:
+    """The problems to run: those given, else the baseline's (its slow entries only with
+    ``slow``), else all of problems/; each checked. Also the baseline keys left out as slow."""
+    skipped: list[str] = []
+    if problems:
+        paths = list(problems)
+    elif known:
+        skipped = sorted(k for k, e in known.items() if e.slow and not slow)
+        paths = [problem_path(k, baseline) for k in sorted(known) if k not in skipped]
+    else:
+        paths = sorted(p for p in Path("problems").glob("*") if p.suffix.lower() in (".yaml", ".yml", ".toml"))
+        if not paths:
+            raise CtoError("no problems given and none found in problems/")
+    names = [p.name for p in paths]
+    for p in paths:
+        if not p.is_file():
+            raise CtoError(f"{p}: no such problem file")
+        if names.count(p.name) > 1:
+            raise CtoError(f"{p}: two problems named {p.name} would share one result file; run them separately")
+        if not update and key(p, baseline) not in known:
+            raise CtoError(f"{p}: not in {baseline} (add it with: cto regress --update {p})")
+    return paths, skipped
 
 
 def junit_xml(reports: list[Report], suite: str = "cto regress") -> str:

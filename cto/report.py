@@ -1,9 +1,14 @@
-"""Readable summaries (rich renderables) of problems, results and mode timelines. Nothing prints here."""
+"""Readable summaries (rich renderables) of problems, results, mode timelines, regression runs
+and replays. Nothing prints here."""
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING
 
+from rich import box
 from rich.console import Group
 from rich.table import Table
 from rich.text import Text
@@ -11,11 +16,14 @@ from rich.text import Text
 from cto.diagnosis import failure, next_steps, stage_line, worst_rows
 from cto.modes import MODES, Timeline
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
-from cto.result import Result
+from cto.result import Residuals, Result
 
-if TYPE_CHECKING:  # problem_summary's arguments; a result's summary needs neither (no CasADi)
+if TYPE_CHECKING:  # for annotations: a result's summary needs no CasADi, a replay's table no pinocchio
     from cto.nlp import Nlp
     from cto.problem import Problem
+    from cto.regress import Check
+    from cto.regress import Report as RegressReport
+    from cto.sim.replay import Replay
 
 IPOPT_SHORT = {
     "Solve_Succeeded": "ok",
@@ -166,3 +174,100 @@ def timeline_summary(tl: Timeline) -> Table:
             text.append(f" {seg.start:.3g}–{seg.end:.3g}")
         t.add_row(name, text)
     return fit(t)
+
+
+def regress_table(reports: Sequence[RegressReport]) -> Table:
+    """One row per problem; a changed value reads 'baseline → now', red where it fails. Short
+    headers and wrapped cells: it reads whole at 80 columns (a log, a narrow terminal)."""
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, padding=0)  # the box puts a space between columns
+    headers = {"problem": "problem", "status": "status", "objective": "objective", "residuals": "resid.",
+               "physical": "physical", "modes": "modes", "iterations": "iter", "wall_time": "time"}
+    for group, header in headers.items():
+        left = group in ("problem", "status", "physical", "modes")
+        table.add_column(header, justify="left" if left else "right", min_width=len(header))
+    rows = []
+    for r in reports:
+        cells = [Text(Path(r.name).stem, style="green" if r.ok else "bold red")]
+        for group in list(headers)[1:]:
+            cells.append(_regress_cell(group, [c for c in r.checks if c.quantity.split(".")[0] == group]))
+        rows.append(cells)
+        table.add_row(*cells)
+    fit(table)
+    for i, column in enumerate(table.columns):  # as narrow as the longest word: wrap between words
+        column.max_width = max([len(column.header), *(len(w) for row in rows for w in row[i].plain.split())])
+    return table
+
+
+def _regress_cell(group: str, checks: list[Check]) -> Text:
+    """A table cell for the checks of one group (``residuals`` covers ``residuals.<name>``, ...)."""
+    failed = [c for c in checks if not c.ok]
+    if not checks:  # e.g. no mode rows in a contact-free problem without limits
+        return Text("-")
+    first = checks[0]
+    if group == "physical":
+        held = sum(bool(c.current) for c in checks)
+        text = " ".join(c.quantity.removeprefix("physical.") for c in failed) if failed else f"{held}/{len(checks)} hold"
+        return Text(text, style="bold red" if failed else "")
+    if group == "residuals":
+        worst = Residuals(**{c.quantity.split(".", 1)[1]: c.current for c in checks}).worst()
+        text = ", ".join(c.quantity.split(".", 1)[1] for c in failed) if failed else f"{worst:.1e}"
+    elif group == "modes":
+        similarity = f"{first.measure:.2f}" if first.measure is not None else "same"
+        text = ", ".join(c.quantity.removeprefix("modes.") for c in failed) if failed else similarity
+    elif group == "wall_time":
+        text = f"{first.current:.3g}s ×{first.measure:.2g}"
+    else:
+        show = ("{:.6g}" if group == "objective" else "{}").format
+        text = f"{show(first.baseline)} → {show(first.current)}" if first.changed else show(first.current)
+    return Text(text, style="red" if failed else "")
+
+
+def replay_table(result: Result, replay: Replay) -> Table:
+    """A row per step k = 1..N (ending at knot k, time t_k s): the one-step and the rollout
+    deviations (∞-norms, m or rad, m/s or rad/s) and the one-step ratios, red above the limit."""
+    from cto.sim.replay import RATIO_LIMIT
+
+    title = f"{result.problem}: simulated vs planned (∞-norms, m or rad, m/s or rad/s)"
+    table = Table(box=box.SIMPLE_HEAD, pad_edge=False, collapse_padding=True, title=title, title_justify="left")
+    for column in ("step", "t s", "one-step Δq", "Δv", "q ratio", "v ratio", "rollout Δq", "Δv", ""):
+        table.add_column(column, justify="right")
+
+    def ratio(x: float) -> Text:
+        return Text(_deviation(x), style="" if x <= RATIO_LIMIT else "bold red")
+
+    for k in range(result.N):
+        flag = "flagged (event)" if replay.at_event[k] else "flagged"
+        table.add_row(
+            str(k + 1),
+            f"{replay.t[k + 1]:.3f}",
+            _deviation(replay.one_step_position[k]),
+            _deviation(replay.one_step_velocity[k]),
+            ratio(replay.position_ratio[k]),
+            ratio(replay.velocity_ratio[k]),
+            _deviation(replay.rollout_position[k + 1]),
+            _deviation(replay.rollout_velocity[k + 1]),
+            Text(flag, style="red") if replay.flagged[k] else "",
+        )
+    return table
+
+
+def replay_verdict(result: Result, replay: Replay) -> str:
+    """The replay's verdict, one line (rich markup): consistent or the flagged steps, the
+    largest one-step ratios and how far the rollout got."""
+    from cto.sim.replay import RATIO_LIMIT
+
+    summary = replay.check()
+    flagged = ", ".join(map(str, summary.flagged))
+    events = summary.flagged_at_events
+    at_events = f"; at an event: {', '.join(map(str, events))}" if events else ""
+    verdict = "[green]consistent[/]" if summary.consistent else f"[red]flagged[/] (steps {flagged}{at_events})"
+    return (
+        f"{verdict}: max one-step ratio position {summary.max_position_ratio:.2g}, velocity "
+        f"{summary.max_velocity_ratio:.2g} (limit {RATIO_LIMIT:g}); rollout {summary.rollout_steps}/{result.N} steps, "
+        f"final Δq {_deviation(summary.rollout_position)}"
+    )
+
+
+def _deviation(x: float) -> str:
+    """A deviation or ratio, '—' where there is none (NaN)."""
+    return "—" if math.isnan(x) else f"{x:.1e}"

@@ -12,7 +12,8 @@ from conftest import ROOT, brick_data
 from typer.testing import CliRunner
 
 from cto.cli import app
-from cto.errors import SpecError
+import cto.regress
+from cto.errors import CtoError, SpecError
 from cto.io import read_record
 from cto.regress import Baseline, Entry, Tolerances, compare, dumps, entry, junit_xml, read_baseline, solve
 from cto.regress import Report as RegressReport
@@ -191,6 +192,41 @@ def test_slow_entries_run_only_when_asked(tmp_path: Path) -> None:
     assert updated.exit_code == 0 and next(iter(read_baseline(baseline).problems.values())).slow  # the mark is kept
 
 
+def test_run_compares_with_a_tiny_baseline_and_returns_its_typed_report(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The library's run, without the CLI and without a solve (a stub stands in): one problem
+    holds, one regressed, the slow one is skipped, the JUnit report written; a problem the
+    baseline lacks is refused before anything is solved or written."""
+    problems = {name: tmp_path / f"{name}.yaml" for name in ("a", "b", "c")}
+    for path in problems.values():
+        path.write_text("stub: 1\n")
+    baseline = tmp_path / "baseline.json"
+    baseline.write_text(dumps(Baseline(problems={"a.yaml": _entry(), "b.yaml": _entry(), "c.yaml": _entry(slow=True)})))
+    solved: list[str] = []
+
+    def stub(problem: Path, output: Path) -> Entry:
+        solved.append(Path(problem).name)
+        return _entry(objective=30.0) if Path(problem).name == "b.yaml" else _entry()
+
+    monkeypatch.setattr(cto.regress, "solve", stub)
+    junit = tmp_path / "report.xml"
+    done = cto.regress.run(None, baseline, Tolerances(), junit=junit)
+    assert isinstance(done, cto.regress.Run) and solved == ["a.yaml", "b.yaml"]
+    assert [path.name for path, _ in done.solved] == ["a.yaml", "b.yaml"]
+    assert [r.ok for r in done.reports] == [True, False] and done.failed == 1
+    assert _failed(done.reports[1].checks) == ["objective"]
+    assert done.skipped == ("c.yaml",) and done.runs == tmp_path / "runs"
+    assert ET.parse(junit).getroot().get("failures") == "1"
+
+    solved.clear()
+    unknown = tmp_path / "d.yaml"
+    unknown.write_text("stub: 1\n")
+    with pytest.raises(CtoError, match="not in .*cto regress --update"):
+        cto.regress.run([problems["a"], unknown], baseline, Tolerances(), junit=tmp_path / "other.xml")
+    assert solved == [] and not (tmp_path / "other.xml").exists()
+
+
 def _render(renderable: object) -> list[str]:
     """The lines of ``renderable`` on a console 80 columns wide (what a log or a pipe gets)."""
     import io
@@ -204,7 +240,7 @@ def _render(renderable: object) -> list[str]:
 
 def test_the_regress_table_reads_whole_at_80_columns() -> None:
     """Long names and changed values ('baseline → now') on every column wrap, none is cut."""
-    from cto.cli import regress_table
+    from cto.report import regress_table
 
     base = _entry(physical={"floor_work": True, "replay": True})
     worse = _entry(

@@ -29,13 +29,16 @@ from typer.testing import CliRunner
 
 import cto.io.serve as serve_module
 from cto.cli import app
+from cto.errors import CtoError
 from cto.io import RunRecord, write_record
 from cto.io.replay_write import (
     DEVIATION_TOPIC,
     PLAN_ROBOT_TOPIC,
     SIM_COLOR,
     SIM_ROBOT_TOPIC,
+    ReplayRun,
     replay_messages,
+    replay_result,
     resample_times,
     write_replay,
 )
@@ -476,6 +479,29 @@ def port_frees(port: int, within: float) -> bool:
 
 
 # --- the command ---
+
+
+def test_replay_result_returns_the_per_step_deviations_of_a_result_file(
+    tmp_path: Path, brick: tuple[Problem, RunRecord], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The library's replay of a result file, without the CLI: the replay file written (by
+    default beside the working directory), the per-step deviations returned; an output that is
+    the result file itself is refused before anything is read or written."""
+    _, record = brick
+    result_file = tmp_path / "brick.mcap"
+    write_record(result_file, record)
+    monkeypatch.chdir(tmp_path)
+    done = replay_result(result_file, rate=30.0)
+    assert isinstance(done, ReplayRun) and done.path == Path("brick_replay.mcap") and done.path.is_file()
+    N = done.record.result.N
+    assert N == record.result.N == 20
+    assert done.replay.one_step_position.shape == done.replay.one_step_velocity.shape == (N,)
+    assert done.replay.rollout_position.shape == (N + 1,)
+    assert done.replay.consistent and np.max(done.replay.velocity_ratio) <= RATIO_LIMIT
+    before = result_file.read_bytes()
+    with pytest.raises(CtoError, match="is an input of this command"):
+        replay_result(result_file, result_file)
+    assert result_file.read_bytes() == before
 
 
 def test_cli_exit_codes(tmp_path: Path, brick: tuple[Problem, RunRecord]) -> None:

@@ -3,7 +3,8 @@
 Both trajectories are resampled at ``rate`` Hz from t[0] to t[N] (the last knot always
 included) by linear interpolation of q between knots; the rollout holds its last state after
 a failed step. The messages are built by :func:`replay_messages`, shared by the file writer
-and the live server (:mod:`cto.io.serve`), which stamps them with its own clock.
+and the live server (:mod:`cto.io.serve`), which stamps them with its own clock;
+:func:`replay_result` reads a result file, re-simulates it and writes its replay file.
 
 | topic | schema (encoding) | content | published |
 | --- | --- | --- | --- |
@@ -36,8 +37,10 @@ from foxglove.channels import FrameTransformsChannel, SceneUpdateChannel
 from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 from foxglove.messages import FrameTransform, FrameTransforms, SceneUpdate
 
+from cto.io.mcap_read import read_record
 from cto.io.mcap_write import foxglove_io_errors
 from cto.io.record import RunRecord
+from cto.io.recorded import recorded_model
 from cto.io.scene import (
     ENVIRONMENT_TOPIC,
     TF_TOPIC,
@@ -51,8 +54,9 @@ from cto.io.scene import (
     link_poses,
     parse_urdf,
 )
-from cto.paths import atomic
+from cto.paths import atomic, check_output_file
 from cto.sim.replay import FORCE_FRACTION, RATIO_LIMIT, Replay
+from cto.sim.replay import replay as simulate
 
 METADATA = "cto.replay"
 PLAN_PREFIX, SIM_PREFIX = "plan/", "sim/"
@@ -72,6 +76,30 @@ class ReplayMessage:
     channel: Any
     build: Callable[[int], Any]
     static: bool = False
+
+
+@dataclass(frozen=True)
+class ReplayRun:
+    """A replayed result file: ``path``, the replay MCAP written; ``record``, what the result
+    file holds; ``replay``, the simulated trajectories and their per-step deviations from the
+    plan (:class:`cto.sim.replay.Replay`, its verdict by ``replay.check()``)."""
+
+    path: Path
+    record: RunRecord
+    replay: Replay
+
+
+def replay_result(result_file: Path, output: Path | None = None, *, rate: float = 60.0) -> ReplayRun:
+    """Re-simulate the plan of the result MCAP ``result_file`` under the physics its record keeps
+    (:func:`cto.sim.replay.replay`) and write the replay MCAP (:func:`write_replay`, trajectories
+    resampled at ``rate`` Hz) to ``output``, by default ``<result stem>_replay.mcap`` in the
+    working directory. The output is checked before anything is read; CtoError if it cannot be
+    written there (or is the result file), or if the result file is missing or not one."""
+    target = check_output_file(output or Path(f"{Path(result_file).stem}_replay.mcap"), [result_file])
+    record = read_record(result_file)
+    replayed = simulate(recorded_model(record), record.result)
+    write_replay(target, record, replayed, rate=rate)
+    return ReplayRun(target, record, replayed)
 
 
 def write_replay(path: Path, record: RunRecord, replay: Replay, *, rate: float = 60.0,

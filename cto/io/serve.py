@@ -20,7 +20,9 @@ from foxglove import Context
 from foxglove.websocket import ChannelView, Client, ServerListener
 
 from cto.errors import CtoError
-from cto.io.replay_write import ReplayMessage
+from cto.io.record import RunRecord
+from cto.io.replay_write import ReplayMessage, replay_messages
+from cto.sim.replay import Replay
 
 HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
@@ -64,6 +66,14 @@ def serve(ctx: Context, messages: Sequence[ReplayMessage], *, port: int = DEFAUL
         server.stop()
 
 
+def serve_replay(record: RunRecord, replay: Replay, *, rate: float = 60.0, port: int = DEFAULT_PORT,
+                 speed: float = 1.0, loop: bool = False, on_start: Callable[[str], None] | None = None) -> None:
+    """Serve what the replay file of ``record`` and ``replay`` holds (trajectories resampled at
+    ``rate`` Hz) by :func:`serve`, with its ``port``, ``speed``, ``loop`` and ``on_start``."""
+    ctx = Context()
+    serve(ctx, replay_messages(ctx, record, replay, rate=rate), port=port, speed=speed, loop=loop, on_start=on_start)
+
+
 def _play(messages: Sequence[ReplayMessage], speed: float, listener: _Subscriptions) -> None:
     """One pass: static messages now, the others when their time comes."""
     static = [m for m in messages if m.static]
@@ -95,3 +105,4 @@ def _send(messages: Sequence[ReplayMessage]) -> None:
     stamp = time.time_ns()
     for m in messages:
         m.channel.log(m.build(stamp), log_time=stamp)
+
