@@ -55,6 +55,19 @@ SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
 # multipliers and ran the whole max_iter = 3000 before the relaxed fallback, which starts from the
 # same point whatever the attempt did (bench/scaling.py, docs/benchmarks.md "Scaling in N").
 ACTIVE_SET_MAX_ITER = 500
+# A wrong active set also shows early: its primal infeasibility wanders (box3d_slide: between 0.01
+# and 0.2 for 500 iterations, from 1.08) where a right one falls, superlinearly near the end. The
+# attempt is stopped once its best infeasibility has not fallen STALL_FACTOR-fold within the last
+# STALL_WINDOW iterations while still above STALL_FEASIBLE (a feasible point that only polishes
+# its multipliers is left alone). The relaxed fallback starts from the same point whatever the
+# attempt did, so stopping a hopeless attempt early changes the iterations, not the plan. The
+# window, measured on the 21 suite and shipped problems with an active-set stage: a window of 25
+# stops two right active sets (walker_gap's at 39 of its 58 iterations, walker's at 61 of 111),
+# 50 none; 75 keeps a margin and stops the four wrong ones (box3d_slide, box3d_slide_spin,
+# box3d_tumble, arm_push_box) after 107-131 iterations instead of 411-500.
+STALL_WINDOW = 75
+STALL_FACTOR = 10.0
+STALL_FEASIBLE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -192,6 +205,17 @@ class _Start:
 OnEvent = Callable[[Event], None]
 
 
+def stalled(infeasibility: list[float]) -> bool:
+    """The best primal infeasibility of a stage so far (``infeasibility``, one per iteration) has
+    not fallen :data:`STALL_FACTOR`-fold over the last :data:`STALL_WINDOW` iterations and is
+    still above :data:`STALL_FEASIBLE`."""
+    if len(infeasibility) <= STALL_WINDOW:
+        return False
+    best = min(infeasibility)
+    before = min(infeasibility[: len(infeasibility) - STALL_WINDOW])
+    return best > STALL_FEASIBLE and best * STALL_FACTOR > before
+
+
 class _Progress(ca.Callback):
     """Ipopt's intermediate callback: reports each iteration as an :class:`Iteration` event."""
 
@@ -242,6 +266,8 @@ class Solver:
         self._iteration = 0
         self._limit: int | None = None  # iterations of the current stage before it is stopped
         self._trace: list[float] = []
+        self._infeasibility: list[float] = []  # the current stage's inf_pr per iteration
+        self._stall = False  # the current stage is stopped when it stalls (an active-set attempt)
         self._lbg, self._ubg = nlp.lbg, nlp.ubg  # the bounds on g of the stage being solved
         # the end point of every run of the last ``solve``, one per StageStats it returned (a
         # failed active-set attempt included): the pipeline may take an earlier exact one as the plan
@@ -263,9 +289,10 @@ class Solver:
         inf_pr = float(np.max(np.maximum(self._lbg - g, 0) + np.maximum(g - self._ubg, 0), initial=0.0))
         comp = float(np.max(np.abs(np.array(nlp.complementarity(x))), initial=0.0))
         self._trace.append(comp)
+        self._infeasibility.append(inf_pr)
         self._emit(Iteration(self._stage, self._iteration, self._parameter, f, inf_pr, comp))
         self._iteration += 1
-        return self._limit is not None and self._iteration > self._limit
+        return (self._limit is not None and self._iteration > self._limit) or (self._stall and stalled(self._infeasibility))
 
     def solve(
         self, schedule: tuple[float, ...], x0: np.ndarray, warm: bool = False
@@ -370,6 +397,7 @@ class Solver:
     ) -> tuple[_Start, StageStats]:
         nlp = self.nlp
         self._stage, self._parameter, self._iteration, self._trace, self._limit = i, p, 0, [], limit
+        self._infeasibility, self._stall = [], method == "active set"
         solver = self.cold if cold else self.warm
         self._lbg, self._ubg = g_bounds
         t0, c0 = time.perf_counter(), time.process_time()

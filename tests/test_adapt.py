@@ -6,8 +6,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 import pytest
-from conftest import PROBLEMS, brick_data
+from conftest import PROBLEMS, ROOT, brick_data
 
 import cto.solver as solve
 from cto.nlp import Nlp
@@ -96,3 +97,33 @@ def test_a_failed_relaxed_stage_is_retried_from_the_last_good_point(brick: tuple
     assert [s.parameter for s in stages] == pytest.approx([1e-2, 1e-6, 1e-4, 1e-3, 1e-4, 1e-6, 0.0])
     assert [s.success for s in stages] == [True, False, False, True, True, True, True]
     assert "stage 2 (ε 1.0e-06) failed (User_Requested_Stop); inserted ε 1.0e-04 after ε 1.0e-02" in stages[2].adapted
+
+
+def test_stalled_needs_a_window_without_a_tenfold_fall_above_feasibility() -> None:
+    w = solve.STALL_WINDOW
+    wandering = [1.0] + [0.1, 0.2] * w  # fell tenfold once, then wanders for 2 windows
+    assert solve.stalled(wandering)
+    assert not solve.stalled(wandering[: w + 1])  # not a whole window yet
+    falling = [10.0 ** (-k / 20) for k in range(3 * w)]  # tenfold every 20 iterations
+    assert not any(solve.stalled(falling[:k]) for k in range(1, len(falling)))
+    polishing = [1e-3, 1e-7] + [2e-7] * (2 * w)  # feasible: only the multipliers move
+    assert not solve.stalled(polishing)
+
+
+@pytest.mark.slow
+def test_a_wandering_active_set_attempt_is_stopped_early_and_the_fallback_keeps_the_plan(monkeypatch: pytest.MonkeyPatch) -> None:
+    """bench/suite/box3d_slide.yaml: the active set read off ε = 1e-3 is wrong; its primal
+    infeasibility wanders for the whole ACTIVE_SET_MAX_ITER = 500 iterations without the stall
+    rule. With it the attempt stops within a few windows and the relaxed ε = 0 fallback, which
+    starts from the same point either way, gives the same plan."""
+    problem = load(ROOT / "bench" / "suite" / "box3d_slide.yaml")
+    with_rule = plan(problem).result
+    attempt = next(s for s in with_rule.stages if s.method == "active set")
+    assert not attempt.success and attempt.iterations < solve.ACTIVE_SET_MAX_ITER
+    assert with_rule.status == "solved"
+    monkeypatch.setattr(solve, "STALL_WINDOW", 10**9)  # no stall rule
+    without = plan(problem).result
+    assert next(s for s in without.stages if s.method == "active set").iterations == solve.ACTIVE_SET_MAX_ITER
+    assert without.status == "solved"
+    np.testing.assert_allclose(with_rule.q, without.q, atol=1e-9)
+    assert with_rule.iterations < without.iterations
