@@ -27,6 +27,7 @@ from cto.paths import safe_name
 if TYPE_CHECKING:
     import numpy as np
 
+    from cto.executors import Executor
     from cto.model import Model
     from cto.modes import Timeline
     from cto.problem import Problem
@@ -164,15 +165,17 @@ def _problem_file(data: Mapping[str, Any], base_dir: Path) -> ProblemFile:
     return parse_problem(dict(data), path, text)
 
 
-def solve(problem: Problem | str | Path, *, on_event: OnEvent | None = None) -> Run:
+def solve(problem: Problem | str | Path, *, on_event: OnEvent | None = None, executor: Executor | None = None) -> Run:
     """Transcribe, solve and judge ``problem`` (a :class:`cto.problem.Problem` from :func:`load`,
     or a problem file's path), as ``cto solve`` does. ``on_event``: called with each
     :class:`cto.solver.Event` (building, built, iterations, stage finished) as it happens.
+    ``executor``: where the starts of ``solver.multistart`` run (:mod:`cto.executors`; default:
+    local processes).
     The size limits and the lints of ``cto check`` are not applied here (:func:`cto.size.check_size`,
     :func:`cto.lint.check`)."""
     from cto.pipeline import plan
 
-    planned = plan(problem, on_event)
+    planned = plan(problem, on_event, executor)
     return Run(planned.record(), model=planned.problem, mesh_dir=planned.problem.robot.urdf.parent)
 
 

@@ -219,6 +219,10 @@ def solve(
         list[str] | None,
         typer.Option("--ipopt", metavar="NAME=VALUE", help="An Ipopt option over the file's solver.ipopt (repeatable), e.g. --ipopt max_iter=500."),
     ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option("--scheduler", help="Run the starts of solver.multistart on the Dask cluster of this scheduler, e.g. tcp://HOST:8786."),
+    ] = None,
     debug: Debug = False,
 ) -> None:
     """Solve a problem and write the trajectory and its mode timeline to an MCAP file.
@@ -229,10 +233,13 @@ def solve(
     the build and every stage; the output is not touched; --keep-best writes the last iterate,
     status interrupted, beside it).
     """
-    from cto.api import load, solve
-    from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
+    import contextlib
     import dataclasses
     import json
+
+    from cto.api import load, solve
+    from cto.executors import DaskCluster
+    from cto.interrupt import EXIT_INTERRUPTED, Interrupt, interrupted_path
 
     from cto.ipopt_options import ipopt_overrides
     from cto.paths import check_output_file, safe_name, write_text
@@ -255,7 +262,9 @@ def solve(
             check_size(compiled, max_variables(max_vars), max_memory(max_mem))
             _warn(compiled)
             target = check_output_file(output or Path(f"{safe_name(compiled.name)}.mcap"), _inputs(compiled))
-            run = solve(compiled, on_event=interrupt.watch(_both(progress, clock)))
+            with contextlib.ExitStack() as stack:
+                cluster = stack.enter_context(DaskCluster(scheduler)) if scheduler else None
+                run = solve(compiled, on_event=interrupt.watch(_both(progress, clock)), executor=cluster)
         clock.mark("planned")
         if interrupt.requested:
             target = interrupted_path(target)

@@ -108,3 +108,24 @@ def test_multistart_finds_a_lower_optimum_of_a_hopper_than_its_guess_alone() -> 
     assert kept.objective == min(s.objective for s in starts if STATUS_RANK[s.status] == top)
     if STATUS_RANK[starts[0].status] == top:
         assert result.objective <= starts[0].objective
+
+
+@pytest.mark.slow
+def test_the_starts_on_a_dask_cluster_end_as_in_local_processes(tmp_path, write_problem) -> None:
+    """`cto solve --scheduler`: the same starts, the same plans, as the local pool's."""
+    distributed = pytest.importorskip("distributed")
+    from conftest import brick_data
+    from typer.testing import CliRunner
+
+    from cto.cli import app
+    from cto.io import read_record
+
+    path = str(write_problem(brick_data() | {"solver": {"multistart": 2}}))
+    local = CliRunner().invoke(app, ["solve", path, "-o", str(tmp_path / "local.mcap"), "--quiet"])
+    assert local.exit_code == 0, local.output
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None) as cluster:
+        dask = CliRunner().invoke(app, ["solve", path, "-o", str(tmp_path / "dask.mcap"), "--quiet", "--scheduler", cluster.scheduler_address])
+    assert dask.exit_code == 0, dask.output
+    a, b = read_record(tmp_path / "local.mcap").result, read_record(tmp_path / "dask.mcap").result
+    assert [(s.index, s.status, s.objective, s.iterations) for s in a.starts] == [(s.index, s.status, s.objective, s.iterations) for s in b.starts]
+    assert a.chosen_start == b.chosen_start and a.objective == b.objective
