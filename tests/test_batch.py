@@ -208,6 +208,7 @@ def test_warm_start_seeds_each_variant_from_its_nearest_solved_neighbour(tmp_pat
     assert [row["seed"] for row in _rows(tmp_path / "out")] == ["", "s-000"]
 
 
+@pytest.mark.slow
 def test_dask_gives_the_same_summary_as_the_local_pool(tmp_path: Path, base: Path) -> None:
     distributed = pytest.importorskip("distributed")
     path = str(_sweep(tmp_path, {"grid": {"contacts[*].friction": [0.4, 0.6]}}))

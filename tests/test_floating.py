@@ -185,6 +185,7 @@ def dropped(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Problem, An
     return out, p.problem, p.result
 
 
+@pytest.mark.slow
 def test_dropped_box_comes_to_rest_flat_at_half_its_height(dropped: tuple[Path, Problem, Any]) -> None:
     """Solved and physical (no floor work, friction only dissipates, every verdict check holds); at
     rest 0.05 m up (half the box's 0.1 m), flat (roll = pitch = 0 to 1e-9 rad), still; the energy

@@ -4,6 +4,7 @@ module imports alone in a fresh interpreter."""
 
 from __future__ import annotations
 
+import pytest
 import ast
 import subprocess
 import sys
@@ -119,6 +120,7 @@ sys.exit(1 if failed else 0)
 """
 
 
+@pytest.mark.slow
 def test_every_module_imports_alone() -> None:
     """Each module of cto imports with no other module of cto loaded before it (a circle broken
     only by the order of imports fails here)."""

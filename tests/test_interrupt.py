@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import signal
 import subprocess
 import sys
@@ -74,6 +75,7 @@ def test_ctrl_c_during_a_long_build_exits_within_seconds(tmp_path: Path) -> None
     assert not (tmp_path / "out.mcap").exists()
 
 
+@pytest.mark.slow
 def test_keep_best_writes_the_last_iterate_beside_the_output(tmp_path: Path) -> None:
     old = tmp_path / "out.mcap"
     old.write_bytes(b"an earlier result")
@@ -101,6 +103,7 @@ def _children(pid: int) -> list[int]:
     return out
 
 
+@pytest.mark.slow
 def test_ctrl_c_to_a_multistart_solve_stops_its_worker_processes(tmp_path: Path) -> None:
     """SIGINT to `cto solve` alone (as a supervisor sends it, not the terminal's process group)
     while its starts run in worker processes: exit 130 and no worker left solving."""

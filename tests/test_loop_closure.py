@@ -107,6 +107,7 @@ def test_four_bar_closure_has_rank_two_and_its_force_is_the_pin_load(plans: Call
     assert verify(p.problem, unloaded, 0.0).dynamics >= 1e3 * TOLERANCE
 
 
+@pytest.mark.slow
 def test_four_bar_energy_and_replay(plans: Callable[..., Plan]) -> None:
     """Midpoint: KE + PE is kept to the scheme's order (the pin force's discrete work is in the
     rest, ≤ 1 % of the energy that flows). Backward Euler: the replay's stepper keeps

@@ -185,6 +185,7 @@ def test_tipping_discrete_gradient_normal_work_is_lambda_dphi(solve: Callable[..
     assert np.sum(r.normal_force[PIVOT] > 1.0) >= 50
 
 
+@pytest.mark.slow
 def test_tipping_velocity_condition_sinks_and_works_from_below(solve: Callable[..., Plan]) -> None:
     """Stewart–Trinkle: G = φ_{k−1} + J_n(q_k) Δ, W_n = λ (G − φ_{k−1}). No work while φ_{k−1} ≥ 0,
     but a loaded turning corner ends each step at φ_k = G + r < 0 (r the curvature term), and the
@@ -220,6 +221,7 @@ def test_tipping_velocity_condition_sinks_and_works_from_below(solve: Callable[.
     assert r.status == "solved_unphysical"
 
 
+@pytest.mark.slow
 def test_tipping_position_condition_floor_works(solve: Callable[..., Plan]) -> None:
     """The seed's G = φ_k, j̄ = J_n(q_k): with the pivot held at φ = 0, W_n = −λ r = λ ½ f'' Δθ² > 0."""
     p = solve("tip_pos", tall_box("position", 2.0, 60))
@@ -457,6 +459,7 @@ def test_tall_box_tips_over_onto_its_side(solve: Callable[..., Plan]) -> None:
 # 6. what backward Euler itself takes while the box pivots
 
 
+@pytest.mark.slow
 def test_backward_euler_dissipation_is_first_order_while_pivoting(solve: Callable[..., Plan]) -> None:
     """M constant and PE linear: the audit's rest is exactly 0 (ΔKE = vᵀMΔv − ½ΔvᵀMΔv, −m g Δz =
     ΔPE), so the scheme's whole energy term is D = Σ ½ Δvᵀ M Δv ≈ ½ h ∫ aᵀ M a dt = C h, with C

@@ -117,6 +117,7 @@ def pixels_of(image: np.ndarray, color: str, tol: float = 0.01) -> int:
     return int(np.all(np.abs(image[..., :3] - np.array(to_rgb(color))) < tol, axis=-1).sum())
 
 
+@pytest.mark.slow
 def test_writes_modes_joints_and_forces_but_no_com_without_com_data(plots: list[Path]) -> None:
     assert [p.name for p in plots] == ["modes.png", "joints.png", "forces.png"]
     for path in plots:

@@ -95,6 +95,7 @@ def test_the_coarse_level_is_the_problem_on_fewer_steps(write_problem: Callable[
     np.testing.assert_allclose(guess["q"][0], np.linspace(0.0, 0.5, 21), atol=1e-12)
 
 
+@pytest.mark.slow
 def test_refinement_cuts_the_fine_grids_iterations_and_keeps_its_optimum(refined_80: Plan, write_problem: Callable[..., Path]) -> None:
     """Brick N = 80 refined from N = 20: solved, physical, and its fine-grid stages take fewer
     iterations than the first stage alone of the plain N = 80 solve (158 here; the whole plain

@@ -39,6 +39,7 @@ def _failed(checks: list) -> list[str]:
     return [c.quantity for c in checks if not c.ok]
 
 
+@pytest.mark.slow
 def test_a_changed_friction_in_a_copy_is_caught(tmp_path: Path, write_problem: Callable) -> None:
     data = brick_data()
     problem = write_problem(data, "brick.yaml")

@@ -240,6 +240,7 @@ def test_open_loop_rollout_of_the_brick_matches_the_plan(brick_replay: Replay) -
     assert np.max(brick_replay.rollout_velocity) < ROLLOUT_TOLERANCE
 
 
+@pytest.mark.slow
 def test_finger_plan_is_consistent_despite_its_coarse_step() -> None:
     solved = plan(PROBLEMS / "finger.toml")
     checked = replay(solved.problem, solved.result)

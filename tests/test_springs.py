@@ -268,6 +268,7 @@ def test_a_free_box_on_a_spring_bobs_at_root_k_over_m_about_its_sag(solve: Calla
     assert r.residuals.dynamics <= 1e-10
 
 
+@pytest.mark.slow
 def test_a_tilted_free_box_swinging_on_a_spring_verifies_and_replays(solve: Callable[..., Plan]) -> None:
     """Hung off-centre and tilted the box swings and turns in 3D: verify's residual is round-off,
     the LCP stepper agrees within the O(h²) per step by which two first-order schemes differ on a

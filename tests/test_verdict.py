@@ -31,6 +31,7 @@ def tipping_files(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return files
 
 
+@pytest.mark.slow
 def test_strict_refuses_a_plan_the_floor_pushes(tipping_files: dict[str, Path], tmp_path: Path) -> None:
     out = tmp_path / "position.mcap"
     lenient = runner.invoke(app, ["solve", str(tipping_files["position"]), "-o", str(out), "--quiet"])
