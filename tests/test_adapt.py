@@ -66,6 +66,7 @@ def test_a_failed_active_set_attempt_is_preceded_by_a_smaller_relaxed_stage(
     assert sum(s.iterations for s in stages) < sum(s.iterations for s in without)
 
 
+@pytest.mark.slow
 def test_adapt_false_runs_the_schedule_as_written(
     write_problem: Callable[..., Path], monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -152,6 +152,7 @@ def test_a_failed_variant_is_reported_not_dropped(tmp_path: Path, base: Path) ->
     assert [(row["variant"], row["status"]) for row in rows] == [("s-000", "solved"), ("s-001", "not_converged")]
 
 
+@pytest.mark.slow
 def test_a_rerun_retries_unconverged_variants_unless_skip_failed(tmp_path: Path, base: Path) -> None:
     path = str(_sweep(tmp_path, {"variants": [{"final.q.x": 0.4}, {"solver.ipopt.max_iter": 1}]}))
     out = tmp_path / "out"

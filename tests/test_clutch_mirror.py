@@ -179,6 +179,7 @@ def test_unpaired_the_twins_release_a_loaded_spring_at_the_wrap_which_the_paired
     assert failing == ["energy stored by switching"]
 
 
+@pytest.mark.slow
 def test_paired_the_twins_switch_at_the_wrap_only_where_the_spring_is_at_rest(tmp_path: Path) -> None:
     """With passive_pairs: c_A,1 = c_B,N (A is 0.2 m off rest at knot 0; B is at rest there, so
     its wrap is free), every interior switch at x = 0, nothing stored by switching, and the

@@ -106,6 +106,7 @@ def test_track_inputs_follow_the_interpolated_swing_up() -> None:
     assert abs(guess["q"][0, -1] - np.pi) < 0.3
 
 
+@pytest.mark.slow
 def test_passive_tipping_box_solves_from_its_simulation(tmp_path: Path) -> None:
     """The tall box tipping over its corner for 70 steps (no inputs, the answer a simulation):
     measured from the default guess 3,570 iterations (its first stage at Ipopt's 3,000 limit),

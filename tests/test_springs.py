@@ -255,6 +255,7 @@ G, K_BUNGEE, M_BOX = 9.81, 200.0, 2.0
 Z_EQ = 1.0 - 0.05 - (0.5 + M_BOX * G / K_BUNGEE)  # the top centre hangs m g / k below the rest length
 
 
+@pytest.mark.slow
 def test_a_free_box_on_a_spring_bobs_at_root_k_over_m_about_its_sag(solve: Callable[..., Plan]) -> None:
     """Hung at its top centre the box only bobs: z − z_eq follows the midpoint recursion of
     ω = √(k/m) = 10 rad/s (fitted within h² ω³/12), about z_eq = 1 − 0.05 − (L₀ + m g/k)."""

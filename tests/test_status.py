@@ -103,6 +103,7 @@ def test_a_failed_iterate_stays_not_converged_and_says_why(tmp_path: Path, write
     assert any(line.startswith("dynamics: momentum ") for line in rows)
 
 
+@pytest.mark.slow
 def test_an_impossible_push_names_the_weak_actuator(tmp_path: Path, write_problem: Callable) -> None:
     data = brick_data()
     data["final"]["q"]["x"] = 5.0
