@@ -45,6 +45,7 @@ world surface, or a link against a surface it carries, is the problem's own scen
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -106,16 +107,19 @@ class Penetration:
                 "unchecked": list(self.unchecked)}
 
 
-def samples_of(geometry: Geometry, origin: np.ndarray | None, mesh_dir: Path | None) -> Samples | None:
+def samples_of(
+    geometry: Geometry, origin: np.ndarray | None, mesh_dir: Path | None, rods: bool = False
+) -> Samples | None:
     """The samples of one URDF geometry in its link's frame (``origin`` the (4, 4) link →
-    geometry transform); None for a mesh that cannot be read or a geometry of no known kind."""
+    geometry transform); None for a mesh that cannot be read or a geometry of no known kind.
+    ``rods``: a cylinder at least 2 r long is the spheres of its capsule (:func:`_chain`), fewer
+    samples that cover it (the clearance rows', :mod:`cto.keep_out`)."""
     if geometry.sphere is not None:
         local = Samples(np.zeros((1, 3)), np.array([float(geometry.sphere.radius)]))
     elif geometry.capsule is not None:
-        r, length = float(geometry.capsule.radius), float(geometry.capsule.length)
-        n = max(2, int(np.ceil(length / max(r, 1e-9))) + 1) if length > 0 else 1
-        z = np.linspace(-length / 2, length / 2, min(n, 4 * MAX_PER_EDGE))
-        local = Samples(np.column_stack([np.zeros_like(z), np.zeros_like(z), z]), np.full(len(z), r))
+        local = _chain(float(geometry.capsule.radius), float(geometry.capsule.length))
+    elif rods and geometry.cylinder is not None and geometry.cylinder.length >= 2 * geometry.cylinder.radius:
+        local = _chain(float(geometry.cylinder.radius), float(geometry.cylinder.length))
     elif geometry.box is not None:
         local = Samples(_box_surface(np.asarray(geometry.box.size, dtype=float)), np.zeros(0))
     elif geometry.cylinder is not None:
@@ -132,6 +136,14 @@ def samples_of(geometry: Geometry, origin: np.ndarray | None, mesh_dir: Path | N
     if origin is None:
         return Samples(local.points, radii)
     return Samples(local.points @ origin[:3, :3].T + origin[:3, 3], radii)
+
+
+def _chain(r: float, length: float) -> Samples:
+    """Spheres of radius r along the z axis, centres from −length/2 to length/2 at most r apart:
+    their union holds the capsule of that axis but for valleys r (1 − √¾) (13 % of r) deep."""
+    n = max(2, int(np.ceil(length / max(r, 1e-9))) + 1) if length > 0 else 1
+    z = np.linspace(-length / 2, length / 2, min(n, 4 * MAX_PER_EDGE))
+    return Samples(np.column_stack([np.zeros_like(z), np.zeros_like(z), z]), np.full(len(z), r))
 
 
 def _ticks(length: float) -> np.ndarray:
@@ -190,14 +202,15 @@ def _farthest_points(points: np.ndarray, count: int) -> np.ndarray:
 
 
 @lru_cache(maxsize=16)
-def link_samples(urdf_text: str, mesh_dir: str) -> tuple[dict[str, Samples], tuple[str, ...]]:
+def link_samples(urdf_text: str, mesh_dir: str, rods: bool = False) -> tuple[dict[str, Samples], tuple[str, ...]]:
     """The samples of every link with geometry (its collisions, else its visuals), by link name,
-    and the links with a mesh that cannot be read (left out). Cached per URDF text: read-only."""
+    and the links with a mesh that cannot be read (left out). Cached per URDF text: read-only.
+    ``rods``: as :func:`samples_of`."""
     out: dict[str, Samples] = {}
     unread: list[str] = []
     for link in parse_urdf(urdf_text).links:
         elements = link.collisions or link.visuals
-        parts = [samples_of(e.geometry, e.origin, Path(mesh_dir)) for e in elements]
+        parts = [samples_of(e.geometry, e.origin, Path(mesh_dir), rods) for e in elements]
         if any(p is None and e.geometry.mesh is not None for p, e in zip(parts, elements)):
             unread.append(link.name)
         found = [p for p in parts if p is not None and len(p.points)]
@@ -239,11 +252,34 @@ def knots(model: Model, result: Result) -> list[tuple[int, np.ndarray]]:
 def penetration(model: Model, result: Result) -> Penetration:
     """The deepest sample of any checked link in any surface at the plan's knots and on the
     straight chords between them (module docstring)."""
+    _, unread = link_samples(model.robot.urdf_text, str(model.robot.urdf.parent))
+    worst = Penetration(unchecked=unread)
+    for link, surface, where, depth in sample_depths(model, result):
+        i = int(np.argmax(depth))
+        if depth[i] > worst.depth:
+            worst = Penetration(float(depth[i]), link, surface.params.name, where, unread)
+    return worst
+
+
+def deepest(model: Model, result: Result, rods: bool = False) -> dict[tuple[str, str], np.ndarray]:
+    """Per checked pair (link, surface name) that comes near: each sample's greatest depth (m,
+    > 0 inside) over the knots and chords where the pair's bounding spheres meet (the samples of
+    :func:`link_samples` with ``rods``)."""
+    out: dict[tuple[str, str], np.ndarray] = {}
+    for link, surface, _, depth in sample_depths(model, result, rods):
+        key = (link, surface.params.name)
+        out[key] = depth if key not in out else np.maximum(out[key], depth)
+    return out
+
+
+def sample_depths(model: Model, result: Result, rods: bool = False) -> Iterator[tuple[str, Surface, float, np.ndarray]]:
+    """(link, surface, where, depth (n,) m of each of the link's samples) at every knot (where =
+    k) and chord midpoint (k + 0.5) at which the link's bounding sphere reaches the surface."""
     robot = model.robot
-    samples, unread = link_samples(robot.urdf_text, str(robot.urdf.parent))
+    samples, _ = link_samples(robot.urdf_text, str(robot.urdf.parent), rods)
     probes = [(link, samples[link], s) for link, s in checked_pairs(model, samples)]
     if not probes:
-        return Penetration(unchecked=unread)
+        return
     # a bounding sphere per probe: a surface's φ is a distance (1-Lipschitz), so samples whose
     # sphere's centre is farther from the surface than its radius cannot touch it; the chord
     # midpoints of the samples lie in the sphere of the same radius about the centres' midpoint
@@ -258,7 +294,6 @@ def penetration(model: Model, result: Result) -> Penetration:
     for k, q in knots(model, result):
         pin.framesForwardKinematics(robot.model, data, robot.to_pinocchio_q(q))
         poses[k] = {link: (data.oMf[f].rotation.copy(), data.oMf[f].translation.copy()) for link, f in frames.items()}
-    worst = Penetration(unchecked=unread)
     # (where, knots whose link poses place the samples): at knot k itself, and at the middle of
     # the straight chord of each sample from knot k to knot k + 1
     places = [(float(k), (k,)) for k in poses] + [(k + 0.5, (k, k + 1)) for k in poses if k + 1 in poses]
@@ -275,8 +310,4 @@ def penetration(model: Model, result: Result) -> Penetration:
                 phi = np.asarray(surface.geometry.distances(surface.params, p_W, pose), dtype=float)
             else:
                 phi = np.array([surface.geometry.distance(surface.params, x, pose)[0] for x in p_W])
-            depth = s.radii - phi
-            i = int(np.argmax(depth))
-            if depth[i] > worst.depth:
-                worst = Penetration(float(depth[i]), link, surface.params.name, where, unread)
-    return worst
+            yield link, surface, where, s.radii - phi

@@ -125,6 +125,13 @@ RULES: tuple[Rule, ...] = (
 )
 
 
+# said under the verdict of a plan that puts a link through a surface (the NLP knows contacts only)
+KEEP_OUT_ADVICE = (
+    "keep links out of surfaces: environment: {bodies: {keep_out: true}} solves again with the link "
+    "constrained out, or add a body_clearance constraint or a contact on the link"
+)
+
+
 def failure(result: Result) -> Failure | None:
     """The facts of ``result`` if it failed (``not_converged`` or ``inaccurate``), else None."""
     stage = result.plan_stats

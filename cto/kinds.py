@@ -32,6 +32,7 @@ class Context:
     steps: int
     gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)  # m/s²
     passive: tuple[Element, ...] = ()  # the resolved passive elements (empty while they are being resolved)
+    surfaces: tuple[str, ...] = ()  # the environment's surface names
 
 
 @dataclass(frozen=True)

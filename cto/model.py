@@ -101,7 +101,8 @@ class Model:
     def context(self, steps: int) -> Context:
         """What a kind is validated against, on a grid of ``steps`` intervals."""
         return Context(
-            self.robot, self.actuator_names, self.contact_names, steps, self.file.spec.environment.gravity, self.passive
+            self.robot, self.actuator_names, self.contact_names, steps, self.file.spec.environment.gravity, self.passive,
+            tuple(s.params.name for s in self.surfaces),
         )
 
 

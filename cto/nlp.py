@@ -20,7 +20,7 @@ from cto.robot import Robot
 
 if TYPE_CHECKING:
     from cto.friction import FrictionModel
-    from cto.model import Contact
+    from cto.model import Contact, Surface
 
 
 @dataclass(frozen=True)
@@ -142,6 +142,7 @@ class Vars:
     gravity: np.ndarray
     contacts: tuple[Contact, ...] = ()
     friction: FrictionModel | None = None  # the problem's friction model (variable rows, edges, basis)
+    surfaces: tuple[Surface, ...] = ()  # the environment's surfaces (geometry and parameters)
     entry: str = ""  # the problem-file entry whose kind is being built (set by the transcription)
 
     @property

@@ -46,7 +46,7 @@ import numpy as np
 from cto.bodies import PENETRATION_DEPTH, Penetration
 from cto.energy import EnergyAudit
 from cto.model import Model
-from cto.result import Check, Result, Verdict
+from cto.result import BODIES_CHECK, Check, Result, Verdict
 from cto.sim.replay import event_steps, one_step
 
 LEAK_OF_REFERENCE = 1e-4  # of m |g| · 1 m
@@ -70,9 +70,6 @@ def replay_ratios(problem: Model, result: Result) -> tuple[float, float]:
     ratio_q = (one.position_error / (result.h * scale))[~near_event]
     ratio_v = (one.velocity_error / scale)[~near_event]
     return float(np.max(ratio_q, initial=0.0)), float(np.max(ratio_v, initial=0.0))
-
-
-BODIES_CHECK = "a link through a surface"
 
 
 def bodies_check(worst: Penetration) -> Check:

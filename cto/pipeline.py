@@ -16,12 +16,13 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
+from cto import keep_out
 from cto.bodies import penetration
 from cto.constraints.stride import StrideParams
 from cto.energy import audit
+from cto.executors import Executor, LocalPool
 from cto.gait import feet_of, gait
 from cto.io import RunRecord
-from cto.executors import Executor, LocalPool
 from cto.modes import Timeline, timeline
 from cto.multistart import best, perturbed
 from cto.nlp import Nlp, time_step_columns
@@ -79,7 +80,7 @@ def plan(path: str | Path | Problem, on_event: OnEvent | None = None, executor: 
     if problem.multistart > 1:
         solved = _multistart(problem, on_event, executor)
     else:
-        nlp, solved = _solved(problem, nlp, nlp.x0, on_event)
+        problem, nlp, solved = _solved(problem, nlp, nlp.x0, on_event)
     result = solved.result
     guess = nlp.layout.unpack(solved.x0)
     modes = timeline(result, problem.friction, passive=passive_modes(problem, result))
@@ -107,25 +108,49 @@ class _Solved:
     x0: np.ndarray
 
 
-def _solved(problem: Problem, nlp: Nlp, x0: np.ndarray, on_event: OnEvent | None) -> tuple[Nlp, _Solved]:
+def _solved(problem: Problem, nlp: Nlp, x0: np.ndarray, on_event: OnEvent | None) -> tuple[Problem, Nlp, _Solved]:
     """Solve from ``x0`` along the problem's schedule (or its mesh refinement) and judge the plan;
-    the NLP of the plan (the finest level's of a refinement) with it."""
+    then, under ``environment.bodies.keep_out``, while it puts a link through a surface, keep that
+    link out and solve again from it (:mod:`cto.keep_out`). The problem and NLP of the plan (the finest level's of a refinement,
+    with any clearance rows added) with it."""
     if problem.refine is None:
         solver = Solver(nlp, problem.ipopt, on_event, ADAPTATION if problem.adapt else None)
         x, stages, log = solver.solve(problem.schedule, x0, warm=problem.warm_start)
     else:
         refined = solve_refined(problem, nlp, on_event)
         nlp, solver, x, stages, log = refined.nlp, refined.solver, refined.x, refined.stages, refined.log
-    result = _checked(problem, nlp, x, stages, len(stages) - 1)
-    # the last stage's end point is the plan unless it fails its checks and another exact
-    # stage's end point (a failed active-set attempt beside its relaxed fallback) passes more
-    for index, other_x in reversed(_exact_iterates(nlp, stages, solver.iterates)[:-1]):
+    result, plan_x = _judged(problem, nlp, x, stages, solver.iterates)
+    for _ in range(keep_out.ROUNDS if problem.keep_out and problem.refine is None else 0):
+        more = keep_out.next_round(problem, result) if keep_out.needed(result) else None
+        if more is None:
+            break
+        wider = transcribe(more.problem)  # rows added, the variables unchanged
+        solver = Solver(wider, more.problem.ipopt, on_event, ADAPTATION if problem.adapt else None)
+        x, again, log_again = solver.solve(problem.schedule[-keep_out.TAIL :], plan_x, warm=True)
+        again[0] = replace(again[0], adapted=more.note)
+        stages, log = stages + again, log + log_again
+        retried, retried_x = _judged(more.problem, wider, x, stages, solver.iterates)
+        if STATUS_RANK[retried.status] < STATUS_RANK[result.status]:
+            result = replace(result, stages=stages)  # the attempt is on record; the earlier plan stands
+            break
+        problem, nlp, result, plan_x = more.problem, wider, retried, retried_x
+    return problem, nlp, _Solved(result, log, solver.options, x0)
+
+
+def _judged(
+    problem: Problem, nlp: Nlp, x: np.ndarray, stages: list[StageStats], iterates: list[np.ndarray]
+) -> tuple[Result, np.ndarray]:
+    """The plan of a solve and its point: the last stage's end point ``x`` unless it fails its
+    checks and another exact stage's end point (a failed active-set attempt beside its relaxed
+    fallback) passes more."""
+    result, plan_x = _checked(problem, nlp, x, stages, len(stages) - 1), x
+    for index, other_x in reversed(_exact_iterates(nlp, stages, iterates)[:-1]):
         if STATUS_RANK[result.status] == STATUS_RANK["solved"]:
             break
         other = _checked(problem, nlp, other_x, stages, index)
         if STATUS_RANK[other.status] > STATUS_RANK[result.status]:
-            result = other
-    return nlp, _Solved(result, log, solver.options, x0)
+            result, plan_x = other, other_x
+    return result, plan_x
 
 
 @dataclass(frozen=True)
@@ -139,7 +164,7 @@ def _solve_start(job: _StartJob) -> tuple[Start, _Solved]:
     started = time.perf_counter()
     nlp = transcribe(job.problem)
     x0 = perturbed(nlp.layout, job.problem.robot, nlp.x0, nlp.lbx, nlp.ubx, time_step_columns(nlp.time_steps), job.index)
-    _, solved = _solved(job.problem, nlp, x0, None)
+    _, _, solved = _solved(job.problem, nlp, x0, None)
     r = solved.result
     return Start(job.index, r.status, float(r.objective), r.iterations, time.perf_counter() - started), solved
 

@@ -63,6 +63,7 @@ class Problem(Model):
     adapt: bool = True  # complementarity.adapt: failed stages are answered (cto.solver.Adaptation)
     warm_start: bool = False  # the guess is near a solution: the first stage starts warm (cto/solver.py)
     multistart: int = 1  # solver.multistart: starts solved, the best plan kept (cto/multistart.py)
+    keep_out: bool = False  # environment.bodies.keep_out: links a plan puts through a surface are kept out (cto/keep_out.py)
 
 
 def load(path: str | Path) -> Problem:
@@ -120,6 +121,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         adapt=spec.complementarity.adapt,
         warm_start=spec.solver.warm_start,
         multistart=spec.solver.multistart,
+        keep_out=spec.environment.bodies.keep_out,
     )
 
 

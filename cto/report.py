@@ -13,10 +13,10 @@ from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
-from cto.diagnosis import failure, next_steps, stage_line, worst_rows
+from cto.diagnosis import KEEP_OUT_ADVICE, failure, next_steps, stage_line, worst_rows
 from cto.modes import MODES, Timeline
+from cto.result import BODIES_CHECK, Residuals, Result
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
-from cto.result import Residuals, Result
 
 if TYPE_CHECKING:  # for annotations: a result's summary needs no CasADi, a replay's table no pinocchio
     from cto.nlp import Nlp
@@ -147,6 +147,8 @@ def result_summary(result: Result) -> Group:
             unit = "" if c.unit == "ratio" else f" {c.unit}"
             v.add_row(c.name, Text(f"{c.value:.3g}{unit}", style="green" if c.ok else "red"), f"≤ {c.limit:.3g}{unit}")
         notes = [c.note for c in result.verdict.failing() if c.note]  # the worst offender, one line each
+        if any(c.name == BODIES_CHECK for c in result.verdict.failing()):
+            notes.append(KEEP_OUT_ADVICE)
         if notes:
             v.caption, v.caption_justify, v.caption_style = "\n".join(notes), "left", "red"
         parts.append(v)

@@ -58,6 +58,9 @@ class EnergyAudit:
         return cls(**{k: float(v) for k, v in data.items() if k in names})
 
 
+BODIES_CHECK = "a link through a surface"  # the verdict's body check (cto.physical, cto.bodies)
+
+
 @dataclass(frozen=True)
 class Check:
     """One physical check (:mod:`cto.physical`): ``value`` (``unit``) against ``limit``; ok when

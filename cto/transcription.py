@@ -185,7 +185,7 @@ def _trajectory(problem: Problem, layout: Layout, blocks: _Blocks, intervals: _I
     return Vars(
         blocks.q, blocks.v, blocks.u, blocks.grid.h, blocks.contact, intervals.normal_velocity, intervals.contact_position,
         problem.robot.coordinate_names, problem.actuator_names, problem.contact_names, layout, problem.robot,
-        problem.gravity, contacts=problem.contacts, friction=problem.friction,
+        problem.gravity, contacts=problem.contacts, friction=problem.friction, surfaces=problem.surfaces,
     )
 
 

@@ -1,6 +1,7 @@
 """Task-constraint kinds, one module each; importing this package registers them."""
 
 from cto.constraints import (  # noqa: F401  (registration)
+    body_clearance,
     com_height,
     com_velocity,
     edge_clearance,

@@ -66,9 +66,12 @@ class BodyPair:
 @dataclass(frozen=True, kw_only=True)
 class BodiesSpec:
     """The body check (:mod:`cto.bodies`): ``ignore`` lists what may pass through a surface, a
-    link name (through every surface) or a ``{link, surface}`` pair."""
+    link name (through every surface) or a ``{link, surface}`` pair. ``keep_out``: a plan that
+    puts a link through a surface is solved again with that link kept out (:mod:`cto.keep_out`;
+    off by default: measured in that module's docstring)."""
 
     ignore: tuple[str | BodyPair, ...] = ()
+    keep_out: bool = False
 
 
 @dataclass(frozen=True, kw_only=True)
