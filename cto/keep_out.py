@@ -16,7 +16,7 @@ planner adds them where a plan needs them, as a cutting-plane method does:
 Each round says in the summary what it kept out (the first stage of a round carries the note);
 a round whose plan ranks below the one before it is on record, and the earlier plan stands.
 
-Off by default (``environment.bodies.keep_out: true`` turns it on), by measurement on the six
+Off by default (``environment.bodies.keep_out: true`` turns it on), by measurement on the seven
 problems whose default plans put a link through a surface (2 cores, beside other solves):
 
 * finger_no_gravity (distal through the ellipse): solved and physical, 597 iterations, 29 s
@@ -26,6 +26,7 @@ problems whose default plans put a link through a surface (2 cores, beside other
   spinning either; with the rod's surface samples instead of its capsule's spheres it once
   ended solved, spinning it at part speed (objective 3.24), 888 iterations, 86 s;
 * gripper_lift (both fingers 31-33 mm into the ball): still unphysical, 2,635 iterations, 184 s;
+  gripper_lift_ball6: still unphysical, 6,479 iterations, 840 s;
 * arm_push_box (the lower link 411 mm under the floor): the round failed (6,000 iterations of
   iteration caps), the earlier plan stands, 165 s instead of 22;
 * hopper_hop (the shank 12 mm into the floor): still inaccurate, 1,469 iterations.

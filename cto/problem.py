@@ -16,7 +16,7 @@ from cto.configuration import resolve_q, resolve_v
 from cto.constraints.base import CONSTRAINTS, ConstraintBuild  # the package import registers every kind
 from cto.costs.base import COSTS, CostBuild  # likewise
 from cto.errors import ResultFileError
-from cto.guess import GUESSES, GuessBuild, InterpolateParams
+from cto.guess import GUESSES, GuessBuild, InterpolateParams, SimulateParams
 from cto.ipopt_options import check_ipopt_options
 from cto.kinds import Kind, check_coordinates, check_velocities, parse_kind
 from cto.model import JointLimit, Model, build_model, unique
@@ -73,7 +73,15 @@ def load(path: str | Path) -> Problem:
 
 def compile_problem(pf: ProblemFile) -> Problem:
     """The problem of a file: its physics model (:func:`cto.model.build_model`), then every
-    kind, state, schedule and solver option, checked in the order the file gives them."""
+    kind, state, schedule and solver option, checked in the order the file gives them.
+
+    A passive problem (no actuators) whose file gives no ``initial_guess`` starts from its
+    simulation (``simulate``, inputs zero: the LCP stepper's rollout, :mod:`cto.guess`), which
+    already makes and breaks the contacts the plan does, so its default schedule skips the
+    form's first, widest stage (the relaxed form: ε 1e-3, 0). Measured on the eight passive
+    problems (bench/suite and box_drop): 3,652 iterations in all from the interpolation and the
+    full schedule, 930 from the simulation and the full schedule, 772 from this (box_drop
+    2,291 → 67, tall_box_tip 191 → 86, box3d_tumble 665 → 217; box3d_slide 174 → 172)."""
     model = build_model(pf)
     spec, root, robot, limits = pf.spec, pf.where(), model.robot, model.limits
     ctx = model.context(spec.horizon.steps)
@@ -84,7 +92,11 @@ def compile_problem(pf: ProblemFile) -> Problem:
         form = FORMS.get(spec.complementarity.form)
     except KeyError as e:
         raise root.key("complementarity").key("form").error(e.args[0]) from None
-    schedule = form.default_schedule if spec.complementarity.schedule is None else spec.complementarity.schedule
+    passive_default = spec.initial_guess is None and not model.actuators  # the plan is the simulation
+    if spec.complementarity.schedule is not None:
+        schedule = spec.complementarity.schedule
+    else:
+        schedule = form.default_schedule[1:] if passive_default else form.default_schedule
     form.check_schedule(schedule, root.key("complementarity").key("schedule"))
 
     costs = []
@@ -95,7 +107,9 @@ def compile_problem(pf: ProblemFile) -> Problem:
     constraints = tuple(parse_kind(CONSTRAINTS, raw, ctx) for raw in spec.constraints)
     wrap = _wrap(constraints, root.key("constraints"))
     time_step = parse_kind(TIME_STEPS, spec.horizon.time_step, ctx)
-    if spec.initial_guess is None:
+    if passive_default:
+        guess = (GUESSES.get("simulate"), SimulateParams())
+    elif spec.initial_guess is None:
         guess = (GUESSES.get("interpolate"), InterpolateParams())
     else:
         guess = parse_kind(GUESSES, spec.initial_guess, ctx)

@@ -316,6 +316,7 @@ def test_a_free_initial_quaternion_gets_unit_length(write_problem: Callable) -> 
     data = tumble_data(G, "backward_euler", 6)
     data["initial"] = {"q": {"root_joint": {"position": [0, 0, 1]}}, "v": TWIST}
     data["final"] = {"q": {"root_joint": {"rpy": [0.4, 0.0, 0.0]}}}
+    data["initial_guess"] = {"kind": "interpolate"}  # the row is the claim, not a passive problem's simulated guess
     r = plan(load(write_problem(data))).result
     assert r.status == "solved", r.verdict
     assert np.max(np.abs(np.linalg.norm(r.q[3:7], axis=0) - 1.0)) < 1e-12
