@@ -36,11 +36,11 @@ from cto.constraints.periodic import PeriodicParams, periodic
 from cto.constraints.symmetric import SymmetricParams, symmetric
 from cto.errors import SpecError
 from cto.io import read_record, write_record
+from cto.io.recorded import recorded_model
 from cto.nlp import Layout, Vars
 from cto.pipeline import plan
 from cto.problem import Problem, load
 from cto.robot import Robot
-from cto.io.recorded import recorded_model
 from cto.sim.replay import replay
 from cto.sim.rk4 import rollout
 
