@@ -406,6 +406,16 @@ def test_feet_are_the_bodies_that_carry_contacts() -> None:
     assert feet_of(robot, contacts) == {"foot_left": ["toe_l", "heel_l"], "foot_right": ["toe_r", "heel_r"]}
 
 
+def test_a_foot_of_one_contact_is_named_by_that_contact() -> None:
+    """One contact on a link welded to the shank (a quadruped's foot on its calf) names its foot
+    itself, not after the body's first link; a body of two keeps the body's name."""
+    from cto.gait import feet_of
+
+    robot = Robot(Path(__file__).resolve().parent.parent / "robots" / "walker.urdf")
+    contacts = [("left_toe", "toe_left"), ("toe_r", "toe_right"), ("heel_r", "heel_right")]
+    assert feet_of(robot, contacts) == {"left_toe": ["left_toe"], "foot_right": ["toe_r", "heel_r"]}
+
+
 # --- gait(): the measures on a hand-made walk whose numbers are known ---
 
 L_TOE = ["stick", "stick", "stick", "open", "open", "open", "open", "stick", "slide+", "stick"]
