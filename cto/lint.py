@@ -56,6 +56,7 @@ import numpy as np
 import pinocchio as pin
 
 from cto.registry import Registry
+from cto.result import RESIDUAL_TOLERANCE
 from cto.spec import Where
 
 if TYPE_CHECKING:
@@ -66,7 +67,10 @@ STEP_TOO_SHORT = 1000.0
 HORIZON_TOO_LONG = 1000.0
 HORIZON_TOO_SHORT = 100.0
 FEW_STEPS = 5
-START_DEPTH = 1e-4  # m: a given start a tenth of a millimetre inside its surface is a rounding, deeper is not
+# m: the plan's gaps must hold to the residual tolerance, knot 0's too, so a fixed start deeper
+# than that inside its surface can never be solved (go1_walk's SRDF stand 26 µm inside the floor:
+# every stage Infeasible_Problem_Detected, 282 iterations, not_converged)
+START_DEPTH = RESIDUAL_TOLERANCE
 AT_LIMIT = 1e-6  # m or rad: a joint this close to a limit may rest on it
 VERTICAL = 0.5  # |cos| of the angle between a slider's axis and gravity: within 60° of vertical
 

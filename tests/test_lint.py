@@ -61,7 +61,10 @@ def test_start_inside_the_floor_is_an_error_only_when_fixed(write_problem) -> No
     deep = findings(write_problem(data))["start_inside"]
     assert [f.error for f in deep] == [True, True]
     assert "20 mm inside surface 'ground'" in deep[0].message
-    data["initial"]["q"]["z"] = 0.05 - 5e-5  # a rounding, within START_DEPTH
+    # 50 µm inside: the gap residual (≤ 1e-6 m at every knot, knot 0 included) can never hold
+    data["initial"]["q"]["z"] = 0.05 - 5e-5
+    assert [f.error for f in findings(write_problem(data))["start_inside"]] == [True, True]
+    data["initial"]["q"]["z"] = 0.05 - 5e-7  # within the residual tolerance: a rounding
     assert findings(write_problem(data))["start_inside"] == []
     data["initial"]["q"] = {"x": 0.0, "theta": 0.0}  # z free: the solver can lift it out
     assert findings(write_problem(data))["start_inside"] == []

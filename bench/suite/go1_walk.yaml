@@ -1,4 +1,4 @@
-# Unitree go1 (example-robot-data) walks 0.1 m forward in 0.6 s from standing to standing (its SRDF "standing" pose), effort minimised; nothing says which feet touch when: a shuffle or a few steps, no feet through the floor.
+# Unitree go1 (example-robot-data) walks 0.1 m forward in 0.6 s from standing to standing (its SRDF "standing" pose, the base at 0.27382640276 m: the foot spheres on the floor to 1e-11 m, since a stand fixed at the start and the end carries the weight there and λ φ must vanish; the SRDF-rounded 0.2738 puts them 26 µm inside it), effort minimised; nothing says which feet touch when: a shuffle or a few steps, no feet through the floor.
 name: go1_walk
 description: Unitree go1 (example-robot-data) moves 0.1 m forward from standing to standing.
 
@@ -40,14 +40,14 @@ horizon:
   time_step: {kind: fixed, h: 0.03}
 
 initial:                               # SRDF "standing", the base raised so the foot spheres touch the floor
-  q: &stand {root_joint: {position: [0.0, 0.0, 0.2738], rpy: [0.0, 0.0, 0.0]},
+  q: &stand {root_joint: {position: [0.0, 0.0, 0.27382640276], rpy: [0.0, 0.0, 0.0]},
              FL_hip_joint: 0.0, FL_thigh_joint: 0.8, FL_calf_joint: -1.853,
              FR_hip_joint: 0.0, FR_thigh_joint: 0.8, FR_calf_joint: -1.853,
              RL_hip_joint: 0.0, RL_thigh_joint: 0.8, RL_calf_joint: -1.853,
              RR_hip_joint: 0.0, RR_thigh_joint: 0.8, RR_calf_joint: -1.853}
   v: {root_joint: {linear: [0.0, 0.0, 0.0], angular: [0.0, 0.0, 0.0]}}
 final:
-  q: {<<: *stand, root_joint: {position: [0.1, 0.0, 0.2738], rpy: [0.0, 0.0, 0.0]}}
+  q: {<<: *stand, root_joint: {position: [0.1, 0.0, 0.27382640276], rpy: [0.0, 0.0, 0.0]}}
   v: {root_joint: {linear: [0.0, 0.0, 0.0], angular: [0.0, 0.0, 0.0]}}
 
 costs:
