@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import PROBLEMS, ROBOTS, brick_data
 from typer.testing import CliRunner
 
-from conftest import PROBLEMS, ROBOTS, brick_data
 from cto.cli import app
 from cto.lint import LINTS, characteristic_length, lint, reference_q
 from cto.problem import load
