@@ -30,6 +30,11 @@ The lints and their thresholds:
     when the initial q fixes every coordinate that moves it: φ(q₀) ≥ 0 is a row at knot 0, and
     q₀ is held by bounds, so the NLP is infeasible (an error). A contact that a free coordinate
     moves is not judged (the solver may move it out).
+``end_inside``, ``end_hovering``
+    The same at a final q that fixes a contact's coordinates: deeper than ``START_DEPTH`` inside
+    is an error (φ ≥ 0 at knot N); above the surface by less than ``HOVER`` a warning, since the
+    contact then cannot carry load at knot N (λ φ = 0 to the residual tolerance): a stand
+    written to five digits (the suite's hopper 0.46 µm above the floor ended ``inaccurate``).
 ``free_height``
     A floating base, or a translation-only chain of sliders from the world with one along
     gravity, whose height (or vertical velocity) at the start is given neither in ``initial``
@@ -71,6 +76,7 @@ FEW_STEPS = 5
 # than that inside its surface can never be solved (go1_walk's SRDF stand 26 µm inside the floor:
 # every stage Infeasible_Problem_Detected, 282 iterations, not_converged)
 START_DEPTH = RESIDUAL_TOLERANCE
+HOVER = 1e-4  # m: a fixed end this close above a surface was meant to touch it
 AT_LIMIT = 1e-6  # m or rad: a joint this close to a limit may rest on it
 VERTICAL = 0.5  # |cos| of the angle between a slider's axis and gravity: within 60° of vertical
 
@@ -185,26 +191,64 @@ def steps(problem: Problem) -> Iterator[Finding]:
 
 @LINTS.register("start_inside")
 def start_inside(problem: Problem) -> Iterator[Finding]:
-    from cto.pinocchio_model import PinocchioModel  # numeric: pinocchio and each geometry's numpy reference
-
-    robot, given = problem.robot, set(problem.initial.q)
-    if not problem.contacts:
-        return
-    model = PinocchioModel(problem)
-    model.at(reference_q(problem))
     where = problem.file.where().key("initial").key("q")
-    for i, c in enumerate(problem.contacts):
-        moving = [j for j in robot.joints if c.chain[j.idx_v] and not set(j.coordinate_names) <= given]
-        if moving:
-            continue
-        phi = model.contact(i).phi
+    for name, surface, phi in _fixed_gaps(problem, problem.initial.q, reference_q(problem)):
         if phi < -START_DEPTH:
             yield Finding(
                 where,
-                f"puts contact {c.spec.name!r} {1000 * -phi:.3g} mm inside surface {c.surface.name!r}: φ ≥ 0 at knot 0 "
+                f"puts contact {name!r} {1000 * -phi:.3g} mm inside surface {surface!r}: φ ≥ 0 at knot 0 "
                 "cannot hold with this start fixed (raise it out of the surface)",
                 error=True,
             )
+
+
+@LINTS.register("end_inside")
+def end_inside(problem: Problem) -> Iterator[Finding]:
+    where = problem.file.where().key("final").key("q")
+    for name, surface, phi in _fixed_gaps(problem, problem.final.q, final_q(problem)):
+        if phi < -START_DEPTH:
+            yield Finding(
+                where,
+                f"puts contact {name!r} {1000 * -phi:.3g} mm inside surface {surface!r}: φ ≥ 0 at the last knot "
+                "cannot hold with this end fixed (raise it out of the surface)",
+                error=True,
+            )
+
+
+@LINTS.register("end_hovering")
+def end_hovering(problem: Problem) -> Iterator[Finding]:
+    where = problem.file.where().key("final").key("q")
+    for name, surface, phi in _fixed_gaps(problem, problem.final.q, final_q(problem)):
+        if 0.0 < phi < HOVER:
+            yield Finding(
+                where,
+                f"leaves contact {name!r} {1e6 * phi:.3g} µm above surface {surface!r}: it cannot carry load at the "
+                "last knot (λ φ = 0); to stand there, put it on the surface to 1e-9 m",
+            )
+
+
+def final_q(problem: Problem) -> np.ndarray:
+    """The final configuration (nq,): ``final.q``'s coordinates over :func:`reference_q`'s."""
+    robot, q = problem.robot, reference_q(problem)
+    for name, value in problem.final.q.items():
+        q[robot.coordinate_index[name]] = value
+    return robot.normalize(q)
+
+
+def _fixed_gaps(problem: Problem, given_q: dict[str, float], q: np.ndarray) -> Iterator[tuple[str, str, float]]:
+    """(contact, surface, φ (m)) at configuration ``q`` of every contact whose coordinates
+    ``given_q`` all fixes (a contact that a free coordinate moves is not judged)."""
+    from cto.pinocchio_model import PinocchioModel  # numeric: pinocchio and each geometry's numpy reference
+
+    robot, given = problem.robot, set(given_q)
+    if not problem.contacts:
+        return
+    model = PinocchioModel(problem)
+    model.at(q)
+    for i, c in enumerate(problem.contacts):
+        if any(c.chain[j.idx_v] and not set(j.coordinate_names) <= given for j in robot.joints):
+            continue
+        yield c.spec.name, c.surface.name, float(model.contact(i).phi)
 
 
 def _slider_chain(problem: Problem, index: int) -> bool:

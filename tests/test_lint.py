@@ -130,3 +130,20 @@ def test_check_prints_warnings_and_refuses_errors(write_problem, tmp_path: Path)
     assert result.exit_code == 2 and not (tmp_path / "out.mcap").exists()
     (line,) = result.stderr.splitlines()
     assert line.startswith("error: problem.yaml: initial.q: puts contact 'bottom_left' 50 mm inside")
+
+
+def test_a_fixed_end_inside_or_just_above_a_surface(write_problem) -> None:
+    """The end's gaps: inside deeper than the residual tolerance is an error (φ ≥ 0 at knot N);
+    a few µm above it (a stand rounded to five digits) is a warning, since a contact there cannot
+    carry load at the last knot; on the surface, or clear of it, nothing."""
+    data = brick_data()
+    data["final"]["q"]["z"] = 0.05 - 5e-5
+    inside = findings(write_problem(data))["end_inside"]
+    assert [f.error for f in inside] == [True, True] and "0.05 mm inside surface 'ground'" in inside[0].message
+    data["final"]["q"]["z"] = 0.05 + 5e-7
+    hovering = findings(write_problem(data))["end_hovering"]
+    assert [f.error for f in hovering] == [False, False] and "0.5 µm above surface 'ground'" in hovering[0].message
+    for z in (0.05, 0.06):
+        data["final"]["q"]["z"] = z
+        found = findings(write_problem(data))
+        assert found["end_inside"] == [] and found["end_hovering"] == []

@@ -32,7 +32,7 @@ initial:                               # the finger 5 mm left of the box's face,
   q: {finger_x: -0.065, finger_z: 0.07, box_x: 0.0, box_z: 0.05, box_pitch: 0.0}
   v: {finger_x: 0.0, finger_z: 0.0, box_x: 0.0, box_z: 0.0, box_pitch: 0.0}
 final:
-  q: {box_x: 0.1, box_z: 0.05, box_pitch: 1.5708}
+  q: {box_x: 0.1, box_z: 0.05, box_pitch: 1.5707963267948966}  # π/2 to the last digit: at 1.5708 a corner ends 0.18 µm above the floor and cannot carry load there
   v: {finger_x: 0.0, finger_z: 0.0, box_x: 0.0, box_z: 0.0, box_pitch: 0.0}
 
 costs:

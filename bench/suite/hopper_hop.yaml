@@ -22,11 +22,11 @@ horizon:
   steps: 30
   time_step: {kind: fixed, h: 0.03}
 
-initial:                               # standing, the foot under the hip (hip 0.5, knee -1.0: 0.52655 m)
-  q: {base_x: 0.0, base_z: 0.52655, hip: 0.5, knee: -1.0}
+initial:                               # standing, the foot under the hip (hip 0.5, knee -1.0: 0.526549537134 m, the foot on the floor to 1e-12 m: it carries the weight at the fixed end, so λ φ must vanish there)
+  q: {base_x: 0.0, base_z: 0.526549537134, hip: 0.5, knee: -1.0}
   v: {base_x: 0.0, base_z: 0.0, hip: 0.0, knee: 0.0}
 final:
-  q: {base_x: 0.3, base_z: 0.52655, hip: 0.5, knee: -1.0}
+  q: {base_x: 0.3, base_z: 0.526549537134, hip: 0.5, knee: -1.0}
   v: {base_x: 0.0, base_z: 0.0, hip: 0.0, knee: 0.0}
 
 costs:
