@@ -54,6 +54,7 @@ ROUNDS = 2  # rounds of added clearance rows at most
 NEAR = 0.02  # m: a link's samples this close to the surface it went through are kept out too
 MOST_SAMPLES = 32  # per (link, surface) and round, the deepest
 TAIL = 2  # the re-solve runs the schedule's last stages from the plan: (ε_last relaxed, exact)
+MAX_ITER = 1000  # Ipopt iterations per stage of a round at most (gripper_lift_ball6's ran 3,000 twice)
 
 
 @dataclass(frozen=True)

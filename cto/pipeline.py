@@ -31,7 +31,7 @@ from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
 from cto.result import STATUS_RANK, Result, StageStats, Start, WorstRow
-from cto.solver import ADAPTATION, Building, Built, OnEvent, Solver, StartDone, extract
+from cto.solver import ADAPTATION, IPOPT_DEFAULTS, Building, Built, OnEvent, Solver, StartDone, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, WORST_ROWS, verify_rows
 
@@ -125,7 +125,9 @@ def _solved(problem: Problem, nlp: Nlp, x0: np.ndarray, on_event: OnEvent | None
         if more is None:
             break
         wider = transcribe(more.problem)  # rows added, the variables unchanged
-        solver = Solver(wider, more.problem.ipopt, on_event, ADAPTATION if problem.adapt else None)
+        limit = int(more.problem.ipopt.get("max_iter", IPOPT_DEFAULTS["max_iter"]))
+        capped = {**more.problem.ipopt, "max_iter": min(limit, keep_out.MAX_ITER)}
+        solver = Solver(wider, capped, on_event, ADAPTATION if problem.adapt else None)
         x, again, log_again = solver.solve(problem.schedule[-keep_out.TAIL :], plan_x, warm=True)
         again[0] = replace(again[0], adapted=more.note)
         stages, log = stages + again, log + log_again
