@@ -75,8 +75,8 @@ def compile_problem(pf: ProblemFile) -> Problem:
     """The problem of a file: its physics model (:func:`cto.model.build_model`), then every
     kind, state, schedule and solver option, checked in the order the file gives them.
 
-    A passive problem (no actuators) whose file gives no ``initial_guess`` starts from its
-    simulation (``simulate``, inputs zero: the LCP stepper's rollout, :mod:`cto.guess`), which
+    A passive problem (no actuators, no element whose start a guess names) whose file gives no
+    ``initial_guess`` starts from its simulation (``simulate``, inputs zero: the LCP stepper's rollout, :mod:`cto.guess`), which
     already makes and breaks the contacts the plan does, so its default schedule skips the
     form's first, widest stage (the relaxed form: ε 1e-3, 0). Measured on the eight passive
     problems (bench/suite and box_drop): 3,652 iterations in all from the interpolation and the
@@ -92,7 +92,9 @@ def compile_problem(pf: ProblemFile) -> Problem:
         form = FORMS.get(spec.complementarity.form)
     except KeyError as e:
         raise root.key("complementarity").key("form").error(e.args[0]) from None
-    passive_default = spec.initial_guess is None and not model.actuators  # the plan is the simulation
+    # the plan is the simulation; an element whose start the guess must name (a clutch: engaged or
+    # free) leaves the choice to the file
+    passive_default = spec.initial_guess is None and not model.actuators and not any(e.guesses for e in model.passive)
     if spec.complementarity.schedule is not None:
         schedule = spec.complementarity.schedule
     else:
