@@ -37,6 +37,15 @@ def brick_data() -> dict[str, Any]:
     return data
 
 
+def short_brick_data() -> dict[str, Any]:
+    """:func:`brick_data` on 10 steps of 0.1 s (the same 1 s push): for tests of what is done with
+    a solve (files written, batches, locks) whose claims do not depend on the horizon; it solves,
+    physically, in half the brick's time."""
+    data = brick_data()
+    data["horizon"]["steps"], data["horizon"]["time_step"]["h"] = 10, 0.1
+    return data
+
+
 @pytest.fixture(scope="module")
 def plans(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str, dict[str, Any]], Any]:
     """``plans(key, data)``: the :class:`cto.pipeline.Plan` of problem data, solved once per test

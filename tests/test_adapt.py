@@ -45,6 +45,7 @@ def test_a_schedule_whose_stages_all_succeed_is_untouched(brick: tuple[Problem, 
     assert not any(s.adapted for s in adapted)
 
 
+@pytest.mark.slow  # two brick solves, ~3 s, of a rule that is off by default (ADAPTATION); the default rules stay fast
 def test_a_failed_active_set_attempt_is_preceded_by_a_smaller_relaxed_stage(
     brick: tuple[Problem, Nlp], monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import csv
-import os
-import subprocess
-import sys
+import runpy
 from pathlib import Path
 
 import numpy as np
@@ -28,17 +26,17 @@ def run() -> cto.Run:
     return cto.solve(cto.load(PROBLEMS / "brick.yaml"))
 
 
-def _python(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    env = os.environ | {"PYTHONPATH": str(ROOT)}
-    return subprocess.run([sys.executable, *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
-
-
 @pytest.mark.parametrize("script", EXAMPLES, ids=[p.name for p in EXAMPLES])
-def test_each_example_script_runs_and_solves(script: Path, tmp_path: Path) -> None:
-    done = _python(str(script), cwd=tmp_path)
-    assert done.returncode == 0, done.stderr
-    assert done.stdout.startswith("solved"), done.stdout
-    written = [line.removeprefix("written ") for line in done.stdout.splitlines() if line.startswith("written ")]
+def test_each_example_script_runs_and_solves(
+    script: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Each script, run as its ``__main__`` from another folder, solves and writes its files (in
+    this interpreter: a child per script cost ~1 s of imports each)."""
+    monkeypatch.chdir(tmp_path)
+    runpy.run_path(str(script), run_name="__main__")
+    stdout = capsys.readouterr().out
+    assert stdout.startswith("solved"), stdout
+    written = [line.removeprefix("written ") for line in stdout.splitlines() if line.startswith("written ")]
     assert written and all((tmp_path / w).is_file() for w in written)
 
 

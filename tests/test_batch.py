@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 import yaml
-from conftest import ROOT, brick_data
+from conftest import ROOT, brick_data, short_brick_data
 from typer.testing import CliRunner
 
 from cto.batch import (
@@ -30,14 +30,19 @@ runner = CliRunner()
 TIMING = ("solve_time", "resumed")  # the only columns that may differ between two runs
 
 
-@pytest.fixture
-def base(tmp_path: Path) -> Path:
-    """The brick with an explicit Ipopt section, so sweeps can override its iteration limit."""
-    data = brick_data()
+def _base(folder: Path) -> Path:
+    """The brick with an explicit Ipopt section, so sweeps can override its iteration limit; on
+    10 steps (conftest.short_brick_data): a batch's bookkeeping does not depend on the horizon."""
+    data = short_brick_data()
     data["solver"] = {"ipopt": {"max_iter": 3000}}
-    path = tmp_path / "brick.yaml"
+    path = folder / "brick.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
+
+
+@pytest.fixture
+def base(tmp_path: Path) -> Path:
+    return _base(tmp_path)
 
 
 def _sweep(tmp_path: Path, body: dict[str, Any], name: str = "sweep.yaml") -> Path:
@@ -143,12 +148,21 @@ def test_resume_skips_finished_variants(tmp_path: Path, base: Path) -> None:
     assert (out / "s-001.mcap").stat().st_mtime_ns != stamps["s-001.mcap"]
 
 
-def test_a_failed_variant_is_reported_not_dropped(tmp_path: Path, base: Path) -> None:
-    path = _sweep(tmp_path, {"variants": [{"final.q.x": 0.4}, {"solver.ipopt.max_iter": 3}]})
-    r = runner.invoke(app, ["batch", str(path), "-o", str(tmp_path / "out"), "-j", "1"])
+@pytest.fixture(scope="module")
+def one_failed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Any, Path]:
+    """`cto batch` of two variants of the brick, the second stopped after one Ipopt iteration:
+    the run's CLI result and its output folder, read by the two tests below (one batch for both)."""
+    folder = tmp_path_factory.mktemp("one_failed")
+    _base(folder)
+    path = _sweep(folder, {"variants": [{"final.q.x": 0.4}, {"solver.ipopt.max_iter": 1}]})
+    return runner.invoke(app, ["batch", str(path), "-o", str(folder / "out"), "-j", "1"]), folder / "out"
+
+
+def test_a_failed_variant_is_reported_not_dropped(one_failed: tuple[Any, Path]) -> None:
+    r, out = one_failed
     assert r.exit_code == 1
     assert "s-001: not_converged" in r.output and "1 solved, 1 not" in r.output
-    rows = _rows(tmp_path / "out")
+    rows = _rows(out)
     assert [(row["variant"], row["status"]) for row in rows] == [("s-000", "solved"), ("s-001", "not_converged")]
 
 
@@ -177,14 +191,13 @@ def test_a_rerun_retries_unconverged_variants_unless_skip_failed(tmp_path: Path,
     ]
 
 
-def test_batch_writes_the_summary_as_parquet_too(tmp_path: Path, base: Path) -> None:
+def test_batch_writes_the_summary_as_parquet_too(one_failed: tuple[Any, Path]) -> None:
     import pyarrow.parquet
 
-    path = _sweep(tmp_path, {"variants": [{"final.q.x": 0.4}, {"solver.ipopt.max_iter": 1}]})
-    r = runner.invoke(app, ["batch", str(path), "-o", str(tmp_path / "out"), "-j", "1"])
+    r, out = one_failed
     assert "summary.parquet" in r.output
-    table = pyarrow.parquet.read_table(tmp_path / "out" / "summary.parquet").to_pylist()
-    csv_rows = _rows(tmp_path / "out", ())
+    table = pyarrow.parquet.read_table(out / "summary.parquet").to_pylist()
+    csv_rows = _rows(out, ())
     assert [row["variant"] for row in table] == ["s-000", "s-001"]
     assert [row["status"] for row in table] == ["solved", "not_converged"]
     assert table[0]["final.q.x"] == 0.4 and table[1]["solver.ipopt.max_iter"] == 1  # typed, not text
@@ -232,7 +245,7 @@ def test_dask_gives_the_same_summary_as_the_local_pool(tmp_path: Path, base: Pat
 def test_an_unreachable_scheduler_is_a_cto_error() -> None:
     pytest.importorskip("distributed")
     with pytest.raises(CtoError, match="cannot connect to the Dask scheduler at tcp://127.0.0.1:9"):
-        DaskCluster("tcp://127.0.0.1:9", timeout=1.0)
+        DaskCluster("tcp://127.0.0.1:9", timeout=0.25)  # nothing listens there: any wait gives up
 
 
 def test_the_summary_is_also_parquet_when_pyarrow_is_installed(tmp_path: Path) -> None:

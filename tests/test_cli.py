@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import typer
 import yaml
-from conftest import PROBLEMS, brick_data
+from conftest import PROBLEMS, brick_data, short_brick_data
 from typer.testing import CliRunner
 
 from cto.cli import app
@@ -34,9 +34,11 @@ def test_solve_writes_a_result_that_inspect_reads(tmp_path: Path) -> None:
 
 
 def test_two_runs_write_the_same_messages(tmp_path: Path) -> None:
+    problem = tmp_path / "brick.yaml"  # on 10 steps: the same messages twice whatever the horizon
+    problem.write_text(yaml.safe_dump(short_brick_data(), sort_keys=False))
     a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
     for path in (a, b):
-        assert runner.invoke(app, ["solve", str(PROBLEMS / "brick.yaml"), "-o", str(path), "--quiet"]).exit_code == 0
+        assert runner.invoke(app, ["solve", str(problem), "-o", str(path), "--quiet"]).exit_code == 0
     assert read_topics(a) == read_topics(b)
 
 

@@ -117,6 +117,7 @@ def test_off_an_edge_the_most_opposed_edge_takes_all_the_friction(tmp_path: Path
     np.testing.assert_allclose(lcp_velocities(path), expected, atol=1e-9)
 
 
+@pytest.mark.slow  # two brick solves, ~2.7 s; the cone still solves in the fast loop (the ball and the free cube)
 def test_the_planar_brick_is_the_two_edge_cone(tmp_path: Path) -> None:
     """problems/brick.yaml under the polyhedral cone with d = 4, whose edges ±x are the planar
     model's ±t: the planar optimum, its λ⁺ and λ⁻ on the ±x edges and nothing on ±y, passes

@@ -83,9 +83,17 @@ def invariants(q: np.ndarray, v: np.ndarray, gravity: float) -> dict[str, np.nda
     return {"L": L, "kinetic": kinetic, "energy": kinetic + MASS * gravity * q[2], "com": q[:3]}
 
 
+_SOLVED: dict[str, tuple[Problem, Any]] = {}  # problem data (as YAML) → its plan, once per module
+
+
 def solved(write_problem: Callable, data: dict[str, Any], name: str = "problem.yaml") -> tuple[Problem, Any]:
-    problem = load(write_problem(data, name))
-    result = plan(problem).result
+    """The solved plan of ``data``, solved once per module (the tumbles at 12 and 24 steps are
+    read by two tests)."""
+    key = yaml.safe_dump(data, sort_keys=True)
+    if key not in _SOLVED:
+        problem = load(write_problem(data, name))
+        _SOLVED[key] = problem, plan(problem).result
+    problem, result = _SOLVED[key]
     assert result.status == "solved", result.verdict
     return problem, result
 
@@ -113,7 +121,12 @@ def test_rk4_keeps_the_free_bodys_invariants(write_problem: Callable) -> None:
 
 @pytest.mark.parametrize(
     ("integrator", "gravity", "order", "error_at_24"),
-    [("midpoint", 0.0, 2, 4.4e-4), ("midpoint", G, 2, 2.0e-3), ("backward_euler", G, 1, 8.7e-2)],
+    [
+        ("midpoint", 0.0, 2, 4.4e-4),
+        # three solves of ~1 s; the midpoint rule's order stays fast without gravity (its solves shared)
+        pytest.param("midpoint", G, 2, 2.0e-3, marks=pytest.mark.slow),
+        ("backward_euler", G, 1, 8.7e-2),
+    ],
 )
 def test_plan_converges_to_rk4_at_the_integrators_order(
     write_problem: Callable, integrator: str, gravity: float, order: int, error_at_24: float

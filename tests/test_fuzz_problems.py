@@ -3,7 +3,7 @@
 Each example takes one problem of problems/, changes one to three things (deletes or renames a key,
 replaces a value by a string, a negative, a huge number, NaN, null, a list or a mapping,
 duplicates a list entry, or deletes/duplicates/truncates a line of the text) and runs
-`cto check` in-process (6 mutants of each in the fast loop, 60 with `pytest -m slow`). Whatever the mutant, the exit code is 0, 1 or 2, no exception escapes
+`cto check` in-process (3 mutants of each in the fast loop, 60 with `pytest -m slow`). Whatever the mutant, the exit code is 0, 1 or 2, no exception escapes
 the CLI and no traceback is printed; a refusal is one line. `check` builds the NLP of every
 mutant that compiles: that is where a result guess of another shape crashed (now in the corpus).
 """
@@ -11,6 +11,7 @@ mutant that compiles: that is where a result guess of another shape crashed (now
 from __future__ import annotations
 
 import copy
+import functools
 import math
 import tempfile
 from pathlib import Path
@@ -43,7 +44,14 @@ def _absolute(data: dict[str, Any], folder: Path) -> dict[str, Any]:
     return data
 
 
-BASES = {p.name: _absolute(read_data(p)[1], p.parent) for p in SHIPPED}
+NAMES = [p.name for p in SHIPPED]
+
+
+@functools.cache
+def base_data(name: str) -> dict[str, Any]:
+    """problems/<name> as data with absolute paths, read on first use (not while collecting)."""
+    path = ROOT / "problems" / name
+    return _absolute(read_data(path)[1], path.parent)
 
 
 def _places(node: Any, here: KeyPath = ()) -> list[KeyPath]:
@@ -86,7 +94,7 @@ def _text_mutant(text: str, how: str, line: int) -> str:
 @st.composite
 def mutants(draw: st.DrawFn, name: str) -> str:
     """The YAML text of one mutant of problem ``name``."""
-    base = BASES[name]
+    base = base_data(name)
     if draw(st.integers(0, 4)) == 0:
         how = draw(st.sampled_from(["delete line", "duplicate line", "truncate"]))
         return _text_mutant(yaml.safe_dump(base, sort_keys=False), how, draw(st.integers(0, 500)))
@@ -100,15 +108,15 @@ def mutants(draw: st.DrawFn, name: str) -> str:
     return yaml.safe_dump(base, sort_keys=False)
 
 
-@pytest.mark.parametrize("name", list(BASES))
-@settings(max_examples=6, deadline=None, derandomize=True, database=None)  # the same 6 every time
+@pytest.mark.parametrize("name", NAMES)
+@settings(max_examples=3, deadline=None, derandomize=True, database=None)  # the same 3 every time
 @given(data=st.data())
 def test_a_mutant_never_crashes_check(name: str, data: st.DataObject) -> None:
     _check_never_crashes(data.draw(mutants(name)))
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", list(BASES))
+@pytest.mark.parametrize("name", NAMES)
 @settings(max_examples=60, deadline=None, derandomize=True, database=None)  # the same 60 in CI every time
 @given(data=st.data())
 def test_sixty_mutants_never_crash_check(name: str, data: st.DataObject) -> None:

@@ -45,6 +45,7 @@ def _interrupt_after_first_stage(tmp_path: Path, *options: str) -> tuple[int, st
     return proc.returncode, rest
 
 
+@pytest.mark.slow  # a build and a stage of the walker in a child, ~6 s; the Ctrl-C during a build below stays fast
 def test_ctrl_c_stops_every_stage_exits_130_and_leaves_the_output_alone(tmp_path: Path) -> None:
     old = tmp_path / "out.mcap"
     old.write_bytes(b"an earlier result")

@@ -87,7 +87,14 @@ def _refused_in_a_child(options: dict) -> bool:
     return run.returncode != 0
 
 
-@pytest.mark.parametrize("name", LINEAR_SOLVERS)
+# a child per solver (~1 s each): MUMPS (built in) and MA27 (HSL's, often absent) in the fast
+# loop, every other one with `pytest -m slow`
+FAST_LINEAR_SOLVERS = {"mumps", "ma27"}
+
+
+@pytest.mark.parametrize(
+    "name", [n if n in FAST_LINEAR_SOLVERS else pytest.param(n, marks=pytest.mark.slow) for n in LINEAR_SOLVERS]
+)
 def test_a_linear_solver_is_refused_exactly_when_ipopt_cannot_load_it(name: str) -> None:
     given = {"linear_solver": name}
     if not _refused_in_a_child(given):

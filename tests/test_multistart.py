@@ -67,13 +67,13 @@ def test_the_plan_kept_is_the_best_status_then_the_lowest_objective_then_the_fir
 def test_a_multistart_solve_keeps_the_best_of_its_starts_and_says_so(tmp_path, write_problem) -> None:
     """`cto solve` with solver.multistart: 2 (two spawned processes): the record holds both starts,
     the plan is that of the start :func:`best` picks, and the summary names it."""
-    from conftest import brick_data
+    from conftest import short_brick_data
     from typer.testing import CliRunner
 
     from cto.cli import app
     from cto.io import read_record
 
-    data = brick_data() | {"solver": {"multistart": 2}}
+    data = short_brick_data() | {"solver": {"multistart": 2}}  # 10 steps: what is kept of the starts, not the horizon
     out = tmp_path / "brick.mcap"
     r = CliRunner().invoke(app, ["solve", str(write_problem(data)), "-o", str(out)], env={"COLUMNS": "200"})
     assert r.exit_code == 0, r.output

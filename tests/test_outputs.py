@@ -12,7 +12,8 @@ import stat
 from pathlib import Path
 
 import pytest
-from conftest import PROBLEMS
+import yaml
+from conftest import PROBLEMS, short_brick_data
 from test_mcap import make_record
 from typer.testing import CliRunner
 
@@ -32,6 +33,15 @@ from cto.paths import (
 runner = CliRunner()
 BRICK = str(PROBLEMS / "brick.yaml")
 NULL, FULL = (1, 3), (1, 7)  # Linux's major, minor device numbers
+
+
+@pytest.fixture(scope="module")
+def short_brick(tmp_path_factory: pytest.TempPathFactory) -> str:
+    """The brick on 10 steps (conftest.short_brick_data): what a solve writes does not depend on
+    the horizon, and it solves in half the time."""
+    path = tmp_path_factory.mktemp("short") / "brick.yaml"
+    path.write_text(yaml.safe_dump(short_brick_data(), sort_keys=False))
+    return str(path)
 
 
 @pytest.fixture(autouse=True)
@@ -75,19 +85,19 @@ def test_a_character_device_is_written_through_not_replaced(tmp_path: Path) -> N
     assert _leftovers(tmp_path) == []
 
 
-def test_solve_to_a_null_device_keeps_the_device(tmp_path: Path) -> None:
+def test_solve_to_a_null_device_keeps_the_device(short_brick: str, tmp_path: Path) -> None:
     null = _device(tmp_path, "null", NULL)
-    r = runner.invoke(app, ["solve", BRICK, "-q", "-o", str(null)])
+    r = runner.invoke(app, ["solve", short_brick, "-q", "-o", str(null)])
     assert r.exit_code == 0, r.output
     assert stat.S_ISCHR(null.lstat().st_mode)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["null"]
 
 
-def test_a_full_device_is_one_line(tmp_path: Path) -> None:
+def test_a_full_device_is_one_line(short_brick: str, tmp_path: Path) -> None:
     full = _device(tmp_path, "full", FULL)
     with pytest.raises(OutputWriteError, match=r"full: cannot write \(No space left on device\)$"):
         write_record(full, make_record())
-    r = runner.invoke(app, ["solve", BRICK, "-q", "-o", str(full)])
+    r = runner.invoke(app, ["solve", short_brick, "-q", "-o", str(full)])
     _one_error_line(r, f"error: {full}: cannot write (No space left on device)")
     assert stat.S_ISCHR(full.lstat().st_mode)
 
@@ -149,7 +159,7 @@ def test_a_second_writer_is_refused_before_any_work(tmp_path: Path) -> None:
     assert not out.exists()
 
 
-def test_the_lock_is_held_until_written_then_removed(tmp_path: Path) -> None:
+def test_the_lock_is_held_until_written_then_removed(short_brick: str, tmp_path: Path) -> None:
     out = tmp_path / "out.mcap"
     check_output_file(out)
     lock = tmp_path / ".out.mcap.lock"
@@ -158,12 +168,12 @@ def test_the_lock_is_held_until_written_then_removed(tmp_path: Path) -> None:
         fcntl.flock(other, fcntl.LOCK_EX | fcntl.LOCK_NB)
     write_text(out, "done")
     assert _leftovers(tmp_path) == []
-    r = runner.invoke(app, ["solve", BRICK, "-q", "-o", str(out)])
+    r = runner.invoke(app, ["solve", short_brick, "-q", "-o", str(out)])
     assert r.exit_code == 0, r.output
     assert _leftovers(tmp_path) == []
 
 
-def test_a_full_disk_keeps_the_old_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_full_disk_keeps_the_old_file(short_brick: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     out = tmp_path / "out.mcap"
     out.write_bytes(b"old result")
 
@@ -175,7 +185,7 @@ def test_a_full_disk_keeps_the_old_file(tmp_path: Path, monkeypatch: pytest.Monk
     with pytest.raises(OutputWriteError) as e:
         write_record(out, make_record())
     assert str(e.value) == f"{out}: cannot write (No space left on device); nothing was replaced"
-    r = runner.invoke(app, ["solve", BRICK, "-q", "-o", str(out)])
+    r = runner.invoke(app, ["solve", short_brick, "-q", "-o", str(out)])
     _one_error_line(r, f"error: {out}: cannot write (No space left on device); nothing was replaced")
     assert out.read_bytes() == b"old result"
     assert _leftovers(tmp_path) == []

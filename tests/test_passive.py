@@ -167,6 +167,7 @@ def pivot_ode(omega: float, T: float, dt: float = 1e-4) -> tuple[np.ndarray, np.
 # 1. per-step normal work of the three contact conditions (tall box tipping over, ω = 2 rad/s)
 
 
+@pytest.mark.slow  # a solve of ~6 s (the tip-over test reads it too); the rocking box checks W_n = λ Δφ fast
 def test_tipping_discrete_gradient_normal_work_is_lambda_dphi(solve: Callable[..., Plan]) -> None:
     p = solve("tip_dg", tall_box("discrete_gradient", 2.0, 60))
     r = p.result
@@ -423,6 +424,11 @@ def test_tall_box_rocks_back_onto_its_base(solve: Callable[..., Plan]) -> None:
     assert np.max(np.diff(energy(r.q, r.v, I_TALL))) <= 1e-9
     s = energy_steps(p.problem, r)
     assert np.max(s.normal) <= 1e-9
+    # ... and its work is W_n = λ (φ_k − φ_{k−1}) with the hand geometry's gaps, through the impact
+    # too (the tipping test's identity, which runs with `pytest -m slow`)
+    phi = np.array([corner_gap(r.q, c) for c in TALL_CORNERS])
+    np.testing.assert_allclose(r.gap, phi, atol=1e-12)
+    assert np.max(np.abs(s.normal - lam * np.diff(phi, axis=1))) <= 1e-9
 
 
 @pytest.mark.slow
@@ -443,6 +449,7 @@ def test_tall_box_rocking_dies_out(solve: Callable[..., Plan]) -> None:
     np.testing.assert_allclose(r.v[:, -1], 0.0, atol=1e-4)
 
 
+@pytest.mark.slow  # the ~6 s tipping solve above; the rocking box stays fast
 def test_tall_box_tips_over_onto_its_side(solve: Callable[..., Plan]) -> None:
     assert 2.0 > omega_barrier()
     p = solve("tip_dg", tall_box("discrete_gradient", 2.0, 60))

@@ -7,7 +7,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from conftest import PROBLEMS, brick_data
+from conftest import PROBLEMS, brick_data, short_brick_data
 from typer.testing import CliRunner
 
 from cto.cli import app
@@ -103,7 +103,7 @@ def test_solve_refuses_to_overwrite_the_robot(tmp_path: Path, write_problem: Cal
 def test_default_result_name_stays_in_the_working_directory(
     name: str, file: str, tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    data = brick_data() | {"name": name}
+    data = short_brick_data() | {"name": name}  # what is written, not how: the brick on 10 steps
     work = tmp_path / "a" / "b"
     work.mkdir(parents=True)
     monkeypatch.chdir(work)

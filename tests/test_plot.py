@@ -106,7 +106,10 @@ def assert_png(path: Path) -> None:
     image = imread(path)
     height, width = image.shape[:2]
     assert width >= 600 and height >= 300, f"{path}: only {width} × {height} pixels"
-    colours = np.unique(image[..., :3].reshape(-1, 3), axis=0)
+    # the distinct colours of the 8-bit picture, each packed into one integer (np.unique(axis=0)
+    # on the pixel rows counted the same at ~1.5 s a picture)
+    rgb = np.rint(image[..., :3] * 255).astype(np.int64)
+    colours = np.unique((rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2])
     assert len(colours) > 10, f"{path}: {len(colours)} colours"
     white = pixels_of(image, "white")
     assert 0.2 < white / (width * height) < 0.99, f"{path}: {white} of {width * height} pixels white"

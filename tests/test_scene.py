@@ -14,7 +14,6 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 import pytest
-import trimesh
 from mcap.decoder import DecoderFactory as _DecoderFactory
 from mcap.reader import make_reader
 from typer.testing import CliRunner
@@ -114,6 +113,8 @@ def brick() -> RunRecord:
 @pytest.fixture(scope="module")
 def tool(tmp_path_factory: pytest.TempPathFactory) -> tuple[RunRecord, Path]:
     """A fixed-base robot (root link 'base') with a mesh visual and a missing one; its mesh folder."""
+    import trimesh  # the mesh stack (~1 s), imported by the tests that use it, not while collecting
+
     folder = tmp_path_factory.mktemp("tool")
     (folder / "meshes").mkdir()
     trimesh.creation.box(extents=[0.01, 0.02, 0.08]).export(folder / "meshes/bar.stl")
@@ -260,6 +261,8 @@ def test_meshes_are_embedded_as_glb_with_origin_scale_and_colour(tmp_path: Path,
     assert np.allclose(rgba(model.color), [0.2, 0.3, 0.4, 1.0]) and np.allclose(xyz(model.scale), [2, 2, 2])
     assert np.allclose(xyz(model.pose.position), [0, 0, 0.1])
     assert np.allclose(rotation(model.pose.orientation), pin.rpy.rpyToMatrix(0.5, 0, 0))
+    import trimesh
+
     glb = trimesh.load(io.BytesIO(model.data), file_type="glb", force="mesh")
     glb.apply_transform(trimesh.transformations.rotation_matrix(math.pi / 2, [1, 0, 0]))  # the viewer's Y-up → Z-up
     assert np.allclose(glb.extents, [0.01, 0.02, 0.08])

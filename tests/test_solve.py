@@ -86,7 +86,11 @@ def test_sliding_block_stops_after_v0_squared_over_2_mu_g(write_problem: Callabl
     assert set(modes[: k_stop - 1]) == {"slide+"} and set(modes[k_stop:]) == {"stick"}
 
 
-@pytest.mark.parametrize("name", ["finger.toml", "finger_no_gravity.toml"])
+@pytest.mark.parametrize(
+    "name",
+    # finger.toml: a solve of ~4.4 s; its contact discovery is the same under no gravity, which stays fast
+    [pytest.param("finger.toml", marks=pytest.mark.slow), "finger_no_gravity.toml"],
+)
 def test_finger_discovers_contact_and_spins_the_ellipse(name: str) -> None:
     p = plan(PROBLEMS / name)
     r = p.result
@@ -147,12 +151,12 @@ def test_penalty_form_solves_the_brick(write_problem: Callable) -> None:
     assert r.status == "solved"
 
 
-def test_a_previous_result_is_a_warm_initial_guess(tmp_path: Path, write_problem: Callable) -> None:
+def test_a_previous_result_is_a_warm_initial_guess(brick: Plan, tmp_path: Path, write_problem: Callable) -> None:
     """Started from a solved brick's MCAP (all variables, forces included) with a short schedule,
     the same problem needs fewer iterations and finds the same optimum."""
     from cto.io import write_record
 
-    first = plan(PROBLEMS / "brick.yaml")
+    first = brick  # problems/brick.yaml, solved once for the module
     write_record(tmp_path / "brick.mcap", first.record())
     data = brick_data()
     data["initial_guess"] = {"kind": "result", "file": str(tmp_path / "brick.mcap")}
@@ -192,11 +196,11 @@ def test_a_result_guess_is_the_whole_trajectory_with_its_time_steps(tmp_path: Pa
     assert r.iterations <= 10
 
 
-def test_a_result_of_another_shape_is_rejected(tmp_path: Path, write_problem: Callable) -> None:
+def test_a_result_of_another_shape_is_rejected(brick: Plan, tmp_path: Path, write_problem: Callable) -> None:
     from cto.errors import CtoError
     from cto.io import write_record
 
-    write_record(tmp_path / "brick.mcap", plan(PROBLEMS / "brick.yaml").record())
+    write_record(tmp_path / "brick.mcap", brick.record())
     data = brick_data()
     data["horizon"]["steps"] = 10
     data["initial_guess"] = {"kind": "result", "file": str(tmp_path / "brick.mcap")}

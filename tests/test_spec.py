@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import PROBLEMS, ROBOTS, brick_data
+from conftest import PROBLEMS, ROBOTS, brick_data, shipped_problems
 from typer.testing import CliRunner
 
 from cto.cli import app
@@ -128,7 +128,9 @@ def test_debug_shows_the_traceback(write_problem: Callable) -> None:
     assert r.exit_code == 2 and "Traceback" in r.output
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in PROBLEMS.iterdir() if p.is_file()))
+# one problem of each family in the fast loop (every shipped file still loads there, in
+# test_examples), all with `pytest -m slow`
+@pytest.mark.parametrize("name", shipped_problems())
 def test_every_shipped_problem_checks(name: str) -> None:
     code, output = check(PROBLEMS / name)
     assert code == 0, output

@@ -9,6 +9,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 # what a command that neither builds nor reads a problem must not pay for (≈ 0.45 s together)
 NUMERIC = ["numpy", "casadi", "pinocchio", "foxglove", "mcap", "yaml", "pydantic"]
@@ -44,33 +46,42 @@ def test_help_loads_no_numerics_and_no_mesh_library() -> None:
     assert loaded_after(cli("--help")) == []
 
 
-def test_solving_and_inspecting_a_robot_of_primitives_load_no_mesh_library(tmp_path: Path) -> None:
-    out = tmp_path / "brick.mcap"
-    assert set(loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))).isdisjoint(MESH + OTHER)
-    assert set(loaded_after(cli("inspect", str(out)))).isdisjoint(MESH + OTHER)
+Brick = tuple[Path, list[str], list[str]]  # a result file, what solving it loaded, what inspecting it loaded
 
 
-def test_inspecting_a_result_loads_no_casadi_and_no_pinocchio(tmp_path: Path) -> None:
+@pytest.fixture(scope="module")
+def brick(tmp_path_factory: pytest.TempPathFactory) -> Brick:
+    """problems/brick.yaml solved once by `cto solve` in a fresh interpreter, for the tests below
+    that read its result: the result file, what the solve loaded, and what `cto inspect` of it
+    loaded (each a child of its own; a solve per test cost ~3 s each)."""
+    out = tmp_path_factory.mktemp("startup") / "brick.mcap"
+    solved = loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
+    return out, solved, loaded_after(cli("inspect", str(out)))
+
+
+def test_solving_and_inspecting_a_robot_of_primitives_load_no_mesh_library(brick: Brick) -> None:
+    _, solved, inspected = brick
+    assert set(solved).isdisjoint(MESH + OTHER)
+    assert set(inspected).isdisjoint(MESH + OTHER)
+
+
+def test_inspecting_a_result_loads_no_casadi_and_no_pinocchio(brick: Brick) -> None:
     """Reading a result and its summary is numpy and the MCAP reader: no solver, no robot model."""
-    out = tmp_path / "brick.mcap"
-    loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
-    assert set(loaded_after(cli("inspect", str(out)))).isdisjoint(["casadi", "pinocchio", "foxglove"] + MESH + OTHER)
+    _, _, inspected = brick
+    assert set(inspected).isdisjoint(["casadi", "pinocchio", "foxglove"] + MESH + OTHER)
 
 
-def test_reading_and_exporting_a_result_load_no_casadi_and_no_pinocchio(tmp_path: Path) -> None:
+def test_reading_and_exporting_a_result_load_no_casadi_and_no_pinocchio(brick: Brick, tmp_path: Path) -> None:
     """`cto export` and the API's read and export are numpy and the MCAP reader, as `cto inspect` is."""
-    out = tmp_path / "brick.mcap"
-    loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
+    out = brick[0]
     heavy = ["casadi", "pinocchio", "foxglove", "yaml"] + MESH + OTHER
     assert set(loaded_after(cli("export", str(out), "-o", str(tmp_path / "brick.npz")))).isdisjoint(heavy)
     api = f"import cto\nrun = cto.read({str(out)!r})\nrun.to_npz({str(tmp_path / 'a.npz')!r})\nrun.to_csv({str(tmp_path)!r})"
     assert set(loaded_after(api)).isdisjoint(heavy)
 
 
-def test_replaying_a_result_loads_no_casadi(tmp_path: Path) -> None:
+def test_replaying_a_result_loads_no_casadi(brick: Brick, tmp_path: Path) -> None:
     """`cto replay` rebuilds the physics model (cto.model) from the record and re-simulates it with
     pinocchio and the LCP stepper: the NLP side (CasADi, the kinds) is not loaded."""
-    out = tmp_path / "brick.mcap"
-    loaded_after(cli("solve", "problems/brick.yaml", "-q", "-o", str(out)))
-    replayed = loaded_after(cli("replay", str(out), "-o", str(tmp_path / "replay.mcap")))
+    replayed = loaded_after(cli("replay", str(brick[0]), "-o", str(tmp_path / "replay.mcap")))
     assert "casadi" not in replayed and set(replayed).isdisjoint(MESH + OTHER)

@@ -9,8 +9,6 @@ simulations with known answers, so the test checks those answers as well as the 
 from __future__ import annotations
 
 import importlib.util
-import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -36,10 +34,13 @@ def test_suite_has_its_problems() -> None:
 
 @pytest.mark.parametrize("path", SUITE, ids=[f.stem for f in SUITE])
 def test_suite_file_checks(path: Path) -> None:
-    done = subprocess.run(
-        [sys.executable, "-m", "cto.cli", "check", str(path)], cwd=ROOT, capture_output=True, text=True, check=False
-    )
-    assert done.returncode == 0, done.stdout + done.stderr
+    # in-process, as `cto check FILE` runs it (a child per file cost ~1.5 s of imports each)
+    from typer.testing import CliRunner
+
+    from cto.cli import app
+
+    done = CliRunner().invoke(app, ["check", str(path)])
+    assert done.exit_code == 0, (done.output, done.exception)
 
 
 def test_new_user_variant_drops_tuning_only() -> None:

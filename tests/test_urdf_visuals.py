@@ -13,8 +13,6 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 import pytest
-import trimesh
-import yourdfpy
 from foxglove.messages import SceneUpdate
 
 from cto.io.scene import _robot_entities
@@ -28,6 +26,8 @@ SHIPPED = sorted([*ROOT.glob("robots/*.urdf"), *ROOT.glob("tests/data/*.urdf")])
 def yourdfpy_robot(text: str) -> Any:
     """The model the scene used to read: yourdfpy's, the XML declaration dropped (lxml refuses
     it in a str)."""
+    import yourdfpy  # the mesh stack (~1 s): imported by the tests that use it, not while collecting
+
     xml = _XML_DECLARATION.sub("", text, count=1)
     return yourdfpy.URDF.load(io.StringIO(xml), build_scene_graph=False, load_meshes=False).robot
 
@@ -108,6 +108,8 @@ def generated_urdf(seed: int = 0) -> str:
 
 @pytest.mark.parametrize("seed", range(4))
 def test_a_generated_urdf_reads_as_yourdfpy_reads_it_with_its_meshes(tmp_path: Path, seed: int) -> None:
+    import trimesh
+
     (tmp_path / "meshes").mkdir()
     trimesh.creation.box(extents=[0.01, 0.02, 0.08]).export(tmp_path / "meshes/bar.stl")
     text = generated_urdf(seed)
