@@ -191,26 +191,23 @@ def steps(problem: Problem) -> Iterator[Finding]:
 
 @LINTS.register("start_inside")
 def start_inside(problem: Problem) -> Iterator[Finding]:
-    where = problem.file.where().key("initial").key("q")
-    for name, surface, phi in _fixed_gaps(problem, problem.initial.q, reference_q(problem)):
-        if phi < -START_DEPTH:
-            yield Finding(
-                where,
-                f"puts contact {name!r} {1000 * -phi:.3g} mm inside surface {surface!r}: φ ≥ 0 at knot 0 "
-                "cannot hold with this start fixed (raise it out of the surface)",
-                error=True,
-            )
+    return _inside(problem, "initial", reference_q(problem), "at knot 0", "start")
 
 
 @LINTS.register("end_inside")
 def end_inside(problem: Problem) -> Iterator[Finding]:
-    where = problem.file.where().key("final").key("q")
-    for name, surface, phi in _fixed_gaps(problem, problem.final.q, final_q(problem)):
+    return _inside(problem, "final", final_q(problem), "at the last knot", "end")
+
+
+def _inside(problem: Problem, which: str, q: np.ndarray, knot: str, end: str) -> Iterator[Finding]:
+    """An error per contact that the ``which`` state fixes deeper than START_DEPTH inside its surface."""
+    where = problem.file.where().key(which).key("q")
+    for name, surface, phi in _fixed_gaps(problem, getattr(problem, which).q, q):
         if phi < -START_DEPTH:
             yield Finding(
                 where,
-                f"puts contact {name!r} {1000 * -phi:.3g} mm inside surface {surface!r}: φ ≥ 0 at the last knot "
-                "cannot hold with this end fixed (raise it out of the surface)",
+                f"puts contact {name!r} {1000 * -phi:.3g} mm inside surface {surface!r}: φ ≥ 0 {knot} "
+                f"cannot hold with this {end} fixed (raise it out of the surface)",
                 error=True,
             )
 
