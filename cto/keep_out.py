@@ -74,27 +74,31 @@ def next_round(problem: Problem, result: Result) -> Round | None:
     """The problem with clearance entries for every (link, surface) the plan passes through
     (samples already kept out are not added again), or None when there are none to add."""
     kind = CONSTRAINTS.get("body_clearance")
-    kept = {
-        (p.link, p.surface, tuple(map(tuple, np.round(np.asarray(p.points), 12))))
-        for k, p in problem.constraints
-        if k is kind and p.points
-    }
-    kept_points = {(link, surface): set(points) for link, surface, points in kept}
+    kept: dict[tuple[str, str], set[tuple[float, ...]]] = {}  # (link, surface) -> sample centres already kept out
+    for k, p in problem.constraints:
+        if k is kind and p.points:
+            kept.setdefault((p.link, p.surface), set()).update(_key(c) for c in np.asarray(p.points))
+    samples = link_samples(problem.robot.urdf_text, str(problem.robot.urdf.parent), True)[0]
     added, said = [], []
     for (link, surface), depth in sorted(deepest(problem, result, rods=True).items()):
         if depth.max() <= 0.0:
             continue
-        samples = link_samples(problem.robot.urdf_text, str(problem.robot.urdf.parent), True)[0][link]
-        order = [i for i in np.argsort(-depth) if depth[i] > -NEAR]
-        fresh = [i for i in order if tuple(np.round(samples.points[i], 12)) not in kept_points.get((link, surface), set())]
+        points = samples[link].points
+        old = kept.get((link, surface), set())
+        fresh = [i for i in np.argsort(-depth) if depth[i] > -NEAR and _key(points[i]) not in old]
         chosen = fresh[:MOST_SAMPLES]
         if not chosen:
             continue
-        points = tuple(tuple(float(c) for c in samples.points[i]) for i in chosen)
-        radii = tuple(float(samples.radii[i]) for i in chosen)
-        added.append((kind, BodyClearanceParams(link=link, surface=surface, points=points, radii=radii)))
+        centres = tuple(tuple(float(c) for c in points[i]) for i in chosen)
+        radii = tuple(float(samples[link].radii[i]) for i in chosen)
+        added.append((kind, BodyClearanceParams(link=link, surface=surface, points=centres, radii=radii)))
         said.append(f"{link} out of {surface} ({len(chosen)} samples, {1000 * float(depth.max()):.3g} mm deep)")
     if not added:
         return None
     note = "a link through a surface: kept " + ", ".join(said) + "; solved again from the plan"
     return Round(replace(problem, constraints=problem.constraints + tuple(added)), note)
+
+
+def _key(point: np.ndarray) -> tuple[float, ...]:
+    """A sample centre (3,) as a set key, rounded to 1e-12 m."""
+    return tuple(float(c) for c in np.round(point, 12))
