@@ -15,7 +15,7 @@ from rich.text import Text
 
 from cto.diagnosis import KEEP_OUT_ADVICE, failure, next_steps, stage_line, worst_rows
 from cto.modes import MODES, Timeline
-from cto.result import BODIES_CHECK, FEASIBLE, Residuals, Result
+from cto.result import BODIES_CHECK, Residuals, Result
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
 
 if TYPE_CHECKING:  # for annotations: a result's summary needs no CasADi, a replay's table no pinocchio
@@ -162,8 +162,6 @@ def plan_line(result: Result) -> str:
     where = f"from {stage_line(result)}"
     if result.status in ("solved", "solved_unphysical") and not stage.success:
         return f"{where}: residuals hold although Ipopt stopped with {stage.status}"
-    if stage.status == FEASIBLE:
-        return f"{where}: stopped at its first feasible point (no objective to improve)"
     return f"{where}: Ipopt {stage.status}"
 
 

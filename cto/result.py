@@ -59,8 +59,6 @@ class EnergyAudit:
 
 
 BODIES_CHECK = "a link through a surface"  # the verdict's body check (cto.physical, cto.bodies)
-# the status of an exact stage that cto stopped at its first feasible point (no objective: cto.solver)
-FEASIBLE = "Feasible_Point_Found"
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ import numpy as np
 from cto.nlp import Nlp
 from cto.passive.terms import extras as passive_extras
 from cto.problem import Problem
-from cto.result import FEASIBLE, Result, StageStats, Start
+from cto.result import Result, StageStats, Start
 
 # Measured on the brick and the walker (see DESIGN.md): MUMPS without permuting scaling is
 # ~3x cheaper per iteration; a tight bound_relax_factor keeps complementarity exact under
@@ -48,13 +48,7 @@ IPOPT_WARM: dict[str, Any] = {
     "warm_start_slack_bound_frac": 1e-6,
     "warm_start_mult_bound_push": 1e-6,
 }
-# Ipopt's successes, and ours: an exact stage of a problem without an objective (a passive
-# simulation, f constant) stopped at its first point feasible to Ipopt's own constr_viol_tol with
-# exact complementarity, since every such point is optimal (box3d_slide's active set got there
-# after 98 of its 134 iterations, the rest polished the multipliers of a zero cost: 172 → 136 in
-# all, tall_box_tip 86 → 64). Stopping at 1e-8 instead cut box3d_slide to 59 but left plans
-# measurably off their exact answers (a plastic impact's shared velocity 2e-5 off 1/7 m/s).
-SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level", FEASIBLE}
+SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
 # An exact stage whose fixed active set is right took 7-223 iterations on the shipped problems
 # and the brick up to N = 160; a wrong one (read off a relaxed optimum that spreads a stick-slide
 # switch over several intervals: the brick at N >= 80, the step-up and gap walkers) has no
@@ -274,11 +268,6 @@ class Solver:
         self._trace: list[float] = []
         self._infeasibility: list[float] = []  # the current stage's inf_pr per iteration
         self._stall = False  # the current stage is stopped when it stalls (an active-set attempt)
-        # no objective (f does not depend on x): an exact stage stops at its first feasible point
-        self._feasibility = not ca.depends_on(nlp.f, nlp.x)
-        self._exact = False  # the current stage is at the form's exact parameter
-        self._found = False  # the current stage was stopped at a feasible point (FEASIBLE)
-        self._feasible_tol = float(self.options["constr_viol_tol"])
         self._lbg, self._ubg = nlp.lbg, nlp.ubg  # the bounds on g of the stage being solved
         # the end point of every run of the last ``solve``, one per StageStats it returned (a
         # failed active-set attempt included): the pipeline may take an earlier exact one as the plan
@@ -303,9 +292,6 @@ class Solver:
         self._infeasibility.append(inf_pr)
         self._emit(Iteration(self._stage, self._iteration, self._parameter, f, inf_pr, comp))
         self._iteration += 1
-        if self._feasibility and self._exact and inf_pr <= self._feasible_tol and comp <= 1e-9:
-            self._found = True
-            return True
         return (self._limit is not None and self._iteration > self._limit) or (self._stall and stalled(self._infeasibility))
 
     def solve(
@@ -412,7 +398,6 @@ class Solver:
         nlp = self.nlp
         self._stage, self._parameter, self._iteration, self._trace, self._limit = i, p, 0, [], limit
         self._infeasibility, self._stall = [], method == "active set"
-        self._exact, self._found = nlp.form.exact_at is not None and p == nlp.form.exact_at, False
         solver = self.cold if cold else self.warm
         self._lbg, self._ubg = g_bounds
         t0, c0 = time.perf_counter(), time.process_time()
@@ -420,7 +405,7 @@ class Solver:
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         stats = solver.stats()
         end = _Start(*(np.array(sol[k]).ravel() for k in ("x", "lam_x", "lam_g")))
-        status = FEASIBLE if self._found else str(stats.get("return_status", "unknown"))
+        status = str(stats.get("return_status", "unknown"))
         stage = StageStats(
             parameter=p,
             iterations=int(stats.get("iter_count", 0)),

@@ -14,7 +14,7 @@ import cto.solver as solve
 from cto.nlp import Nlp
 from cto.pipeline import plan
 from cto.problem import Problem, load
-from cto.result import FEASIBLE, StageStats
+from cto.result import StageStats
 from cto.solver import ADAPTATION, Adaptation, Solver
 from cto.transcription import transcribe
 
@@ -129,23 +129,3 @@ def test_a_wandering_active_set_attempt_is_stopped_early_and_the_fallback_keeps_
     assert without.status == "solved"
     np.testing.assert_allclose(with_rule.q, without.q, atol=1e-9)
     assert with_rule.iterations < without.iterations
-
-
-def test_a_problem_without_an_objective_stops_its_exact_stage_at_the_first_feasible_point(monkeypatch) -> None:
-    """The passive tipping box (no costs: a simulation) ends its ε = 0 stage at the first iterate
-    feasible to Ipopt's constr_viol_tol with exact complementarity; running that stage on to
-    Ipopt's own optimality test costs more iterations and reaches the same plan."""
-    path = ROOT / "bench" / "suite" / "tall_box_tip.yaml"
-    stopped = plan(load(path)).result
-    assert stopped.status == "solved" and stopped.stages[-1].status == FEASIBLE
-    init = Solver.__init__
-
-    def polishing(self, *args, **kwargs) -> None:
-        init(self, *args, **kwargs)
-        self._feasibility = False  # as if the problem had an objective
-
-    monkeypatch.setattr(Solver, "__init__", polishing)
-    polished = plan(load(path)).result
-    assert polished.status == "solved" and polished.stages[-1].status != FEASIBLE
-    assert stopped.iterations < polished.iterations
-    np.testing.assert_allclose(stopped.q, polished.q, atol=1e-8)
