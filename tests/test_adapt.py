@@ -13,9 +13,11 @@ from conftest import PROBLEMS, ROOT, brick_data
 import cto.solver as solve
 from cto.nlp import Nlp
 from cto.pipeline import plan
-from cto.problem import Problem, load
+from cto.problem import Problem, compile_problem, load
 from cto.result import StageStats
 from cto.solver import ADAPTATION, Adaptation, Solver
+from cto.spec import load_problem
+from cto.spec.load import read_data
 from cto.transcription import transcribe
 
 SCHEDULE = (1e-2, 1e-3, 0.0)
@@ -114,11 +116,16 @@ def test_stalled_needs_a_window_without_a_tenfold_fall_above_feasibility() -> No
 
 @pytest.mark.slow
 def test_a_wandering_active_set_attempt_is_stopped_early_and_the_fallback_keeps_the_plan(monkeypatch: pytest.MonkeyPatch) -> None:
-    """bench/suite/box3d_slide.yaml: the active set read off ε = 1e-3 is wrong; its primal
-    infeasibility wanders for the whole ACTIVE_SET_MAX_ITER = 500 iterations without the stall
-    rule. With it the attempt stops within a few windows and the relaxed ε = 0 fallback, which
-    starts from the same point either way, gives the same plan."""
-    problem = load(ROOT / "bench" / "suite" / "box3d_slide.yaml")
+    """bench/suite/box3d_slide.yaml from the interpolated guess along the full schedule (its
+    default before passive problems started from their simulation): the active set read off
+    ε = 1e-3 is wrong; its primal infeasibility wanders for the whole ACTIVE_SET_MAX_ITER = 500
+    iterations without the stall rule. With it the attempt stops within a few windows and the
+    relaxed ε = 0 fallback, which starts from the same point either way, gives the same plan."""
+    path = ROOT / "bench" / "suite" / "box3d_slide.yaml"
+    data = read_data(path)[1]
+    data["initial_guess"] = {"kind": "interpolate"}
+    data["complementarity"] = {**data.get("complementarity", {}), "schedule": [1e-2, 1e-3, 0.0]}
+    problem = compile_problem(load_problem(path, data))
     with_rule = plan(problem).result
     attempt = next(s for s in with_rule.stages if s.method == "active set")
     assert not attempt.success and attempt.iterations < solve.ACTIVE_SET_MAX_ITER
