@@ -67,7 +67,7 @@ class Round:
 
 def needed(result: Result) -> bool:
     """Whether the plan puts a link through a surface beyond the body check's tolerance."""
-    return any(c.name == BODIES_CHECK for c in result.verdict.failing())
+    return result.verdict.fails(BODIES_CHECK)
 
 
 def next_round(problem: Problem, result: Result) -> Round | None:

@@ -76,9 +76,9 @@ def compile_problem(pf: ProblemFile) -> Problem:
     kind, state, schedule and solver option, checked in the order the file gives them.
 
     A passive problem (no actuators, no element whose start a guess names) whose file gives no
-    ``initial_guess`` starts from its simulation (``simulate``, inputs zero: the LCP stepper's rollout, :mod:`cto.guess`), which
-    already makes and breaks the contacts the plan does, so its default schedule skips the
-    form's first, widest stage (the relaxed form: ε 1e-3, 0). Measured on the eight passive
+    ``initial_guess`` starts from its simulation (``simulate``, inputs zero: the LCP stepper's
+    rollout, :mod:`cto.guess`), which already makes and breaks the contacts the plan does, so its
+    default schedule skips the form's first, widest stage (the relaxed form: ε 1e-3, 0). Measured on the eight passive
     problems (bench/suite and box_drop): 3,652 iterations in all from the interpolation and the
     full schedule, 930 from the simulation and the full schedule, 772 from this (box_drop
     2,291 → 67, tall_box_tip 191 → 86, box3d_tumble 665 → 217; box3d_slide 174 → 172)."""

@@ -147,7 +147,7 @@ def result_summary(result: Result) -> Group:
             unit = "" if c.unit == "ratio" else f" {c.unit}"
             v.add_row(c.name, Text(f"{c.value:.3g}{unit}", style="green" if c.ok else "red"), f"≤ {c.limit:.3g}{unit}")
         notes = [c.note for c in result.verdict.failing() if c.note]  # the worst offender, one line each
-        if any(c.name == BODIES_CHECK for c in result.verdict.failing()):
+        if result.verdict.fails(BODIES_CHECK):
             notes.append(KEEP_OUT_ADVICE)
         if notes:
             v.caption, v.caption_justify, v.caption_style = "\n".join(notes), "left", "red"

@@ -101,6 +101,10 @@ class Verdict:
     def failing(self) -> list[Check]:
         return [c for c in self.checks if not c.ok]
 
+    def fails(self, name: str) -> bool:
+        """Whether the check called ``name`` is among the failing ones."""
+        return any(c.name == name for c in self.failing())
+
     def check(self, name: str) -> Check:
         """The check called ``name`` (KeyError if there is none)."""
         found = next((c for c in self.checks if c.name == name), None)
