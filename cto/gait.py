@@ -11,7 +11,6 @@ import numpy as np
 
 from cto.modes import Timeline
 from cto.result import GaitSummary, Result
-from cto.robot import Robot
 
 
 def gait(result: Result, timeline: Timeline, feet: dict[str, list[str]], base: str = "base_x") -> GaitSummary:
@@ -38,16 +37,3 @@ def gait(result: Result, timeline: Timeline, feet: dict[str, list[str]], base: s
         swing_clearance=clearance,
         distinct_modes=timeline.distinct_modes(),
     )
-
-
-def feet_of(robot: Robot, contacts: list[tuple[str, str]]) -> dict[str, list[str]]:
-    """Contacts ``(name, link)`` grouped by the body that carries them (links welded to one
-    moving joint are one body, e.g. a foot with its toe and heel). A body of several contacts is
-    named after its first link; one of a single contact by that contact (a quadruped's foot
-    ``FR_foot``, not the calf it is welded to)."""
-    bodies: dict[str, list[str]] = {}
-    for name, link in contacts:
-        joint = robot.links[robot.link_index[link]].joint
-        body = next(lk.name for lk in robot.links if lk.joint == joint)
-        bodies.setdefault(body, []).append(name)
-    return {(names[0] if len(names) == 1 else body): names for body, names in bodies.items()}

@@ -67,6 +67,13 @@ def check_joints(names: Any, known: list[str], where: Where, what: str = "joint"
             raise SpecError(at.source, at.key_path, not_one_of_message(name, what, known))
 
 
+def check_knots(knots: tuple[int, ...] | None, steps: int, where: Where) -> None:
+    """Every knot of ``knots`` (None: all) must be one of 1..``steps``."""
+    for i, k in enumerate(knots or ()):
+        if not 1 <= k <= steps:
+            raise where.index(i).error(f"must be a knot 1..{steps}, got {k}")
+
+
 def row_word(robot: Robot, block: str) -> str:
     """What messages call a name of q's rows (``block`` 'q') or v's ('v'): 'joint' on a robot of
     one-DOF joints, where the rows are the joints; 'coordinate' or 'velocity' on one with a

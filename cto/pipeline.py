@@ -21,7 +21,7 @@ from cto.bodies import penetration
 from cto.constraints.stride import StrideParams
 from cto.energy import audit
 from cto.executors import Executor, LocalPool
-from cto.gait import feet_of, gait
+from cto.gait import gait
 from cto.io import RunRecord
 from cto.modes import Timeline, timeline
 from cto.multistart import best, perturbed
@@ -31,6 +31,7 @@ from cto.physical import replay_ratios, verdict
 from cto.problem import Problem, load
 from cto.refine import solve_refined
 from cto.result import STATUS_RANK, Result, StageStats, Start, WorstRow
+from cto.robot import feet_of
 from cto.solver import ADAPTATION, IPOPT_DEFAULTS, Building, Built, OnEvent, Solver, StartDone, extract
 from cto.transcription import transcribe
 from cto.verify import TOLERANCE, WORST_ROWS, verify_rows

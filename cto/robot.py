@@ -398,3 +398,16 @@ class Robot:
 
     def link_frame_id(self, link: str) -> int:
         return self.model.getFrameId(link, pin.FrameType.BODY)
+
+
+def feet_of(robot: Robot, contacts: list[tuple[str, str]]) -> dict[str, list[str]]:
+    """Contacts ``(name, link)`` grouped by the body that carries them (links welded to one
+    moving joint are one body, e.g. a foot with its toe and heel). A body of several contacts is
+    named after its first link; one of a single contact by that contact (a quadruped's foot
+    ``FR_foot``, not the calf it is welded to)."""
+    bodies: dict[str, list[str]] = {}
+    for name, link in contacts:
+        joint = robot.links[robot.link_index[link]].joint
+        body = next(lk.name for lk in robot.links if lk.joint == joint)
+        bodies.setdefault(body, []).append(name)
+    return {(names[0] if len(names) == 1 else body): names for body, names in bodies.items()}

@@ -48,7 +48,10 @@ IPOPT_WARM: dict[str, Any] = {
     "warm_start_slack_bound_frac": 1e-6,
     "warm_start_mult_bound_push": 1e-6,
 }
-SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
+# Feasible_Point_Found: Ipopt solved a square problem (as many equalities as free variables: an
+# active-set stage of a passive problem, a simulation) through restoration; its feasible point is
+# its solution.
+SUCCESS = {"Solve_Succeeded", "Solved_To_Acceptable_Level", "Feasible_Point_Found"}
 # An exact stage whose fixed active set is right took 7-223 iterations on the shipped problems
 # and the brick up to N = 160; a wrong one (read off a relaxed optimum that spreads a stick-slide
 # switch over several intervals: the brick at N >= 80, the step-up and gap walkers) has no

@@ -136,3 +136,25 @@ def test_a_wandering_active_set_attempt_is_stopped_early_and_the_fallback_keeps_
     assert without.status == "solved"
     np.testing.assert_allclose(with_rule.q, without.q, atol=1e-9)
     assert with_rule.iterations < without.iterations
+
+
+@pytest.mark.slow  # two plans of a 3D box, ~10 s
+def test_a_square_active_set_stage_that_ends_feasible_is_the_plan(monkeypatch: pytest.MonkeyPatch) -> None:
+    """bench/suite/box3d_slide.yaml (a passive problem: its answer is a simulation) started warm
+    at its simulation with the exact stage alone: with the active set fixed the NLP is square
+    (as many equalities as free variables), and Ipopt ends a square problem that it solves
+    through restoration with Feasible_Point_Found: a feasible point of a square problem is its
+    solution, and it is the plan. Counted as a failure, the plain relaxed ε = 0 fallback solved
+    the same stage again from the same start."""
+    path = ROOT / "bench" / "suite" / "box3d_slide.yaml"
+    data = read_data(path)[1]
+    data["solver"] = {"warm_start": True}
+    data["complementarity"] = {"schedule": [0.0]}
+    problem = compile_problem(load_problem(path, data))
+    result = plan(problem).result
+    assert [(s.method, s.status) for s in result.stages] == [("active set", "Feasible_Point_Found")]
+    assert result.status == "solved" and result.stages[0].complementarity == 0.0
+    monkeypatch.setattr(solve, "SUCCESS", solve.SUCCESS - {"Feasible_Point_Found"})
+    again = plan(problem).result
+    assert [s.method for s in again.stages] == ["active set", "relaxed"]
+    assert again.iterations > result.iterations

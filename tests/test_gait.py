@@ -399,7 +399,7 @@ def test_com_tracking_costs_by_hand(walker: Robot, kind: str, row: int) -> None:
 
 def test_feet_are_the_bodies_that_carry_contacts() -> None:
     """Toe and heel are welded to the foot: one foot per leg, named after its first link."""
-    from cto.gait import feet_of
+    from cto.robot import feet_of
 
     robot = Robot(Path(__file__).resolve().parent.parent / "robots" / "walker.urdf")
     contacts = [("toe_l", "toe_left"), ("heel_l", "heel_left"), ("toe_r", "toe_right"), ("heel_r", "heel_right")]
@@ -409,7 +409,7 @@ def test_feet_are_the_bodies_that_carry_contacts() -> None:
 def test_a_foot_of_one_contact_is_named_by_that_contact() -> None:
     """One contact on a link welded to the shank (a quadruped's foot on its calf) names its foot
     itself, not after the body's first link; a body of two keeps the body's name."""
-    from cto.gait import feet_of
+    from cto.robot import feet_of
 
     robot = Robot(Path(__file__).resolve().parent.parent / "robots" / "walker.urdf")
     contacts = [("left_toe", "toe_left"), ("toe_r", "toe_right"), ("heel_r", "heel_right")]

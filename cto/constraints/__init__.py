@@ -4,6 +4,7 @@ from cto.constraints import (  # noqa: F401  (registration)
     body_clearance,
     com_height,
     com_velocity,
+    duty_factor,
     edge_clearance,
     foot_placement,
     force_cap,
@@ -11,6 +12,8 @@ from cto.constraints import (  # noqa: F401  (registration)
     joint_velocity,
     periodic,
     stride,
+    support,
+    swing_clearance,
     symmetric,
     waypoint,
 )

@@ -15,7 +15,7 @@ import casadi as ca
 import numpy as np
 
 from cto.constraints.base import CONSTRAINTS, ConstraintRows
-from cto.kinds import Context, Kind, check_joints
+from cto.kinds import Context, Kind, check_joints, check_knots
 from cto.nlp import Vars
 from cto.spec.parse import Where, check
 
@@ -40,9 +40,7 @@ def force_cap(x: Vars, p: ForceCapParams) -> ConstraintRows:
 
 def validate(p: ForceCapParams, ctx: Context, where: Where) -> None:
     check_joints(p.contacts, ctx.contacts, where.key("contacts"), "contact")
-    for i, k in enumerate(p.knots or ()):
-        if k > ctx.steps:
-            raise where.key("knots").index(i).error(f"must be a knot 1..{ctx.steps}, got {k}")
+    check_knots(p.knots, ctx.steps, where.key("knots"))
 
 
 def example(ctx: Context) -> dict[str, Any] | None:
