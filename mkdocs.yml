@@ -41,6 +41,7 @@ nav:
   - Benchmarks:
       - Measurements: benchmarks.md
       - Where the time goes: phases.md
+      - cto and crocoddyl: crocoddyl.md
       - Regression baseline: baseline.md
       - Robustness suite: suite.md
       - Test times: testing.md

@@ -55,7 +55,9 @@ def main() -> None:
     gait = SimpleQuadrupedalGaitProblem(model, *(spec["feet"][name] for name in ("lf", "rf", "lh", "rh")))
     gait.mu = spec["mu"]
     gait.firstStep = False
-    problem = gait.createTrottingProblem(x0, spec["stride"], spec["step_height"], spec["h"], spec["swing"], spec["support"])
+    problem = gait.createTrottingProblem(
+        x0, spec["stride"], spec["step_height"], spec["h"], spec["swing"], spec["support"]
+    )
     solver = crocoddyl.SolverFDDP(problem)
     built = time.perf_counter()
     converged = solver.solve([x0] * (problem.T + 1), problem.quasiStatic([x0] * problem.T), spec["max_iter"], False)

@@ -17,6 +17,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "bench"))
 
+import crocoddyl_trot  # bench/crocoddyl_trot.py
 import phases  # bench/phases.py
 import suite  # bench/suite.py
 import test_times  # bench/test_times.py
@@ -64,6 +65,7 @@ PAGES: dict[Path, Callable[[], str]] = {
     DOCS / "install.md": lambda: wheel_check.render(_json(wheel_check.RESULTS)),  # type: ignore[arg-type]
     DOCS / "phases.md": lambda: phases.render(_json(phases.RESULTS)),  # type: ignore[arg-type]
     DOCS / "testing.md": lambda: test_times.render(_json(test_times.RESULTS)),  # type: ignore[arg-type]
+    DOCS / "crocoddyl.md": lambda: crocoddyl_trot.render(_json(crocoddyl_trot.RESULTS)),  # type: ignore[arg-type]
 }
 
 
