@@ -100,9 +100,27 @@ def test_duty_factor_rows_bound_each_foots_weights_by_its_load_and_their_time_sh
     h = 0.03
     g, lower, upper = rows(problem, {stance: s, "normal": normal, "h": np.full((1, 1), h)})
     feet_load = np.vstack([normal[0] + normal[1], normal[2] + normal[3]])
-    by_hand = np.concatenate([(s - feet_load / 20.0).ravel(), s.mean(axis=1) - 0.6])  # a common h: the mean
+    by_hand = np.concatenate([(s - feet_load / 20.0).ravel(), s.mean(axis=1)])  # a common h: the mean
     np.testing.assert_allclose(g, by_hand, rtol=1e-12, atol=1e-12)
-    assert np.all(upper[: 2 * STEPS] == 0.0) and np.all(lower[2 * STEPS :] == 0.0)
+    assert np.all(upper[: 2 * STEPS] == 0.0) and np.all(lower[2 * STEPS :] == 0.6)
+
+
+def test_duty_factor_at_most_bounds_each_foots_swing_weights_by_its_contacts_heights() -> None:
+    c = 0.03
+    problem = walker({"kind": "duty_factor", "contacts": CONTACTS, "at_most": 0.7, "clearance": c})
+    nlp = transcribe(problem)
+    (swing,) = [b for b in nlp.layout.blocks if b.endswith(".swing")]
+    rng = np.random.default_rng(8)
+    q = rng.uniform(-0.5, 0.5, (problem.robot.nq, STEPS + 1))
+    q[problem.robot.coordinate_names.index("base_z")] = rng.uniform(0.85, 0.95, STEPS + 1)
+    a = rng.uniform(0.0, 1.0, (2, STEPS))
+    g, lower, upper = rows(problem, {"q": q, swing: a, "h": np.full((1, 1), 0.03)})
+    z = {name: np.array([sole_height(problem, q[:, k], name) for k in range(1, STEPS + 1)]) for name in CONTACTS}
+    # rank 0 (the toes), then rank 1 (the heels); per row the knots
+    capped = [a[f] - z[name] / c for name, f in [("toe_left", 0), ("toe_right", 1), ("heel_left", 0), ("heel_right", 1)]]
+    np.testing.assert_allclose(g, np.concatenate([*capped, a.mean(axis=1)]), rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(lower[4 * STEPS :], 0.3)
+    assert np.all(upper[: 4 * STEPS] == 0.0)
 
 
 def test_support_rows_are_the_summed_load_over_the_load() -> None:
@@ -121,6 +139,8 @@ def test_support_rows_are_the_summed_load_over_the_load() -> None:
         ({"kind": "swing_clearance", "contacts": CONTACTS, "clearance": 0.02, "knots": [9]}, r"constraints\[0\]\.knots\[0\]: must be a knot 1\.\.4"),
         ({"kind": "duty_factor", "contacts": CONTACTS, "at_least": 1.5}, r"constraints\[0\]\.at_least"),
         ({"kind": "duty_factor", "contacts": [], "at_least": 0.5}, r"constraints\[0\]\.contacts"),
+        ({"kind": "duty_factor", "contacts": CONTACTS}, r"constraints\[0\]: expected at least one of 'at_least' and 'at_most'"),
+        ({"kind": "duty_factor", "contacts": CONTACTS, "at_least": 0.8, "at_most": 0.6}, r"constraints\[0\]\.at_most: impossible bounds"),
         ({"kind": "support", "contacts": CONTACTS, "load": -1.0}, r"constraints\[0\]\.load"),
     ],
 )

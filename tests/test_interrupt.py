@@ -109,7 +109,7 @@ def test_ctrl_c_to_a_multistart_solve_stops_its_worker_processes(tmp_path: Path)
     """SIGINT to `cto solve` alone (as a supervisor sends it, not the terminal's process group)
     while its starts run in worker processes: exit 130 and no worker left solving."""
     data = yaml.safe_load((ROOT / "bench" / "suite" / "hopper_hop.yaml").read_text())
-    data["robot"]["urdf"] = str(ROOT / "bench" / "suite" / "robots" / "hopper.urdf")
+    data["robot"]["urdf"] = str(ROOT / "robots" / "hopper.urdf")
     data["solver"] = {"multistart": 3}  # two workers on two cores: starts 2 and 3 run after start 1
     problem = tmp_path / "hopper.yaml"
     problem.write_text(yaml.safe_dump(data))

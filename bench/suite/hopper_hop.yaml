@@ -3,7 +3,7 @@ name: hopper_hop
 description: A one-legged hopper travels 0.3 m forward.
 
 robot:
-  urdf: robots/hopper.urdf
+  urdf: ../../robots/hopper.urdf
   actuators:
     - {joint: hip, effort: 40.0}
     - {joint: knee, effort: 40.0}

@@ -57,15 +57,24 @@ def load(x: Vars, given: float | None) -> float:
 
 def swing_clearance(x: Vars, p: SwingClearanceParams) -> ConstraintRows:
     cols = [k - 1 for k in p.knots] if p.knots is not None else list(range(x.N))
-    q = ca.SX.sym("q", x.robot.nq)
-    kin = Kinematics(x.robot, q, ca.SX.zeros(x.robot.nv))
-    rows = [x.contact_names.index(name) for name in p.contacts]
-    gaps = ca.Function("swing_gaps", [q], [ca.vertcat(*[_gap(x, i, kin) for i in rows])])
-    phi = gaps.map(len(cols))(ca.horzcat(*[x.q[:, k + 1] for k in cols]))  # (contacts, knots)
+    phi = gaps(x, p.contacts, cols)  # (contacts, knots)
     foot_load = ca.vertcat(*[stance_load(x, foot_of(x, name, p.contacts))[:, cols] for name in p.contacts])
     g = ca.vec(phi / p.clearance + foot_load / load(x, p.load))
     n = g.shape[0]
     return ConstraintRows(g, np.ones(n), np.full(n, np.inf))
+
+
+def gaps(x: Vars, contacts: tuple[str, ...], cols: list[int]) -> ca.SX:
+    """φ (contacts, len(cols)) of each of ``contacts`` on its own surface (m) at knots
+    ``cols`` + 1, as the transcription computes it."""
+    q = ca.SX.sym("q", x.robot.nq)
+    kin = Kinematics(x.robot, q, ca.SX.zeros(x.robot.nv))
+    at_pose = []
+    for name in contacts:
+        c = x.contacts[x.contact_names.index(name)]
+        at_pose.append(c.geometry.frame(kin, c.spec, c.surface).phi)
+    fn = ca.Function("contact_gaps", [q], [ca.vertcat(*at_pose)])
+    return fn.map(len(cols))(ca.horzcat(*[x.q[:, k + 1] for k in cols]))
 
 
 def foot_of(x: Vars, name: str, contacts: tuple[str, ...]) -> tuple[str, ...]:
@@ -78,13 +87,6 @@ def stance_load(x: Vars, contacts: tuple[str, ...]) -> ca.SX:
     """Λ (1, N): the summed normal force of ``contacts`` over each interval (N)."""
     rows = [x.contact_names.index(name) for name in contacts]
     return ca.sum1(x.contact["normal"][rows, :])
-
-
-def _gap(x: Vars, i: int, kin: Kinematics) -> ca.SX:
-    """φ of contact ``i`` on its own surface at the pose of ``kin`` (m), as the transcription
-    computes it."""
-    c = x.contacts[i]
-    return c.geometry.frame(kin, c.spec, c.surface).phi
 
 
 def validate(p: SwingClearanceParams, ctx: Context, where: Where) -> None:

@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
-<!-- A planar one-legged hopper on a boom (bench/suite): the body slides in x and z without
+<!-- A planar one-legged hopper on a boom (problems/hopper.yaml puts a spring in its knee;
+     bench/suite/hopper_hop.yaml drives it without one): the body slides in x and z without
      turning (as Raibert's planar hopper on its boom, pitch held), a hip and a knee turn about +y;
      zero angles hang the leg straight down, a positive angle swings a link towards -x. Numbers
      are ours, round: body 3 kg; thigh and shank uniform rods of 0.3 m, 0.3 kg and 0.2 kg,
