@@ -38,6 +38,7 @@ nav:
       - Manipulation in 3D: examples/manipulation.md
       - Passive elements: examples/passive.md
       - The runner: examples/runner.md
+      - Gait terms: examples/gaits.md
   - Benchmarks:
       - Measurements: benchmarks.md
       - Where the time goes: phases.md

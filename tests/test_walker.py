@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 from conftest import PROBLEMS
+from running import assert_solved_and_physical
 
 from cto.gait import gait
 from cto.pipeline import Plan, plan
@@ -103,3 +105,36 @@ def test_no_foot_is_ever_supported_over_the_gap() -> None:
     heel = r.contact_names.index("heel_left")
     assert tl.contacts["heel_left"][-1] != "open" and r.contact_point[heel, 0, -1] >= 0.37 - 1e-9
     assert gait(r, tl, FEET).alternates()
+
+
+@pytest.fixture(scope="module")
+def walk() -> Plan:
+    return plan(PROBLEMS / "walker_walk.yaml")
+
+
+def test_told_to_walk_the_walker_alternates_single_support_with_its_feet_swung_clear(walk: Plan) -> None:
+    """walker_walk.yaml (P3 with support, swing_clearance, duty_factor and slip_work), judged
+    from the arrays: some foot carries λ_load at every interval (no flight); a foot is loaded or
+    has toe and heel 2 cm up; each foot swings 2 cm up for a fifth of the half gait while the
+    other stands; a loaded foot does not slide; every verdict check holds."""
+    r = walk.result
+    assert_solved_and_physical(r)
+    load = 0.05 * walk.problem.robot.total_mass * 9.81 * (1 - 1e-6)
+    h = np.diff(r.t)
+    rows = {side: [r.contact_names.index(c) for c in names] for side, names in FEET.items()}
+    feet_load = {side: r.normal_force[idx].sum(axis=0) for side, idx in rows.items()}  # intervals 1..N
+    up = {side: r.gap[idx, 1:].min(axis=0) >= 0.02 - 1e-7 for side, idx in rows.items()}  # their end knots
+    loaded = {side: feet_load[side] >= load for side in FEET}
+    assert np.all(loaded["left"] | loaded["right"])
+    for side in FEET:
+        assert np.all(loaded[side] | up[side]), side
+        other = "right" if side == "left" else "left"
+        swinging = up[side] & loaded[other]
+        assert h[swinging].sum() >= 0.2 * r.t[-1] - 1e-7, side
+    single = loaded["left"] ^ loaded["right"]
+    assert h[single].sum() >= 0.3 * r.t[-1]
+    slip = r.extras["slip_speed"]
+    for side, idx in rows.items():
+        for i in idx:
+            stance = r.normal_force[i] >= load
+            assert np.sum(h[stance] * slip[i, stance]) <= 0.01, r.contact_names[i]  # ≤ 1 cm of loaded slip
