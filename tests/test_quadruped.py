@@ -43,3 +43,25 @@ def test_solo12_trots() -> None:
         assert down[c].any() and not down[c].all(), c
         assert np.max(r.gap[i]) > 2e-3, c  # swings clear
     assert r.q[r.joint("root_joint.x"), -1] - r.q[r.joint("root_joint.x"), 0] >= 0.12 - 1e-9
+
+
+@pytest.mark.slow  # one Go1 solve, ~1 min
+def test_go1_steps_with_its_feet_clear_and_its_base_carried() -> None:
+    """problems/go1_gait.yaml, judged from the arrays: solved and physical (no link through the
+    floor among them); the CoM stays at least 0.23 m up at every knot (pinocchio, standing
+    0.255 m); each foot is loaded or 2 cm up, and is 2 cm up for a quarter of the half period."""
+    import pinocchio as pin
+
+    p = plan(Path(__file__).resolve().parent.parent / "problems" / "go1_gait.yaml")
+    r = p.result
+    assert r.status == "solved" and r.verdict.ok, r.verdict
+    robot = p.problem.robot
+    data = robot.model.createData()
+    com = [pin.centerOfMass(robot.model, data, robot.to_pinocchio_q(r.q[:, k]))[2] for k in range(r.q.shape[1])]
+    assert min(com) >= 0.23 - 1e-7
+    load = 0.05 * robot.total_mass * 9.81 * (1 - 1e-6)
+    h = np.diff(r.t)
+    for i, c in enumerate(r.contact_names):
+        up = r.gap[i, 1:] >= 0.02 - 1e-7
+        assert np.all((r.normal_force[i] >= load) | up), c
+        assert h[up].sum() >= 0.25 * r.t[-1] - 1e-7, c

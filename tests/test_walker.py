@@ -107,16 +107,17 @@ def test_no_foot_is_ever_supported_over_the_gap() -> None:
     assert gait(r, tl, FEET).alternates()
 
 
-@pytest.fixture(scope="module")
-def walk() -> Plan:
-    return plan(PROBLEMS / "walker_walk.yaml")
+@pytest.fixture(scope="module", params=["walker_walk.yaml", "walker_walk_incline.yaml"])
+def walk(request: pytest.FixtureRequest) -> Plan:
+    return plan(PROBLEMS / request.param)
 
 
 def test_told_to_walk_the_walker_alternates_single_support_with_its_feet_swung_clear(walk: Plan) -> None:
-    """walker_walk.yaml (P3 with support, swing_clearance, duty_factor and slip_work), judged
-    from the arrays: some foot carries λ_load at every interval (no flight); a foot is loaded or
-    has toe and heel 2 cm up; each foot swings 2 cm up for a fifth of the half gait while the
-    other stands; a loaded foot does not slide; every verdict check holds."""
+    """walker_walk.yaml (P3 with support, swing_clearance, duty_factor and slip_work) and the
+    same on a 5° incline, judged from the arrays: some foot carries λ_load at every interval (no
+    flight); a foot is loaded or has toe and heel 2 cm up; each foot swings 2 cm up for a fifth
+    of the half gait while the other stands; a loaded foot does not slide; every verdict check
+    holds; on the incline the walker climbs (the audit's potential change is m g Δz)."""
     r = walk.result
     assert_solved_and_physical(r)
     load = 0.05 * walk.problem.robot.total_mass * 9.81 * (1 - 1e-6)
@@ -138,3 +139,8 @@ def test_told_to_walk_the_walker_alternates_single_support_with_its_feet_swung_c
         for i in idx:
             stance = r.normal_force[i] >= load
             assert np.sum(h[stance] * slip[i, stance]) <= 0.01, r.contact_names[i]  # ≤ 1 cm of loaded slip
+    if walk.problem.name == "walker_walk_incline":
+        rise = r.q[r.joint_names.index("base_z"), -1] - r.q[r.joint_names.index("base_z"), 0]
+        assert rise == pytest.approx(0.30 * np.tan(np.radians(5.0)), abs=1e-7)
+        m = walk.problem.robot.total_mass
+        assert r.energy.potential_change == pytest.approx(m * 9.81 * rise, rel=1e-6)
