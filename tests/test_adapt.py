@@ -39,6 +39,7 @@ def summary(stages: list[StageStats]) -> list[tuple[float, str, int, str]]:
     return [(s.parameter, s.method, s.iterations, s.status) for s in stages]
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_schedule_whose_stages_all_succeed_is_untouched(brick: tuple[Problem, Nlp]) -> None:
     plain, adapted = run(brick, None), run(brick, ADAPTATION)
     assert all(s.success for s in plain)
@@ -90,6 +91,7 @@ def test_adapt_false_runs_the_schedule_as_written(
     assert len(adapted.result.adaptations) >= 1 and adapted.result.status == "solved"
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_failed_relaxed_stage_is_retried_from_the_last_good_point(brick: tuple[Problem, Nlp]) -> None:
     """ε 1e-2 → 1e-6 needs 54 iterations; stopped at 30 it fails, and without backtracking the
     exact stage starts from that unconverged point. With it: back to ε 1e-2's end point, ε 1e-4

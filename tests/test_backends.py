@@ -55,6 +55,7 @@ def test_fatrop_accepts_the_declared_structure(brick) -> None:
     LiftedSolver(staged, "fatrop_structure", "fatrop", fatrop_options(staged, {"max_iter": 1}))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_ipopt_finds_the_same_first_stage_on_the_lifted_nlp(brick) -> None:
     problem, nlp, staged = brick
     options = {"ipopt": IPOPT_DEFAULTS}
@@ -70,6 +71,7 @@ def test_ipopt_finds_the_same_first_stage_on_the_lifted_nlp(brick) -> None:
     assert sol["x"].shape == nlp.x0.shape and sol["lam_g"].shape == (nlp.g.shape[0],)
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_an_objective_over_all_stages_is_refused() -> None:
     problem = load(PROBLEMS / "walker.yaml")  # cost of transport: the work of every step over the stride
     with pytest.raises(NotStaged, match="the objective couples stage"):

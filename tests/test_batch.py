@@ -123,6 +123,7 @@ def test_sweep_file_errors_name_the_key(tmp_path: Path, base: Path) -> None:
         load_sweep(_sweep(tmp_path, {"problem": "nowhere.yaml", "grid": {"final.q.x": [0.4]}}))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_resume_skips_finished_variants(tmp_path: Path, base: Path) -> None:
     path = _sweep(tmp_path, {"grid": {"final.q.x": [0.4, 0.5]}})
     out = tmp_path / "out"
@@ -211,6 +212,7 @@ def test_batch_writes_the_summary_as_parquet_too(one_failed: tuple[Any, Path]) -
         assert row["iterations"] == int(text["iterations"])
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_warm_start_seeds_each_variant_from_its_nearest_solved_neighbour(tmp_path: Path, base: Path) -> None:
     grid = load_sweep(ROOT / "sweeps" / "brick_friction.yaml")
     # (μ, x) with μ in 0.3, 0.5, 0.7 and x in 0.4, 0.5, both scaled to their range: μ steps are nearer

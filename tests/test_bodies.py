@@ -128,6 +128,7 @@ def test_links_fixed_in_the_world_are_the_scene_not_the_plan(tmp_path: Path, mod
     assert (worst.link, worst.depth) == ("slider", pytest.approx(0.05, abs=1e-12))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_mesh_link_is_checked_by_its_vertices(tmp_path: Path, model_of: Callable[..., Model]) -> None:
     """A sphere mesh of 642 vertices (radius 0.1 m, scaled by 0.5 in URDF) sunk 1 cm: at most
     MESH_POINTS of them stand for it, its lowest among them, so the depth is exact."""

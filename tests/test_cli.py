@@ -7,6 +7,7 @@ from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
+import pytest
 import typer
 import yaml
 from conftest import PROBLEMS, brick_data, short_brick_data
@@ -33,6 +34,7 @@ def test_solve_writes_a_result_that_inspect_reads(tmp_path: Path) -> None:
     assert "bottom_left" in shown.output and "slide+" in shown.output and "solved" in shown.output
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_two_runs_write_the_same_messages(tmp_path: Path) -> None:
     problem = tmp_path / "brick.yaml"  # on 10 steps: the same messages twice whatever the horizon
     problem.write_text(yaml.safe_dump(short_brick_data(), sort_keys=False))
@@ -68,6 +70,7 @@ def test_inspect_of_a_non_result_file_exits_2(tmp_path: Path) -> None:
     assert r.exit_code == 2 and "junk.mcap" in r.output
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_result_file_state_matches_the_result(tmp_path: Path) -> None:
     out = tmp_path / "brick.mcap"
     runner.invoke(app, ["solve", str(PROBLEMS / "brick.yaml"), "-o", str(out), "--quiet"])

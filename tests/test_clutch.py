@@ -105,6 +105,7 @@ def switches(c: np.ndarray) -> np.ndarray:
 X_COAST, V_COAST, N_COAST = -0.2, 1.0, 51  # reaches x = 0 at t = 0.2 s; T = 0.51 s
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_plan_engages_the_clutch_only_at_rest_and_lets_the_spring_stop_the_cart(solve: Callable[..., Plan]) -> None:
     """The cart coasts towards the spring's rest at 1 m/s and must stand still at T = 0.51 s. Without
     the clutch the actuator must take out m v₀: least effort (m v₀)²/T = 7.843 J·s/s. With it, the

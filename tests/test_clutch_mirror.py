@@ -158,6 +158,7 @@ def best_hand(s0: tuple[float, float], end: tuple[float, float], first: float | 
     return min(hand(c, s0, end) for c in sequences if first in (None, c[0]) and last in (None, c[-1]))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_unpaired_the_twins_release_a_loaded_spring_at_the_wrap_which_the_paired_books_refuse(tmp_path: Path) -> None:
     """Without passive_pairs the plan is the hand optimum 17.7421 (c_A ≡ 1, c_B ≡ 0, both cheapest
     alone): B ends free with its spring 0.2 m off rest, and the half after it, mirrored, has A

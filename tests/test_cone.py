@@ -252,6 +252,7 @@ def test_sliding_on_a_solid_box_top_is_the_same_as_on_the_floor(tmp_path: Path) 
     np.testing.assert_allclose(lcp_velocities(path), expected, atol=1e-9)
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_ball_hitting_a_free_cube_shares_its_momentum(tmp_path: Path) -> None:
     """Body against body in 3D (robots/pusher_cube.urdf without gravity): the 0.2 kg ball at
     0.5 m/s hits the 0.5 kg cube's face head-on; backward Euler's impact is plastic, so both go

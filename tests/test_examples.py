@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import PROBLEMS, SHIPPED
+from conftest import PROBLEMS, SHIPPED, shipped_problems
 from typer.testing import CliRunner
 
 from cto.cli import app
@@ -25,13 +25,24 @@ def test_the_list_names_every_shipped_problem_with_its_description() -> None:
     assert any(line.startswith("brick.yaml") and "Push a brick" in line for line in lines)
 
 
-def test_every_copied_problem_loads_with_its_robot_and_guesses(tmp_path: Path) -> None:
-    got = runner.invoke(app, ["examples", "copy", "--all", str(tmp_path)])
+@pytest.fixture(scope="module")
+def copied(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """``cto examples copy --all`` into a fresh folder, once for this module."""
+    dest = tmp_path_factory.mktemp("examples")
+    got = runner.invoke(app, ["examples", "copy", "--all", str(dest)])
     assert got.exit_code == 0, got.output
-    assert sorted(p.name for p in (tmp_path / "problems").iterdir() if p.is_file()) == SHIPPED
-    assert (tmp_path / "problems" / "guesses" / "runner_point.mcap").is_file()
-    for name in SHIPPED:  # its robot, guesses and start states resolved in the copy
-        assert load(tmp_path / "problems" / name).steps > 0
+    return dest
+
+
+def test_copy_all_writes_every_shipped_problem_and_its_guesses(copied: Path) -> None:
+    assert sorted(p.name for p in (copied / "problems").iterdir() if p.is_file()) == SHIPPED
+    assert (copied / "problems" / "guesses" / "runner_point.mcap").is_file()
+
+
+@pytest.mark.parametrize("name", shipped_problems())
+def test_every_copied_problem_loads_with_its_robot_and_guesses(copied: Path, name: str) -> None:
+    """Its robot, guesses and start states resolve in the copy."""
+    assert load(copied / "problems" / name).steps > 0
 
 
 def test_a_copy_writes_only_what_is_missing(tmp_path: Path) -> None:

@@ -128,6 +128,7 @@ def test_rk4_keeps_the_free_bodys_invariants(write_problem: Callable) -> None:
         ("backward_euler", G, 1, 8.7e-2),
     ],
 )
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_plan_converges_to_rk4_at_the_integrators_order(
     write_problem: Callable, integrator: str, gravity: float, order: int, error_at_24: float
 ) -> None:
@@ -233,6 +234,7 @@ def test_lcp_replay_agrees_with_the_dropped_box(dropped: tuple[Path, Problem, An
     assert rep.rollout_position[-1] < 5e-3
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_cli_inspects_plots_and_replays_a_floating_result(dropped: tuple[Path, Problem, Any], tmp_path: Path) -> None:
     out, _, r = dropped
     result = runner.invoke(app, ["inspect", str(out)])

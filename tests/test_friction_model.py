@@ -71,6 +71,7 @@ def test_the_hand_written_model_answers_as_the_planar_cone() -> None:
     assert list(model.slide_modes(slips, 1e-4)) == list(PLANAR.slide_modes(slips, 1e-4))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_model_of_the_protocol_alone_plans_end_to_end(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """The brick pushed across the floor under ``friction: {model: two_edges}``: solved, the
     same stick → slide → stick plan as the planar cone, replayed, written and read back."""

@@ -19,6 +19,7 @@ from typing import Any
 
 import pytest
 import yaml
+from conftest import shipped_problems
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -108,7 +109,7 @@ def mutants(draw: st.DrawFn, name: str) -> str:
     return yaml.safe_dump(base, sort_keys=False)
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", shipped_problems())  # the fast families here, every file in CI's slow run
 @settings(max_examples=3, deadline=None, derandomize=True, database=None)  # the same 3 every time
 @given(data=st.data())
 def test_a_mutant_never_crashes_check(name: str, data: st.DataObject) -> None:

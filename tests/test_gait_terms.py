@@ -5,6 +5,7 @@ whose toe and heel of one sole are one foot, and their refusals at the file's ke
 from __future__ import annotations
 
 import copy
+from collections.abc import Callable
 from typing import Any
 
 import casadi as ca
@@ -35,14 +36,24 @@ def walker(*entries: dict[str, Any]) -> Problem:
     return compile_problem(load_problem(WALKER, data))
 
 
-def rows(problem: Problem, values: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The rows of the first constraint entry, and its bounds, at physical block ``values``."""
+def rows_of(problem: Problem) -> Callable[[dict[str, np.ndarray]], tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """The rows of the problem's first constraint entry, and their bounds, as a function of
+    physical block values (the other variables 0); the NLP is built once."""
     nlp = transcribe(problem)
-    x = nlp.layout.pack(values, np.zeros(nlp.layout.size))
-    g = np.array(ca.Function("g", [nlp.x, nlp.p], [nlp.g])(x, 0.0)).ravel()
+    g_of = ca.Function("g", [nlp.x, nlp.p], [nlp.g])
     (name,) = [n for n in nlp.row_groups if n.startswith("constraints[0]")]
     at = nlp.row_groups[name]
-    return g[at], nlp.lbg[at], nlp.ubg[at]
+
+    def rows(values: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        x = nlp.layout.pack(values, np.zeros(nlp.layout.size))
+        return np.array(g_of(x, 0.0)).ravel()[at], nlp.lbg[at], nlp.ubg[at]
+
+    return rows
+
+
+def rows(problem: Problem, values: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`rows_of` at one set of values."""
+    return rows_of(problem)(values)
 
 
 def weight(problem: Problem) -> float:
@@ -82,11 +93,12 @@ def test_swing_clearance_refuses_a_foot_between_the_floor_and_c() -> None:
     q = np.zeros((problem.robot.nq, STEPS + 1))
     z = problem.robot.coordinate_names.index("base_z")
     q[z] = 0.89  # straight legs: the soles on the floor
+    at = rows_of(problem)
     for lift, load, holds in [(0.01, 0.0, False), (0.02, 0.0, True), (0.0, 0.0, False), (0.0, 10.0, True), (0.0, 6.0, False)]:
         q[z, 1] = 0.89 + lift
         normal = np.zeros((4, STEPS))
         normal[0, 0] = load  # the toe carries the whole foot's load: the heel's row counts it too
-        g, lower, _ = rows(problem, {"q": q, "normal": normal})
+        g, lower, _ = at({"q": q, "normal": normal})
         assert np.all(g >= lower - 1e-9) == holds, (lift, load, g)
 
 

@@ -57,6 +57,7 @@ def test_ctrl_c_stops_every_stage_exits_130_and_leaves_the_output_alone(tmp_path
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.mcap"]  # no temporary or kept file
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_ctrl_c_during_a_long_build_exits_within_seconds(tmp_path: Path) -> None:
     data = yaml.safe_load((PROBLEMS / "walker.yaml").read_text())
     data["robot"]["urdf"] = str(ROBOTS / "walker.urdf")

@@ -66,6 +66,7 @@ def test_from_urdf_takes_every_finite_limit(write_problem: Callable) -> None:
     assert bounds(params, robot) == {"x": 100.0, "z": 100.0}
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_bound_is_active_on_the_brick(write_problem: Callable) -> None:
     """Unconstrained, the brick peaks at 0.96 m/s; bounded at 0.6 m/s it still arrives, at ≤ 0.6 m/s.
 

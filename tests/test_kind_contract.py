@@ -10,6 +10,7 @@ entries (:class:`cto.kinds.Kind`), so a new kind is tested without editing a lis
 from __future__ import annotations
 
 import copy
+import functools
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +21,7 @@ from conftest import FAST_SHIPPED, PROBLEMS
 
 from cto.constraints import CONSTRAINTS
 from cto.costs import COSTS
+from cto.kinds import Context
 from cto.problem import Problem, compile_problem
 from cto.spec import load_problem
 from cto.spec.load import read_data
@@ -45,6 +47,14 @@ def _problem(name: str, data: dict[str, Any]) -> Problem:
 
 
 SHORT = 6  # steps of the host problems: a non-finite row shows on any horizon, and building ∇g is what costs
+
+
+@functools.cache
+def _host_context(host: str) -> Context:
+    """The names a kind's example is written against: the host's robot, contacts and horizon,
+    without its own costs and constraints (compiled once per host)."""
+    data = _host_data(host) | {"costs": [], "constraints": []}
+    return _problem(host, data).context(data["horizon"]["steps"])
 
 
 def _host_data(name: str) -> dict[str, Any]:
@@ -74,9 +84,9 @@ def test_every_kind_is_finite_at_the_default_guess(registry: Any, name: str, sec
     kind = registry.get(name)
     assert kind.example is not None, f"{name} has no example entry (cto.kinds.Kind.example)"
     for host in HOSTS:
-        data = _host_data(host) | {"costs": [], "constraints": []}  # the kind alone, on the host's robot
-        entry = kind.example(_problem(host, data).context(data["horizon"]["steps"]))
+        entry = kind.example(_host_context(host))
         if entry is not None:
+            data = _host_data(host) | {"costs": [], "constraints": []}  # the kind alone, on the host's robot
             break
     else:
         pytest.fail(f"{name}'s example fits none of {', '.join(HOSTS)}")

@@ -64,6 +64,7 @@ def test_the_plan_kept_is_the_best_status_then_the_lowest_objective_then_the_fir
     assert best([Start(0, "solved", 25.07620806452829, 10, 1.0), Start(1, "solved", 25.07620806451443, 10, 1.0)]) == 0
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_multistart_solve_keeps_the_best_of_its_starts_and_says_so(tmp_path, write_problem) -> None:
     """`cto solve` with solver.multistart: 2 (two spawned processes): the record holds both starts,
     the plan is that of the start :func:`best` picks, and the summary names it."""

@@ -376,6 +376,7 @@ def omega_barrier() -> float:
     return math.sqrt(2.0 * M_BOX * G * (R_PIVOT - 0.2) / I_PIVOT)
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_tall_box_rocks_back_onto_its_base(solve: Callable[..., Plan]) -> None:
     """Half the barrier speed: the box turns up to θ_max, falls back, and its left corner hits.
     Through that impact the angular momentum about the left corner is kept (up to the gravity

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
 from conftest import PROBLEMS
 from typer.testing import CliRunner
 
@@ -44,6 +45,7 @@ def test_an_interrupted_solve_leaves_its_unseen_phases_empty() -> None:
     assert all(row[1] for row in profile_rows(clock.as_dict()))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_the_brick_profile_accounts_for_its_iterations_and_prints_every_phase(tmp_path: Path) -> None:
     out, profile = tmp_path / "brick.mcap", tmp_path / "profile.json"
     r = runner.invoke(app, ["solve", "-q", str(PROBLEMS / "brick.yaml"), "-o", str(out), "--profile", "--profile-json", str(profile)])

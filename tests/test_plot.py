@@ -128,12 +128,14 @@ def test_writes_modes_joints_and_forces_but_no_com_without_com_data(plots: list[
     assert sorted(p.name for p in plots[0].parent.iterdir()) == sorted(p.name for p in plots)  # no temporary files left
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_modes_picture_shows_the_mode_colours(plots: list[Path]) -> None:
     image = imread(plots[0])
     for mode in ("stick", "slide+", "slide-", "open", "lower", "upper", "free"):
         assert pixels_of(image, MODES[mode].plot) > 200, mode
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_com_picture_with_the_guess(tmp_path: Path) -> None:
     result, guess = make_result(com=True), make_result(com=True, scale=3.0)
     result = dataclasses.replace(result, guess_com=guess.com, guess_t=guess.t)
@@ -151,6 +153,7 @@ def test_without_contacts_there_is_no_forces_picture(tmp_path: Path) -> None:
     assert [p.name for p in plot_record(record, tmp_path)] == ["modes.png", "joints.png"]
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_cli_plot_prints_every_written_file(result_file: Path, tmp_path: Path) -> None:
     target = tmp_path / "out" / "pictures"
     r = runner.invoke(app, ["plot", str(result_file), "-o", str(target)])
@@ -160,6 +163,7 @@ def test_cli_plot_prints_every_written_file(result_file: Path, tmp_path: Path) -
         assert_png(target / name)
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_cli_plot_defaults_to_a_folder_beside_the_result(
     result_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -66,6 +66,7 @@ def test_a_changed_friction_in_a_copy_is_caught(tmp_path: Path, write_problem: C
     assert (tmp_path / "regress" / "runs" / "brick.yaml.mcap").is_file()  # the run is kept
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_baseline_round_trip_is_stable(tmp_path: Path) -> None:
     solved = solve(ROOT / "problems" / "brick.yaml", tmp_path)
     text = dumps(Baseline(problems={"../problems/brick.yaml": solved}))
@@ -262,6 +263,7 @@ def test_the_regress_table_reads_whole_at_80_columns() -> None:
         assert word in text, text
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_the_solve_summary_reads_whole_at_80_columns(plans: Callable) -> None:
     from cto.report import problem_summary, result_summary, timeline_summary
 

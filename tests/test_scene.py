@@ -206,6 +206,7 @@ def test_tf_has_every_link_at_every_knot_at_its_placement(tmp_path: Path, finger
             assert np.allclose(rotation(x.rotation), placement.rotation, atol=1e-12)
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_root_link_other_than_world_gets_a_transform(tmp_path: Path, tool: tuple[RunRecord, Path]) -> None:
     record, folder = tool
     tf = scene(written(tmp_path, record, mesh_dir=folder))["/tf"]

@@ -41,6 +41,7 @@ def test_the_term_is_the_friction_work_of_the_audit(watched: tuple) -> None:
     assert r.costs["slip"] / 1e-9 == pytest.approx(-friction.sum(), rel=1e-6, abs=1e-7)
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_brick_on_one_contact_counts_that_contact_only(watched: tuple) -> None:
     problem, _ = watched
     data = copy.deepcopy(read_data(BRICK)[1])

@@ -91,6 +91,7 @@ def test_sliding_block_stops_after_v0_squared_over_2_mu_g(write_problem: Callabl
     # finger.toml: a solve of ~4.4 s; its contact discovery is the same under no gravity, which stays fast
     [pytest.param("finger.toml", marks=pytest.mark.slow), "finger_no_gravity.toml"],
 )
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_finger_discovers_contact_and_spins_the_ellipse(name: str) -> None:
     p = plan(PROBLEMS / name)
     r = p.result
@@ -167,6 +168,7 @@ def test_a_previous_result_is_a_warm_initial_guess(brick: Plan, tmp_path: Path, 
     assert again.iterations < first.result.iterations
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_a_result_guess_is_the_whole_trajectory_with_its_time_steps(tmp_path: Path, write_problem: Callable) -> None:
     """A brick pushed with one free time step, started again from its own result with another
     guessed step: the start is the solved trajectory itself, so every row holds there (the

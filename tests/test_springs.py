@@ -360,6 +360,7 @@ def pendulum(h: float, steps: int) -> dict[str, Any]:
     }
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_audit_closes_to_second_order_with_gravity_and_every_kind(solve: Callable[..., Plan]) -> None:
     """Midpoint, 1 s: the rest ΔKE + ΔPE + ΔE_el − W + D is O(h²) over the horizon (O(h³) per
     step, the switching steps of the tendon aside): halving h quarters it (ratio 4 ± 1.5), and it is

@@ -59,6 +59,7 @@ def brick(tmp_path_factory: pytest.TempPathFactory) -> Brick:
     return out, solved, loaded_after(cli("inspect", str(out)))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_solving_and_inspecting_a_robot_of_primitives_load_no_mesh_library(brick: Brick) -> None:
     _, solved, inspected = brick
     assert set(solved).isdisjoint(MESH + OTHER)

@@ -53,6 +53,7 @@ def _as_written() -> dict:
     return data
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch) -> None:
     _exact_stages_fail(monkeypatch)
     path = write_problem(_as_written())
@@ -68,6 +69,7 @@ def test_an_exact_iterate_is_solved_whatever_ipopt_said(tmp_path: Path, write_pr
     assert abs(result.q[0, -1] - 0.5) < 1e-6
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_an_earlier_exact_iterate_is_kept_when_the_last_fails(tmp_path: Path, write_problem: Callable, monkeypatch: pytest.MonkeyPatch) -> None:
     _exact_stages_fail(monkeypatch, spoil_fallback=True)
     path = write_problem(_as_written())

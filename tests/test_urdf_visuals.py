@@ -147,6 +147,7 @@ def third_party_urdfs() -> list[Path]:
     return sorted(Path(str(share)).rglob("*.urdf"))
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 @pytest.mark.skipif(not third_party_urdfs(), reason="needs the example-robot-data package")
 def test_every_third_party_urdf_that_pinocchio_loads_reads_as_yourdfpy_reads_it() -> None:
     checked = declared = meshes = 0

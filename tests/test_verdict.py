@@ -43,6 +43,7 @@ def test_strict_refuses_a_plan_the_floor_pushes(tipping_files: dict[str, Path], 
     assert "solved_unphysical" in shown.output and "floor work beyond the relaxation" in shown.output
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_strict_accepts_the_same_motion_under_the_discrete_gradient(tipping_files: dict[str, Path], tmp_path: Path) -> None:
     r = runner.invoke(app, ["solve", str(tipping_files["discrete_gradient"]), "-o", str(tmp_path / "dg.mcap"), "--quiet", "--strict"])
     assert r.exit_code == 0 and ": solved," in r.output
