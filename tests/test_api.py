@@ -57,6 +57,7 @@ def test_import_cto_solves_the_brick_in_five_lines(tmp_path: Path) -> None:
     assert np.max(np.abs(arrays["u"])) > 0.5 * 1.0 * G
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_the_run_gives_arrays_by_name_and_a_typed_verdict_and_audit(run: cto.Run) -> None:
     r, N, nc = run.result, run.result.N, len(run.result.contact_names)
     assert run.time.shape == (N + 1,) and run.q.shape == (3, N + 1) and run.u.shape == (1, N)

@@ -127,6 +127,7 @@ def test_progress_in_a_log_is_a_line_every_ten_seconds() -> None:
     assert "inf_pr 1.0e-03" in lines[0] and "1e-02" in lines[0]
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_solve_shows_the_problem_table_before_the_first_stage(tmp_path: Path) -> None:
     path = tmp_path / "brick.yaml"
     path.write_text(yaml.safe_dump(brick_data(), sort_keys=False))

@@ -253,6 +253,7 @@ def test_boxes_keep_their_size_and_colour(tmp_path: Path, brick: RunRecord) -> N
     assert np.allclose(rgba(box.color), [0.72, 0.25, 0.18, 1.0])
 
 
+@pytest.mark.slow  # 2-3 s of solving: CI's slow run (the fast loop beside a CPU hog stays under 3 min)
 def test_meshes_are_embedded_as_glb_with_origin_scale_and_colour(tmp_path: Path, tool: tuple[RunRecord, Path]) -> None:
     record, folder = tool
     [(_, _, update)] = scene(written(tmp_path, record, mesh_dir=folder))["/scene/robot"]

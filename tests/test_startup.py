@@ -66,6 +66,7 @@ def test_solving_and_inspecting_a_robot_of_primitives_load_no_mesh_library(brick
     assert set(inspected).isdisjoint(MESH + OTHER)
 
 
+@pytest.mark.slow  # child processes that solve, then inspect (6 s beside a hog): CI's slow run
 def test_inspecting_a_result_loads_no_casadi_and_no_pinocchio(brick: Brick) -> None:
     """Reading a result and its summary is numpy and the MCAP reader: no solver, no robot model."""
     _, _, inspected = brick
