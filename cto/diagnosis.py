@@ -127,8 +127,9 @@ RULES: tuple[Rule, ...] = (
 
 # said under the verdict of a plan that puts a link through a surface (the NLP knows contacts only)
 KEEP_OUT_ADVICE = (
-    "keep links out of surfaces: environment: {bodies: {keep_out: true}} solves again with the link "
-    "constrained out, or add a body_clearance constraint or a contact on the link"
+    "let the link touch: a contact {name, link, geometry: link, surface, friction} (its whole URDF geometry), "
+    "or environment: {bodies: {contacts: auto}} to add it and solve again; or keep it out: a body_clearance "
+    "constraint, or environment: {bodies: {keep_out: true}}"
 )
 
 

@@ -44,9 +44,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from cto.bodies import deepest, link_samples
+from cto.bodies import deepest
 from cto.constraints.base import CONSTRAINTS
 from cto.constraints.body_clearance import BodyClearanceParams
+from cto.geometry_samples import link_samples
 from cto.problem import Problem
 from cto.result import BODIES_CHECK, Result
 

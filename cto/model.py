@@ -145,7 +145,9 @@ def build_model(pf: ProblemFile) -> Model:
                 .key("surface")
                 .error(f"surface {c.surface!r} is carried by the contact's own link {c.link!r}")
             )
-        contacts.append(Contact(c, params, geometry, robot.chain_mask([c.link, params.link])))
+        for one in _link_contacts(c, robot, cw.index(i)) if c.geometry == "link" else (c,):
+            contacts.append(Contact(one, params, geometry, robot.chain_mask([c.link, params.link])))
+    unique([c.spec.name for c in contacts], cw, "contact name")
 
     friction = _friction_model(spec.friction, root.key("friction"))
 
@@ -159,7 +161,7 @@ def build_model(pf: ProblemFile) -> Model:
     except KeyError as e:
         raise dyn.key("integrator").error(e.args[0]) from None
 
-    names = ([a.joint for a in actuators], [c.name for c in spec.contacts])
+    names = ([a.joint for a in actuators], [c.spec.name for c in contacts])
     ctx = Context(robot, *names, spec.horizon.steps, spec.environment.gravity)  # as Model.context
     limits = _limits(spec, robot, ctx, root.key("joint_limits"))
     passive = compile_passive(spec.passive, ctx, root)
@@ -196,6 +198,36 @@ def _body_ignore(
             raise at.key("surface").error(unknown_name_message("surface", surface, sorted(surfaces)))
         out.append((link, surface))
     return tuple(out)
+
+
+MOST_LINK_CONTACTS = 32  # a contact with geometry: link is at most this many sample contacts
+
+
+def _link_contacts(spec: ContactSpec, robot: Robot, where: Where) -> list[ContactSpec]:
+    """The contacts of ``geometry: link``: one per sample of the link's URDF geometry (a sphere
+    its centre and radius, a rod the spheres of the capsule inscribed in it, a box its corners, a
+    mesh its points; :func:`cto.geometry_samples.link_samples` with ``contact``),
+    named ``<name>.<i>``, each with its point and radius and ``geometry: link`` still (the body
+    check leaves the whole link to them, :func:`cto.bodies.own_contact_samples`)."""
+    from cto.geometry_samples import link_samples  # reads meshes (trimesh) only when a file asks
+
+    default = ContactSpec(name=spec.name, link=spec.link, surface=spec.surface, friction=spec.friction)
+    for key in ("point", "radius"):
+        if getattr(spec, key) != getattr(default, key):
+            raise where.key(key).error("not with geometry: link (the link's geometry gives the points and radii)")
+    samples = link_samples(robot.urdf_text, str(robot.urdf.parent), contact=True)[0].get(spec.link)
+    if samples is None:
+        raise where.key("geometry").error(f"link {spec.link!r} has no URDF geometry (collision or visual) to touch with")
+    if len(samples.points) > MOST_LINK_CONTACTS:
+        raise where.key("geometry").error(
+            f"link {spec.link!r}'s geometry is {len(samples.points)} sample points, more than {MOST_LINK_CONTACTS}: "
+            "give its contacts as points (point, radius) instead"
+        )
+    return [
+        ContactSpec(name=f"{spec.name}.{i}", link=spec.link, point=tuple(float(x) for x in p), radius=float(r),
+                    geometry="link", surface=spec.surface, friction=spec.friction)
+        for i, (p, r) in enumerate(zip(samples.points, samples.radii, strict=True))
+    ]
 
 
 def _robot(spec: RobotSpec, where: Where) -> Robot:

@@ -16,7 +16,7 @@ import casadi as ca
 import numpy as np
 import pinocchio as pin
 
-from cto import keep_out
+from cto import keep_out, link_contacts
 from cto.bodies import penetration
 from cto.constraints.stride import StrideParams
 from cto.energy import audit
@@ -60,6 +60,7 @@ class Plan:
             solver_options=json.loads(json.dumps(self.solver_options, default=str)),
             iterations=self.iterations,
             versions=versions(),
+            added_contacts=tuple(link_contacts.as_entry(c) for c in pf.added_contacts),
         )
 
 
@@ -111,33 +112,75 @@ class _Solved:
 
 def _solved(problem: Problem, nlp: Nlp, x0: np.ndarray, on_event: OnEvent | None) -> tuple[Problem, Nlp, _Solved]:
     """Solve from ``x0`` along the problem's schedule (or its mesh refinement) and judge the plan;
-    then, under ``environment.bodies.keep_out``, while it puts a link through a surface, keep that
-    link out and solve again from it (:mod:`cto.keep_out`). The problem and NLP of the plan (the finest level's of a refinement,
-    with any clearance rows added) with it."""
+    then, while it puts a link through a surface, under ``environment.bodies.contacts: auto`` make
+    that link a contact and solve the new problem again (:mod:`cto.link_contacts`), and under
+    ``environment.bodies.keep_out`` keep that link out and solve again from the plan
+    (:mod:`cto.keep_out`). The problem and NLP of the plan (the finest level's of a refinement,
+    with any contacts or clearance rows added) with it."""
     if problem.refine is None:
         solver = Solver(nlp, problem.ipopt, on_event, ADAPTATION if problem.adapt else None)
         x, stages, log = solver.solve(problem.schedule, x0, warm=problem.warm_start)
     else:
         refined = solve_refined(problem, nlp, on_event)
         nlp, solver, x, stages, log = refined.nlp, refined.solver, refined.x, refined.stages, refined.log
-    result, plan_x = _judged(problem, nlp, x, stages, solver.iterates)
-    for _ in range(keep_out.ROUNDS if problem.keep_out and problem.refine is None else 0):
-        more = keep_out.next_round(problem, result) if keep_out.needed(result) else None
+    best = _Best(problem, nlp, *_judged(problem, nlp, x, stages, solver.iterates), x0, stages, log, solver.options)
+    for _ in range(link_contacts.ROUNDS if problem.touch else 0):
+        more = link_contacts.next_round(best.problem, best.result) if keep_out.needed(best.result) else None
         if more is None:
             break
-        wider = transcribe(more.problem)  # rows added, the variables unchanged
-        limit = int(more.problem.ipopt.get("max_iter", IPOPT_DEFAULTS["max_iter"]))
-        capped = {**more.problem.ipopt, "max_iter": min(limit, keep_out.MAX_ITER)}
-        solver = Solver(wider, capped, on_event, ADAPTATION if problem.adapt else None)
-        x, again, log_again = solver.solve(problem.schedule[-keep_out.TAIL :], plan_x, warm=True)
-        again[0] = replace(again[0], adapted=more.note)
-        stages, log = stages + again, log + log_again
-        retried, retried_x = _judged(more.problem, wider, x, stages, solver.iterates)
-        if STATUS_RANK[retried.status] < STATUS_RANK[result.status]:
-            result = replace(result, stages=stages)  # the attempt is on record; the earlier plan stands
+        if more.problem is None:  # none of the links can be a contact: the note says why
+            last = best.stages[-1]
+            stages = [*best.stages[:-1], replace(last, adapted="; ".join(n for n in (last.adapted, more.note) if n))]
+            best = replace(best, result=replace(best.result, stages=stages), stages=stages)
             break
-        problem, nlp, result, plan_x = more.problem, wider, retried, retried_x
-    return problem, nlp, _Solved(result, log, solver.options, x0)
+        best, taken = _round(best, more.problem, more.note, more.problem.schedule, None, link_contacts.MAX_ITER, on_event)
+        if not taken:
+            break
+    for _ in range(keep_out.ROUNDS if best.problem.keep_out and best.problem.refine is None else 0):
+        more = keep_out.next_round(best.problem, best.result) if keep_out.needed(best.result) else None
+        if more is None:
+            break
+        schedule = best.problem.schedule[-keep_out.TAIL :]
+        best, taken = _round(best, more.problem, more.note, schedule, best.plan_x, keep_out.MAX_ITER, on_event)
+        if not taken:
+            break
+    return best.problem, best.nlp, _Solved(best.result, best.log, best.options, best.x0)
+
+
+@dataclass(frozen=True)
+class _Best:
+    """The best plan so far (its problem, NLP, judged result, point and guess) and every stage
+    and Ipopt iteration run to reach it, and the last solver's options."""
+
+    problem: Problem
+    nlp: Nlp
+    result: Result
+    plan_x: np.ndarray
+    x0: np.ndarray
+    stages: list[StageStats]
+    log: list[dict[str, float]]
+    options: dict[str, object]
+
+
+def _round(
+    best: _Best, problem: Problem, note: str, schedule: tuple[float, ...], start: np.ndarray | None, max_iter: int,
+    on_event: OnEvent | None,
+) -> tuple[_Best, bool]:
+    """Solve ``problem`` (``best``'s with contacts or rows added) along ``schedule``, warm from
+    ``start`` (a point of the same variables), or from its own guess where None, each stage capped
+    at ``max_iter`` iterations; its first stage carries ``note``. The new plan and True, or, when
+    it ranks below ``best``'s, ``best`` with the attempt's stages on record and False."""
+    nlp = transcribe(problem)
+    limit = int(problem.ipopt.get("max_iter", IPOPT_DEFAULTS["max_iter"]))
+    solver = Solver(nlp, {**problem.ipopt, "max_iter": min(limit, max_iter)}, on_event, ADAPTATION if problem.adapt else None)
+    x0 = nlp.x0 if start is None else start
+    x, again, log = solver.solve(schedule, x0, warm=start is not None or problem.warm_start)
+    again[0] = replace(again[0], adapted=note)
+    stages, log = best.stages + again, best.log + log
+    result, plan_x = _judged(problem, nlp, x, stages, solver.iterates)
+    if STATUS_RANK[result.status] < STATUS_RANK[best.result.status]:
+        return replace(best, result=replace(best.result, stages=stages), stages=stages, log=log, options=solver.options), False
+    return _Best(problem, nlp, result, plan_x, nlp.x0 if start is None else best.x0, stages, log, solver.options), True
 
 
 def _judged(

@@ -64,6 +64,7 @@ class Problem(Model):
     warm_start: bool = False  # the guess is near a solution: the first stage starts warm (cto/solver.py)
     multistart: int = 1  # solver.multistart: starts solved, the best plan kept (cto/multistart.py)
     keep_out: bool = False  # environment.bodies.keep_out: links a plan puts through a surface are kept out (cto/keep_out.py)
+    touch: bool = False  # environment.bodies.contacts: auto: such links become contacts (cto/link_contacts.py)
 
 
 def load(path: str | Path) -> Problem:
@@ -117,6 +118,11 @@ def compile_problem(pf: ProblemFile) -> Problem:
         guess = parse_kind(GUESSES, spec.initial_guess, ctx)
     check_ipopt_options(spec.solver.ipopt, root.key("solver").key("ipopt"))
     refine = _refinement(spec.solver.refine, spec.horizon.steps, form, schedule, root.key("solver").key("refine"))
+    if spec.environment.bodies.contacts == "auto" and (spec.solver.refine is not None or spec.solver.multistart > 1):
+        which = "refine" if spec.solver.refine is not None else "multistart"
+        raise root.key("environment").key("bodies").key("contacts").error(
+            f"auto cannot be combined with solver.{which} (the added contacts change the NLP); give the links as contacts (geometry: link)"
+        )
     if spec.solver.multistart > 1 and spec.solver.refine is not None:
         raise root.key("solver").key("multistart").error("cannot be combined with solver.refine (a refined solve builds its own guesses); drop one of them")
 
@@ -138,6 +144,7 @@ def compile_problem(pf: ProblemFile) -> Problem:
         warm_start=spec.solver.warm_start,
         multistart=spec.solver.multistart,
         keep_out=spec.environment.bodies.keep_out,
+        touch=spec.environment.bodies.contacts == "auto",
     )
 
 

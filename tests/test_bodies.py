@@ -11,9 +11,10 @@ import numpy as np
 import pytest
 from conftest import ROBOTS
 
-from cto.bodies import MESH_POINTS, PENETRATION_DEPTH, checked_pairs, link_samples, penetration
+from cto.bodies import PENETRATION_DEPTH, checked_pairs, penetration
 from cto.contacts import GEOMETRIES
 from cto.errors import SpecError
+from cto.geometry_samples import MESH_POINTS, link_samples
 from cto.model import Model, build_model
 from cto.physical import BODIES_CHECK, bodies_check
 from cto.result import Result
@@ -82,16 +83,28 @@ def test_a_box_resting_exactly_on_the_floor_is_not_flagged(model_of: Callable[..
     assert worst.depth <= 1e-12 and bodies_check(worst).ok
 
 
-def test_a_contact_link_is_checked_against_its_own_surface_by_its_contact_only(model_of: Callable[..., Model]) -> None:
-    """The contact model is the authority on its own surface: a box half through the floor whose
-    contact point (its centre) is on it passes, and the box still meets the wall (its contact
-    point itself is the residuals' to judge: φ ≥ 0 at the knots)."""
-    contact = {"name": "centre", "link": "box", "point": [0.0, 0.0, 0.0], "surface": "ground", "friction": 0.5}
-    model = model_of(problem(ROBOTS / "box3d.urdf", contacts=[contact]))
-    assert [(link, s.params.name) for link, s in checked_pairs(model, {"box"})] == [("box", "wall")]
-    assert penetration(model, trajectory(model, box_at(model, 0.0))).depth == 0.0
-    through_wall = penetration(model, trajectory(model, box_at(model, 0.05, x=-5.0)))
-    assert (through_wall.surface, through_wall.depth) == ("wall", pytest.approx(0.15, abs=1e-9))
+def test_a_contact_link_is_checked_against_its_own_surface_away_from_its_contacts(model_of: Callable[..., Model]) -> None:
+    """Near its contacts the contact model is the authority, the rest of the link is checked: the
+    box (0.3 x 0.2 x 0.1 m) with a contact at its bottom face's centre sunk 4 cm into the floor is
+    flagged by its bottom corners, 4 cm deep; level on the floor it passes; with contacts at its
+    four bottom corners and sunk 1 cm, the face's lattice points between them (more than
+    OWN_CONTACT_REACH from every corner) are flagged at 1 cm, and with the whole box a contact
+    (geometry: link) nothing is the check's."""
+    def box(contacts: list[dict]) -> Model:
+        return model_of(problem(ROBOTS / "box3d.urdf", contacts=contacts, surfaces=[GROUND]))
+
+    centre = {"name": "centre", "link": "box", "point": [0.0, 0.0, -0.05], "surface": "ground", "friction": 0.5}
+    model = box([centre])
+    assert [(link, s.params.name) for link, s in checked_pairs(model, {"box"})] == [("box", "ground")]
+    assert penetration(model, trajectory(model, box_at(model, 0.05))).depth <= 0.0
+    sunk = penetration(model, trajectory(model, box_at(model, 0.01)))
+    assert (sunk.link, sunk.surface, sunk.depth) == ("box", "ground", pytest.approx(0.04, abs=1e-9))
+    corners = [{"name": f"c{i}", "link": "box", "point": [sx * 0.15, sy * 0.1, -0.05], "surface": "ground", "friction": 0.5}
+               for i, (sx, sy) in enumerate([(1, 1), (1, -1), (-1, 1), (-1, -1)])]
+    model = box(corners)
+    assert penetration(model, trajectory(model, box_at(model, 0.04))).depth == pytest.approx(0.01, abs=1e-9)
+    whole = box([{"name": "box", "link": "box", "geometry": "link", "surface": "ground", "friction": 0.5}])
+    assert penetration(whole, trajectory(whole, box_at(whole, 0.04))).depth <= 0.0
 
 
 def test_between_knots_the_chord_is_judged_not_the_midpoint_configuration(model_of: Callable[..., Model]) -> None:

@@ -15,8 +15,9 @@ from conftest import PROBLEMS
 from test_bodies import trajectory
 
 from cto import keep_out
-from cto.bodies import PENETRATION_DEPTH, link_samples, penetration
+from cto.bodies import PENETRATION_DEPTH, penetration
 from cto.errors import SpecError
+from cto.geometry_samples import link_samples
 from cto.problem import Problem, compile_problem
 from cto.spec import load_problem
 from cto.spec.load import read_data

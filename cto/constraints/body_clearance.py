@@ -11,7 +11,7 @@ and, for a surface fixed in the world, on the chord between knots (the path the 
 
 with φ_S the surface's own symbolic gap of a sphere (the contact geometry's, :mod:`cto.contacts`).
 The samples default to the link's URDF geometry as the body check samples it, a rod's as the
-spheres of its capsule (:func:`cto.bodies.link_samples` with ``rods``); ``points`` and ``radii`` give others. The planner adds entries
+spheres of its capsule (:func:`cto.geometry_samples.link_samples` with ``rods``); ``points`` and ``radii`` give others. The planner adds entries
 of this kind itself where a plan puts a link through a surface (:mod:`cto.keep_out`).
 """
 
@@ -62,7 +62,7 @@ def spheres(x: Vars, p: BodyClearanceParams) -> tuple[np.ndarray, np.ndarray]:
     if p.points:
         radii = np.asarray(p.radii, dtype=float) if p.radii else np.zeros(len(p.points))
         return np.asarray(p.points, dtype=float), radii
-    from cto.bodies import link_samples
+    from cto.geometry_samples import link_samples
 
     samples, _ = link_samples(x.robot.urdf_text, str(x.robot.urdf.parent), rods=True)
     s = samples[p.link]
@@ -104,7 +104,7 @@ def validate(p: BodyClearanceParams, ctx: Context, where: Where) -> None:
     if p.radii and len(p.radii) != len(p.points):
         raise where.key("radii").error(f"expected one radius per point ({len(p.points)}), got {len(p.radii)}")
     if not p.points:
-        from cto.bodies import link_samples
+        from cto.geometry_samples import link_samples
 
         samples, _ = link_samples(ctx.robot.urdf_text, str(ctx.robot.urdf.parent))
         if p.link not in samples:

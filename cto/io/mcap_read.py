@@ -68,6 +68,7 @@ def read_record(path: Path) -> RunRecord:
         solver_options=json.loads(info["solver_options"]),
         iterations=[m for _, m in contents.topics.get(ITERATIONS_TOPIC, [])],
         versions=json.loads(info["versions"]),
+        added_contacts=tuple(json.loads(info.get("added_contacts", "[]"))),
     )
 
 

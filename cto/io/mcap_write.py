@@ -159,6 +159,7 @@ def _metadata(record: RunRecord) -> dict[str, str]:
         "versions": _json(record.versions),
         "solver_options": _json(record.solver_options),
         "nlp_size": _json(r.nlp_size),
+        "added_contacts": _json(list(record.added_contacts)),
     }
 
 

@@ -36,3 +36,5 @@ class RunRecord:
     solver_options: dict[str, Any]
     iterations: list[dict[str, float]]  # one per Ipopt iteration, keys ITERATION_KEYS
     versions: dict[str, str]  # cto, casadi, pinocchio, ...
+    # contact entries the planner added to the problem text's (cto.link_contacts), as in a file
+    added_contacts: tuple[dict[str, Any], ...] = ()

@@ -27,6 +27,8 @@ def recorded_model(record: RunRecord) -> Model:
         _, data = read_data(path)
         for key in ("initial", "final", "initial_guess") if isinstance(data, dict) else ():
             data.pop(key, None)
+        if isinstance(data, dict) and record.added_contacts:
+            data["contacts"] = [*data.get("contacts", []), *record.added_contacts]
         if isinstance(data, dict) and isinstance(data.get("robot"), dict):
             data["robot"]["urdf"] = str(urdf)
             data["robot"].pop("objects", None)

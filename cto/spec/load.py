@@ -11,7 +11,7 @@ from typing import Any
 import yaml
 
 from cto.errors import SpecError
-from cto.spec.model import ProblemSpec
+from cto.spec.model import ContactSpec, ProblemSpec
 from cto.spec.parse import Where, parse_dataclass
 from cto.spec.toml_keys import find_duplicate
 from cto.spec.yaml12 import MAX_DEPTH, DuplicateKey, TooDeep, load_yaml
@@ -26,6 +26,9 @@ class ProblemFile:
     path: Path
     text: str
     spec: ProblemSpec
+    # contacts the planner added to the text's (environment.bodies.contacts: auto,
+    # cto.link_contacts); spec.contacts holds them after the text's own
+    added_contacts: tuple[ContactSpec, ...] = ()
 
     @property
     def sha256(self) -> str:

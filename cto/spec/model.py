@@ -68,10 +68,13 @@ class BodiesSpec:
     """The body check (:mod:`cto.bodies`): ``ignore`` lists what may pass through a surface, a
     link name (through every surface) or a ``{link, surface}`` pair. ``keep_out``: a plan that
     puts a link through a surface is solved again with that link kept out (:mod:`cto.keep_out`;
-    off by default: measured in that module's docstring)."""
+    off by default: measured in that module's docstring). ``contacts: auto``: such a link
+    becomes a contact with that surface instead (its whole geometry, ``geometry: link``) and the
+    problem is solved again (:mod:`cto.link_contacts`)."""
 
     ignore: tuple[str | BodyPair, ...] = ()
     keep_out: bool = False
+    contacts: Literal["off", "auto"] = "off"
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -83,12 +86,16 @@ class EnvironmentSpec:
 
 @dataclass(frozen=True, kw_only=True)
 class ContactSpec:
-    """A point (optionally a sphere of ``radius``) on ``link`` that may touch ``surface``."""
+    """A point (optionally a sphere of ``radius``) on ``link`` that may touch ``surface``; with
+    ``geometry: link`` the whole link's URDF geometry, as the spheres and points that sample it
+    (:mod:`cto.geometry_samples`), each a contact named ``<name>.<i>`` (``point`` and ``radius``
+    are then not given)."""
 
     name: str = field(metadata=check(non_empty=True))
     link: str
     point: tuple[float, float, float] = (0.0, 0.0, 0.0)
     radius: float = field(default=0.0, metadata=check(minimum=0.0))
+    geometry: Literal["point", "link"] = "point"
     surface: str
     friction: float = field(metadata=check(minimum=0.0))
 
