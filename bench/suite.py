@@ -46,11 +46,17 @@ TIMEOUT_S = 120.0
 FAST = ("suite/free_fall", "suite/incline_stick", "suite/incline_slide", "suite/tall_box_tip")
 # What a new user does not write: removed from a shipped file's copy for its "defaults" variant.
 TUNING = (("complementarity", "schedule"), ("initial_guess",), ("solver",))
+# Problems whose plans (as written) put a link through a surface: again, as written but for
+# ``environment.bodies.contacts: auto`` (cto/link_contacts.py), their "auto contacts" variant.
+TOUCH = ("suite/arm_push_box", "suite/gripper_lift_ball6", "suite/hopper_hop", "shipped/finger",
+         "shipped/finger_no_gravity", "shipped/gripper_hit", "shipped/gripper_lift")
+AUTO_CONTACTS = "auto contacts"
 PATH_KEYS = ("urdf", "file")  # keys whose string values are paths relative to the problem file
 
 
 def problems() -> dict[str, tuple[Path, str]]:
-    """Every problem of the suite: name → (file, variant); variant "as written" or "defaults"."""
+    """Every problem of the suite: name → (file, variant); variant "as written", "defaults" or
+    AUTO_CONTACTS."""
     out: dict[str, tuple[Path, str]] = {}
     for f in sorted(SUITE.glob("*.yaml")):
         out[f"suite/{f.stem}"] = (f, "as written")
@@ -58,6 +64,8 @@ def problems() -> dict[str, tuple[Path, str]]:
         out[f"shipped/{f.stem}"] = (f, "as written")
         if _tuned(read(f)):
             out[f"shipped/{f.stem}:defaults"] = (f, "defaults")
+    for name in TOUCH:
+        out[f"{name}:auto_contacts"] = (out[name][0], AUTO_CONTACTS)
     return out
 
 
@@ -94,6 +102,13 @@ def as_new_user(path: Path) -> dict[str, Any]:
     return _absolute(data, path.parent.resolve())
 
 
+def with_auto_contacts(path: Path) -> dict[str, Any]:
+    """``path``'s problem as written but for ``environment.bodies.contacts: auto``, its paths absolute."""
+    data = _absolute(copy.deepcopy(read(path)), path.parent.resolve())
+    data.setdefault("environment", {}).setdefault("bodies", {})["contacts"] = "auto"
+    return data
+
+
 def _absolute(node: Any, base: Path) -> Any:
     if isinstance(node, dict):
         return {
@@ -109,9 +124,10 @@ def solve(name: str, path: Path, variant: str, timeout: float) -> dict[str, Any]
     entry: dict[str, Any] = {"name": name, "file": str(path.relative_to(ROOT)), "variant": variant}
     with tempfile.TemporaryDirectory() as tmp:
         problem = path
-        if variant == "defaults":
+        if variant != "as written":
             problem = Path(tmp) / f"{path.stem}.yaml"
-            problem.write_text(yaml.safe_dump(as_new_user(path), sort_keys=False))
+            data = as_new_user(path) if variant == "defaults" else with_auto_contacts(path)
+            problem.write_text(yaml.safe_dump(data, sort_keys=False))
         out = Path(tmp) / "result.mcap"
         command = [sys.executable, "-m", "cto.cli", "solve", str(problem), "-o", str(out), "--quiet"]
         env = os.environ | {"PYTHONPATH": str(ROOT)}
@@ -169,9 +185,12 @@ def summary(entries: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 GROUPS = (
-    ("suite problems (bench/suite, as a new user writes them)", lambda e: e["name"].startswith("suite/")),
+    ("suite problems (bench/suite, as a new user writes them)",
+     lambda e: e["name"].startswith("suite/") and e["variant"] == "as written"),
     ("shipped problems, as shipped", lambda e: e["name"].startswith("shipped/") and e["variant"] == "as written"),
     ("shipped problems without schedule, initial_guess, solver", lambda e: e["variant"] == "defaults"),
+    ("plans with a link through a surface, again with environment.bodies.contacts: auto",
+     lambda e: e["variant"] == AUTO_CONTACTS),
 )
 
 
@@ -188,7 +207,8 @@ def render(stored: dict[str, Any]) -> str:
         "and the default guess unless the file says otherwise, under a wall-clock timeout.",
         "`bench/suite/*.yaml` are written as a new user would (no `schedule`, no `initial_guess`, no",
         "`solver`; the first line of each says what the answer should look like); shipped files run",
-        "as shipped and, where they carry any of those keys, again with them deleted. *solved* counts",
+        "as shipped and, where they carry any of those keys, again with them deleted; the plans that",
+        "put a link through a surface run again with `environment.bodies.contacts: auto`. *solved* counts",
         "`solved` and `solved_unphysical` (Ipopt converged on the last stage, residuals ≤ 1e-6);",
         "*physical* counts `solved` (every check of the physical verdict holds as well). Median",
         "iterations are over solved runs; the time is the geometric mean of wall times (timeouts at",

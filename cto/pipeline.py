@@ -172,7 +172,10 @@ def _round(
     it ranks below ``best``'s, ``best`` with the attempt's stages on record and False."""
     nlp = transcribe(problem)
     limit = int(problem.ipopt.get("max_iter", IPOPT_DEFAULTS["max_iter"]))
-    solver = Solver(nlp, {**problem.ipopt, "max_iter": min(limit, max_iter)}, on_event, ADAPTATION if problem.adapt else None)
+    solver = Solver(
+        nlp, {**problem.ipopt, "max_iter": min(limit, max_iter)}, on_event, ADAPTATION if problem.adapt else None,
+        numbered_after=len(best.stages),
+    )
     x0 = nlp.x0 if start is None else start
     x, again, log = solver.solve(schedule, x0, warm=start is not None or problem.warm_start)
     again[0] = replace(again[0], adapted=note)

@@ -84,7 +84,7 @@ def solve_refined(problem: Problem, fine_nlp: Nlp, on_event: OnEvent | None = No
         offset = len(stages)
         solver = Solver(
             start_nlp, level.ipopt, _renumbered(on_event, offset, offset + sum(counts[i:])),
-            ADAPTATION if problem.adapt else None,
+            ADAPTATION if problem.adapt else None, numbered_after=offset,
         )
         x, level_stages, level_log = solver.solve(schedule, start_nlp.x0, warm=warm or problem.warm_start)
         label = f" N={steps}" if steps != problem.steps else ""

@@ -304,11 +304,14 @@ class Solver:
     """The Ipopt instances of one NLP: ``cold`` for the first stage, ``warm`` for the rest."""
 
     def __init__(
-        self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None, adapt: Adaptation | None = None
+        self, nlp: Nlp, ipopt: dict[str, Any], on_event: OnEvent | None = None, adapt: Adaptation | None = None,
+        numbered_after: int = 0,
     ) -> None:
         """``adapt``: the rules that answer a failed stage (None: the schedule runs as written,
-        failures and all)."""
+        failures and all). ``numbered_after``: the stages of the plan before this solver's (a
+        refinement's coarser levels, an earlier round's): its notes number stages after them."""
         self.nlp = nlp
+        self.numbered_after = numbered_after
         self.adapt = adapt
         self.on_event = on_event
         self.options = {**IPOPT_DEFAULTS, **ipopt}
@@ -401,7 +404,7 @@ class Solver:
                 if penalise and self.constant_objective:
                     # rule "penalty", first where the objective is constant (a simulation): any point
                     # of the relaxed set is optimal, and the active set read off it is arbitrary
-                    first = self._penalty_then_active_set(i, p, relaxed_p, start, lbg, ubg, log, None, len(stages))
+                    first = self._penalty_then_active_set(i, p, relaxed_p, start, lbg, ubg, log, None, self.numbered_after + len(stages))
                 found = self._exact_of(first, stages)
                 if found is None:
                     ubx, fixed_lbg, fixed_ubg = self._fix_active_set(start.x, lbg, ubg)
@@ -416,7 +419,7 @@ class Solver:
                         assert good is not None
                         said = failed.status if not failed.success else f"complementarity {failed.complementarity:.0e}"
                         note = (
-                            f"stage {len(stages)} (active set, ε {p:g}) failed ({said}); "
+                            f"stage {self.numbered_after + len(stages)} (active set, ε {p:g}) failed ({said}); "
                             f"inserted ε {smaller:.1e} after ε {good[1]:.1e} and retried the active set"
                         )
                         queue[i + 1 : i + 1] = [(smaller, note), (p, note)]
@@ -426,7 +429,7 @@ class Solver:
                         continue
                     if penalise and not first:
                         # rule "penalty": the products penalised at the relaxed ε, then the active set
-                        runs = self._penalty_then_active_set(i, p, relaxed_p, start, lbg, ubg, log, failed, len(stages))
+                        runs = self._penalty_then_active_set(i, p, relaxed_p, start, lbg, ubg, log, failed, self.numbered_after + len(stages))
                         found = self._exact_of(runs, stages)
                 if found is None:
                     found = self._run(i, p, start, nlp.ubx, (lbg, ubg), "relaxed", log, cold)
@@ -445,7 +448,7 @@ class Solver:
             if retry is not None:
                 # rule "backtrack": from the last good point at an ε between it and the failed one
                 assert good is not None
-                note = f"stage {len(stages)} (ε {p:.1e}) failed ({stage.status}); inserted ε {retry:.1e} after ε {good[1]:.1e} and retried"
+                note = f"stage {self.numbered_after + len(stages)} (ε {p:.1e}) failed ({stage.status}); inserted ε {retry:.1e} after ε {good[1]:.1e} and retried"
                 queue[i + 1 : i + 1] = [(retry, note), (p, note)]
                 inserted += 1
                 start = good[0]
