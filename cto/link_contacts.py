@@ -14,7 +14,14 @@ touch; often the task needs it (the finger spins the ellipse with its knuckle). 
    through the surface is far from any plan without: the first round's point is not a start),
 4. at most :data:`ROUNDS` times, while a link goes through a surface.
 
-A round's plan replaces the earlier one only if it ranks higher (:data:`cto.result.STATUS_RANK`);
+Off by default, by measurement (docs/suite.md, group "plans with a link through a surface, again
+with environment.bodies.contacts: auto", 2 cores, 120 s per solve): of the seven plans that put a
+link through a surface, the two fingers of P2 become solved and physical (the distal link spins
+the ellipse, at its target speed); arm_push_box's round fails within its caps and the earlier
+plan stands; hopper_hop's shank is inside the floor at the start (not added); both grippers and
+gripper_lift_ball6 time out (rounds of five link pairs, a box palm among them, from the guess).
+
+A round's plan replaces the earlier one unless it ranks lower (:data:`cto.result.STATUS_RANK`);
 the summary says what was added either way. The result file records the added contacts
 (:attr:`cto.io.record.RunRecord.added_contacts`), so that checking or replaying it builds the same
 physics. A link whose geometry has more samples than :data:`cto.model.MOST_LINK_CONTACTS`, or
