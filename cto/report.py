@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from rich import box
 from rich.console import Group
@@ -17,6 +17,8 @@ from cto.diagnosis import KEEP_OUT_ADVICE, failure, next_steps, stage_line, wors
 from cto.modes import MODES, Timeline
 from cto.result import BODIES_CHECK, Residuals, Result
 from cto.result import RESIDUAL_TOLERANCE as TOLERANCE
+
+T = TypeVar("T")
 
 if TYPE_CHECKING:  # for annotations: a result's summary needs no CasADi, a replay's table no pinocchio
     from cto.nlp import Nlp
@@ -49,7 +51,8 @@ def problem_summary(problem: Problem, nlp: Nlp) -> Table:
     t = Table(title=f"problem {problem.name}", show_header=False, title_justify="left")
     robot = problem.robot
     t.add_row("robot", f"{robot.name}: {robot.nv} DOF{' (floating base)' if robot.floating_base else ''}, {robot.total_mass:g} kg, actuated: {', '.join(problem.actuator_names) or '-'}")
-    t.add_row("contacts", ", ".join(f"{c.spec.name}→{c.surface.name} (μ {c.spec.friction:g})" for c in problem.contacts) or "-")
+    contacts = [(c.spec.name, f"→{c.surface.name} (μ {c.spec.friction:g})") for c in problem.contacts]
+    t.add_row("contacts", ", ".join(f"{name}{said}" for name, said in numbered_runs(contacts)) or "-")
     t.add_row("joint limits", ", ".join(f"{lim.joint} [{lim.lower:g}, {lim.upper:g}]" for lim in problem.limits) or "-")
     t.add_row("horizon", f"{problem.steps} steps, time step: {problem.time_step[0].params.__name__.removesuffix('Params')}")
     t.add_row("costs", ", ".join(c.name for c in problem.costs) or "-")
@@ -169,6 +172,7 @@ def plan_line(result: Result) -> str:
 
 def timeline_summary(tl: Timeline) -> Table:
     t = Table("row", "segments (mode start–end s)", title=f"mode timeline: {tl.distinct_modes()} distinct aggregate modes", title_justify="left")
+    rows = {}
     for name, segments in tl.segments().items():
         text = Text()
         for i, seg in enumerate(segments):
@@ -176,8 +180,25 @@ def timeline_summary(tl: Timeline) -> Table:
                 text.append(" → ")
             text.append(seg.mode, style=MODES[seg.mode].terminal)
             text.append(f" {seg.start:.3g}–{seg.end:.3g}")
+        rows[name] = text
+    for name, text in numbered_runs(list(rows.items())):
         t.add_row(name, text)
     return fit(t)
+
+
+def numbered_runs(rows: list[tuple[str, T]]) -> list[tuple[str, T]]:
+    """``rows`` with each run of consecutive rows ``p.i``, ``p.i+1``, … ``p.j`` (the contacts of
+    one ``geometry: link`` entry) whose values are equal merged into one row ``p.i–j``."""
+    runs: list[list[Any]] = []  # [prefix, first, last, value], or [name, None, None, value]
+    for name, value in rows:
+        prefix, _, index = name.rpartition(".")
+        i = int(index) if prefix and index.isdigit() else None
+        last = runs[-1] if runs else None
+        if i is not None and last is not None and last[1] is not None and (last[0], last[2] + 1, last[3]) == (prefix, i, value):
+            last[2] = i
+        else:
+            runs.append([prefix, i, i, value] if i is not None else [name, None, None, value])
+    return [(p if lo is None else f"{p}.{lo}" if lo == hi else f"{p}.{lo}–{hi}", value) for p, lo, hi, value in runs]
 
 
 def regress_table(reports: Sequence[RegressReport]) -> Table:

@@ -22,6 +22,7 @@ from cto.io.urdf_visuals import parse_urdf
 from cto.model import Model, build_model
 from cto.pipeline import plan
 from cto.problem import load
+from cto.report import numbered_runs
 from cto.spec import load_problem
 from cto.spec.load import read_data
 
@@ -168,3 +169,12 @@ def test_the_finger_spins_the_ellipse_physically_once_its_middle_link_is_a_conta
     r = plan(write_problem(data)).result
     assert r.status == "solved" and "distal_ellipse.0" in r.contact_names
     assert r.costs["spin"] <= 0.01 * 9.0
+
+
+def test_the_summaries_merge_a_link_contacts_equal_rows() -> None:
+    """Consecutive ``p.i`` rows with equal values read as one ``p.i–j`` row; a different value, a
+    gap in the numbers or another prefix starts a new row; names without a number stay."""
+    rows = [("tip", "a"), ("rod.0", "x"), ("rod.1", "o"), ("rod.2", "o"), ("rod.3", "o"), ("rod.5", "o"),
+            ("arm.6", "o"), ("rod", "free")]
+    assert numbered_runs(rows) == [("tip", "a"), ("rod.0", "x"), ("rod.1–3", "o"), ("rod.5", "o"), ("arm.6", "o"),
+                                   ("rod", "free")]
