@@ -9,7 +9,8 @@ planner adds them where a plan needs them, as a cutting-plane method does:
 1. solve; if a link's samples reach into a surface (depth > 0 at a knot or chord midpoint),
 2. add a ``body_clearance`` entry (:mod:`cto.constraints.body_clearance`) per such (link,
    surface) with the link's samples that come within :data:`NEAR` of it (at most
-   :data:`MOST_SAMPLES`, the deepest), and solve again from the plan along the last
+   :data:`MOST_SAMPLES`, the deepest; against a surface of the link's own contacts its skeleton's,
+   radius 0, as the body check judges it), and solve again from the plan along the last
    :data:`TAIL` stages of the schedule;
 3. repeat, at most :data:`ROUNDS` times, while a link goes through a surface.
 
@@ -80,6 +81,7 @@ def next_round(problem: Problem, result: Result) -> Round | None:
         if k is kind and p.points:
             kept.setdefault((p.link, p.surface), set()).update(_key(c) for c in np.asarray(p.points))
     samples = link_samples(problem.robot.urdf_text, str(problem.robot.urdf.parent), True)[0]
+    own = {(c.spec.link, c.surface.name) for c in problem.contacts}  # checked by the skeleton: radii 0
     added, said = [], []
     for (link, surface), depth in sorted(deepest(problem, result, rods=True).items()):
         if depth.max() <= 0.0:
@@ -91,7 +93,7 @@ def next_round(problem: Problem, result: Result) -> Round | None:
         if not chosen:
             continue
         centres = tuple(tuple(float(c) for c in points[i]) for i in chosen)
-        radii = tuple(float(samples[link].radii[i]) for i in chosen)
+        radii = tuple(0.0 if (link, surface) in own else float(samples[link].radii[i]) for i in chosen)
         added.append((kind, BodyClearanceParams(link=link, surface=surface, points=centres, radii=radii)))
         said.append(f"{link} out of {surface} ({len(chosen)} samples, {1000 * float(depth.max()):.3g} mm deep)")
     if not added:

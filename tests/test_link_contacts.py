@@ -13,7 +13,8 @@ import pytest
 from conftest import PROBLEMS, ROBOTS
 from test_bodies import trajectory
 
-from cto.bodies import penetration
+from cto import keep_out
+from cto.bodies import OWN_CONTACT_REACH, penetration
 from cto.errors import SpecError
 from cto.geometry_samples import link_samples, samples_of
 from cto.io import read_record, write_record
@@ -178,3 +179,17 @@ def test_the_summaries_merge_a_link_contacts_equal_rows() -> None:
             ("arm.6", "o"), ("rod", "free")]
     assert numbered_runs(rows) == [("tip", "a"), ("rod.0", "x"), ("rod.1–3", "o"), ("rod.5", "o"), ("arm.6", "o"),
                                    ("rod", "free")]
+
+
+def test_keep_out_holds_a_contact_link_out_by_its_skeleton(write_problem: Callable[..., Path], rod_urdf: Path) -> None:
+    """The rod pivoted through the floor about its end contact: a keep_out round keeps the rod's
+    axis out (radius 0, as the body check judges it there), none of it within reach of the contact."""
+    end = {"name": "end", "link": "rod", "point": [-LENGTH / 2, 0, -RADIUS], "surface": "ground", "friction": 1.0}
+    problem = load(write_problem(rod_problem(rod_urdf, contacts=[end])))
+    theta = 0.3
+    z = -(LENGTH / 2 * np.sin(theta) - RADIUS * np.cos(theta))
+    round_ = keep_out.next_round(problem, trajectory(problem, np.array([[0.0, 0.0], [RADIUS, z], [0.0, theta]])))
+    assert round_ is not None
+    (_, entry), = [(k, p) for k, p in round_.problem.constraints]
+    assert (entry.link, entry.surface) == ("rod", "ground") and set(entry.radii) == {0.0}
+    assert min(np.linalg.norm(np.array(entry.points) - end["point"], axis=1)) > OWN_CONTACT_REACH + RADIUS
